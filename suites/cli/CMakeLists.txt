@@ -32,6 +32,12 @@ ttdyn_cli_test(validate_unstable_dt EXIT 2 MATCH "run.dt: .*stability limit.*use
                COMMAND validate ${BAD}/unstable-dt.toml)
 ttdyn_cli_test(validate_missing_set EXIT 2 MATCH "parameter_sets.quarter_car.*no-such-set.*not found"
                COMMAND validate ${BAD}/missing-parameter-set.toml)
+ttdyn_cli_test(validate_bad_variant EXIT 2 MATCH "bad-variant.toml:[0-9]+: variants.typo.set: variant 'typo': --set run.speed_kmhh: unknown key"
+               COMMAND validate ${BAD}/bad-variant.toml)
+ttdyn_cli_test(validate_unknown_variant EXIT 2 MATCH "V1v-quick.toml: no variant 'nope' \\(declared: equivalent\\)"
+               COMMAND validate suites/cases/V1v-quick.toml@nope)
+ttdyn_cli_test(params_variant EXIT 0 MATCH "track.model = \"equivalent\" +# suites/cases/V1v-quick.toml:[0-9]+"
+               COMMAND params suites/cases/V1v-quick.toml@equivalent)
 ttdyn_cli_test(validate_missing_file EXIT 2 MATCH "no-such-case.toml: no such case file"
                COMMAND validate suites/cases/no-such-case.toml)
 ttdyn_cli_test(params_json EXIT 0

@@ -1,6 +1,8 @@
 # Boost.Test verification suite: every case file in suites/cases/ becomes one CTest test that runs
 # the case and checks it against golden/<case-id>/. The case's `tags` become the CTest labels
-# (quick / full / ...), so `ctest -L quick` runs exactly the quick cases.
+# (quick / full / ...), so `ctest -L quick` runs exactly the quick cases. Each `[variants.<name>]`
+# table of a case file adds the test verification.<case-id>@<name> (golden/<case-id>@<name>/) with
+# the case's labels.
 file(GLOB verification_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 if(NOT verification_sources)
   return()
@@ -30,4 +32,12 @@ foreach(case_file ${case_files})
            COMMAND verification_cases --log_level=test_suite -- --case "${case_file}"
            WORKING_DIRECTORY "${TTDYN_SOURCE_ROOT}")
   set_tests_properties(verification.${case_id} PROPERTIES LABELS "${labels}")
+  file(STRINGS "${case_file}" variant_lines REGEX "^\\[variants\\.[A-Za-z0-9_-]+\\]")
+  foreach(variant_line ${variant_lines})
+    string(REGEX REPLACE "^\\[variants\\.([A-Za-z0-9_-]+)\\].*" "\\1" variant "${variant_line}")
+    add_test(NAME verification.${case_id}@${variant}
+             COMMAND verification_cases --log_level=test_suite -- --case "${case_file}@${variant}"
+             WORKING_DIRECTORY "${TTDYN_SOURCE_ROOT}")
+    set_tests_properties(verification.${case_id}@${variant} PROPERTIES LABELS "${labels}")
+  endforeach()
 endforeach()

@@ -1,5 +1,5 @@
-// ttdyn check CASE… | --all [--tier quick|full] — run cases and compare them with their golden
-// folders (DESIGN §11). Exit 0 when every check passes, 1 when any fails, 2 on bad input.
+// ttdyn check CASE… | --all [--tier quick|full] — run cases (each with its variants) and compare
+// them with their golden folders (DESIGN §11). Exit 0 when every check passes, 1 when any fails, 2 on bad input.
 // A failure prints case, channel, norm and the worst sample (abscissa, golden, new) and leaves a
 // diff CSV and an overlay figure under <out>/check/<case-id>/.
 #include <cmath>
@@ -82,7 +82,8 @@ const bool registered = ttdyn::cli::register_command(
     "check", "Run cases and compare them with their golden outputs (the CI gate)",
     [](CLI::App& sub) -> ttdyn::cli::Runner {
       auto opt = std::make_shared<Options>();
-      sub.add_option("cases", opt->cases, "case files (TOML) or case ids");
+      sub.add_option("cases", opt->cases,
+                     "case files (TOML) or case ids, each with all its variants; FILE@VARIANT for one");
       sub.add_flag("--all", opt->all, "every case in suites/cases/ (of --tier, if given)");
       sub.add_option("--tier", opt->tier, "only cases tagged with this tier (implies --all)")
           ->check(CLI::IsMember({"quick", "full"}));
@@ -103,13 +104,17 @@ const bool registered = ttdyn::cli::register_command(
           throw ttdyn::harness::InputError("check: no case given (CASE… or --all [--tier T])");
         std::vector<std::string> paths;
         if (all) {
-          paths = g::cases_of_tier(opt->tier);
+          for (const auto& f : g::cases_of_tier(opt->tier))
+            for (const auto& v : ttdyn::harness::expand_variants(f)) paths.push_back(v);
           if (paths.empty())
             throw ttdyn::harness::InputError(fmt::format(
                 "check: no case files{} in suites/cases/",
                 opt->tier.empty() ? "" : " tagged '" + opt->tier + "'"));
         } else {
-          for (const auto& c : opt->cases) paths.push_back(g::resolve_case_path(c));
+          // FILE checks the case and each of its variants; FILE@VARIANT that variant only.
+          for (const auto& c : opt->cases)
+            for (const auto& v : ttdyn::harness::expand_variants(g::resolve_case_path(c)))
+              paths.push_back(v);
         }
         g::CaseCheckOptions co;
         co.overrides = opt->overrides.overrides();

@@ -28,14 +28,21 @@ const bool registered = ttdyn::cli::register_command(
       sub.require_subcommand(1);
       CLI::App* update = sub.add_subcommand(
           "update", "run cases and write their golden folders anew (keeps edited tolerances)");
-      update->add_option("cases", opt->cases, "case files (TOML) or case ids")->required();
+      update->add_option("cases", opt->cases,
+                         "case files (TOML) or case ids, each with all its variants; "
+                         "FILE@VARIANT for one")
+          ->required();
       update->add_option("--golden", opt->golden, "golden root (default <source>/golden)");
       return [opt, update]() -> int {
         namespace g = ttdyn::harness::golden;
         if (!update->parsed()) return ttdyn::cli::exit_bad_input;
         const std::string root = opt->golden.empty() ? g::default_golden_root() : opt->golden;
-        for (const auto& arg : opt->cases) {
-          const auto c = ttdyn::harness::load_case(g::resolve_case_path(arg));
+        std::vector<std::string> specs;  // each case with its variants, or one FILE@VARIANT
+        for (const auto& arg : opt->cases)
+          for (const auto& v : ttdyn::harness::expand_variants(g::resolve_case_path(arg)))
+            specs.push_back(v);
+        for (const auto& spec : specs) {
+          const auto c = ttdyn::harness::load_case(spec);
           const auto run = ttdyn::harness::run_case(c);
           // For the reviewer: what the new folder changes against the one it replaces.
           const std::string old_dir = g::golden_dir(root, c.id);

@@ -125,3 +125,60 @@ TEST(CaseFile, UnknownCaseKindIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// H0 with two declared variants appended (the helper above rewrites one fragment).
+std::string h0_with_variants() {
+  return variant("with_variants", "[output]\n",
+                 "[variants.slow]\ndescription = \"250 km/h\"\nset = [\"run.speed_kmh=250\"]\n\n"
+                 "[variants.stiff]\nset = [\"quarter_car.contact_stiffness=2.0e9\", \"run.dt=5e-5\"]\n\n"
+                 "[output]\n");
+}
+
+}  // namespace
+
+TEST(CaseVariant, DeclaredVariantsAreListedInFileOrderAndNeverReachTheTree) {
+  const auto p = h0_with_variants();
+  const auto c = load_case(p);
+  EXPECT_EQ(c.variants, (std::vector<std::string>{"slow", "stiff"}));
+  EXPECT_EQ(c.id, "H0-quarter-car");
+  EXPECT_TRUE(c.variant.empty());
+  EXPECT_TRUE(c.tree.keys_under("variants").empty());
+  EXPECT_DOUBLE_EQ(c.tree.number("run.speed_kmh"), 300.0);
+  EXPECT_NO_THROW(validate_case(c));  // every key read: the variant tables are not "unknown"
+  EXPECT_EQ(expand_variants(p), (std::vector<std::string>{p, p + "@slow", p + "@stiff"}));
+  EXPECT_EQ(expand_variants(p + "@stiff"), (std::vector<std::string>{p + "@stiff"}));
+}
+
+TEST(CaseVariant, VariantAppliesItsSettingsWithTheVariantsLineAndItsOwnId) {
+  const auto p = h0_with_variants();
+  const auto base = load_case(p);
+  const auto c = load_case(p + "@stiff");
+  EXPECT_EQ(c.id, "H0-quarter-car@stiff");
+  EXPECT_EQ(c.base_id, "H0-quarter-car");
+  EXPECT_EQ(c.variant, "stiff");
+  EXPECT_DOUBLE_EQ(c.tree.number("quarter_car.contact_stiffness"), 2.0e9);
+  EXPECT_DOUBLE_EQ(c.tree.number("run.dt"), 5e-5);
+  const auto& e = c.tree.entries().at("run.dt");
+  EXPECT_NE(e.file.find("with_variants.toml"), std::string::npos);
+  EXPECT_GT(e.line, 20);  // the variant's `set` line, after the run table
+  EXPECT_EQ(c.case_hash, base.case_hash);
+  EXPECT_NE(c.params_hash, base.params_hash);
+  // CLI overrides come after the variant's.
+  const auto o = load_case(p + "@slow", {{Override::Kind::set, "run.speed_kmh", "200"}});
+  EXPECT_DOUBLE_EQ(o.tree.number("run.speed_kmh"), 200.0);
+  EXPECT_NE(load_case(p + "@slow").description.find("250 km/h"), std::string::npos);
+}
+
+TEST(CaseVariant, UnknownVariantOrBadSettingIsRefusedNamingIt) {
+  const auto p = h0_with_variants();
+  expect_refused(p + "@fast", {"with_variants.toml", "no variant 'fast'", "slow, stiff"});
+  const auto bad = variant("bad_variant", "[output]\n",
+                           "[variants.typo]\nset = [\"run.speed_kmhh=250\"]\n\n[output]\n");
+  expect_refused(bad + "@typo", {"bad_variant.toml:", "variants.typo.set", "run.speed_kmhh",
+                                 "unknown key"});
+  const auto extra = variant("extra_variant_key", "[output]\n",
+                             "[variants.v]\nset = [\"run.dt=5e-5\"]\nsett = 1\n\n[output]\n");
+  expect_refused(extra + "@v", {"variants.v.sett", "unknown key of a variant"});
+}

@@ -1,5 +1,6 @@
 #include "tools/harness/case/case_file.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -42,21 +43,93 @@ std::string read_bytes(const std::string& path) {
   return s.str();
 }
 
+// The variant names in file order (by the line of their first key).
+std::vector<std::string> variant_names(const ParamTree& raw) {
+  std::vector<std::pair<long, std::string>> seen;
+  for (const auto& key : raw.keys_under("variants")) {
+    const std::string rest = key.substr(9);
+    const std::string name = rest.substr(0, rest.find('.'));
+    const long line = raw.entries().at(key).line;
+    bool found = false;
+    for (auto& [l, n] : seen)
+      if (n == name) {
+        l = std::min(l, line);
+        found = true;
+      }
+    if (!found) seen.emplace_back(line, name);
+  }
+  std::sort(seen.begin(), seen.end());
+  std::vector<std::string> names;
+  for (const auto& [l, n] : seen) names.push_back(n);
+  return names;
+}
+
+// Applies variant `name`'s settings to the resolved tree; the values keep the variant's line.
+void apply_variant(const ParamTree& raw, const std::string& path, const std::string& name,
+                   const std::vector<std::string>& declared, ParamTree& tree,
+                   std::string& description) {
+  if (std::find(declared.begin(), declared.end(), name) == declared.end()) {
+    std::string list;
+    for (const auto& n : declared) list += (list.empty() ? "" : ", ") + n;
+    throw InputError(fmt::format("{}: no variant '{}' (declared: {})", path, name,
+                                 list.empty() ? "none" : list));
+  }
+  const std::string p = "variants." + name;
+  for (const auto& key : raw.keys_under(p)) {
+    const std::string field = key.substr(p.size() + 1);
+    if (field != "set" && field != "description")
+      throw InputError(fmt::format("{}: unknown key of a variant (expected description, set)",
+                                   raw.where(key)));
+  }
+  if (!raw.has(p + ".set"))
+    throw InputError(fmt::format("{}: variant '{}' has no `set = [\"key=value\", …]`", path, name));
+  const auto& entry = raw.entries().at(p + ".set");
+  for (const auto& assignment : raw.texts(p + ".set")) {
+    try {
+      const auto [key, value] = split_assignment(assignment);
+      tree.set(key, value, entry.file, entry.line);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: variant '{}': {}", raw.where(p + ".set"), name, e.what()));
+    }
+  }
+  const std::string d = raw.text_or(p + ".description", "");
+  if (!d.empty()) description += (description.empty() ? "" : " — ") + d;
+}
+
 }  // namespace
 
-LoadedCase load_case(const std::string& path, const std::vector<Override>& overrides) {
+CaseSpec split_case_spec(const std::string& spec) {
+  const auto at = spec.rfind('@');
+  if (at == std::string::npos || fs::is_regular_file(spec)) return {spec, ""};
+  return {spec.substr(0, at), spec.substr(at + 1)};
+}
+
+std::vector<std::string> expand_variants(const std::string& spec) {
+  const CaseSpec s = split_case_spec(spec);
+  if (!s.variant.empty()) return {spec};
+  std::vector<std::string> out{spec};
+  for (const auto& v : load_case(spec).variants) out.push_back(spec + "@" + v);
+  return out;
+}
+
+LoadedCase load_case(const std::string& spec, const std::vector<Override>& overrides) {
+  const CaseSpec cs = split_case_spec(spec);
+  const std::string& path = cs.path;
   if (!fs::exists(path)) throw InputError(fmt::format("{}: no such case file", path));
   LoadedCase c;
   c.path = path;
+  c.variant = cs.variant;
   c.case_hash = fnv1a_hex(read_bytes(path));
 
-  ParamTree raw = ParamTree::from_file(path);
+  const ParamTree raw = ParamTree::from_file(path);
+  c.variants = variant_names(raw);
 
   // Split the case file into its own keys and the per-slot overrides of parameter sets.
   std::vector<std::string> slots;
   for (const auto& key : raw.keys_under("parameter_sets")) slots.push_back(key.substr(15));
   ParamTree own, slot_overrides;
   for (const auto& [key, entry] : raw.entries()) {
+    if (key.rfind("variants.", 0) == 0) continue;  // read by apply_variant only
     bool in_slot = false;
     for (const auto& s : slots) in_slot = in_slot || key.rfind(s + ".", 0) == 0;
     (in_slot ? slot_overrides : own).insert(key, entry);
@@ -72,6 +145,9 @@ LoadedCase load_case(const std::string& path, const std::vector<Override>& overr
     c.tree.merge(ParamTree::from_file(set_path, s), false);
   }
   c.tree.merge(slot_overrides, true);
+  std::string variant_description;
+  if (!c.variant.empty())
+    apply_variant(raw, path, c.variant, c.variants, c.tree, variant_description);
 
   for (const auto& o : overrides) {
     if (o.kind == Override::Kind::set) {
@@ -86,9 +162,11 @@ LoadedCase load_case(const std::string& path, const std::vector<Override>& overr
   }
 
   // The identity fields every runner shares.
-  c.id = c.tree.text_or("case.id", fs::path(path).stem().string());
+  c.base_id = c.tree.text_or("case.id", fs::path(path).stem().string());
+  c.id = c.variant.empty() ? c.base_id : c.base_id + "@" + c.variant;
   c.kind = c.tree.text("case.kind");
   c.description = c.tree.text_or("case.description", "");
+  if (!variant_description.empty()) c.description += " — variant " + c.variant + ": " + variant_description;
   if (c.tree.has("case.tags")) c.tags = c.tree.texts("case.tags");
   for (const auto& key : c.tree.keys_under("parameter_sets")) (void)c.tree.text(key);
   c.params_hash = fnv1a_hex(c.tree.canonical_text());

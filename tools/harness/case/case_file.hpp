@@ -2,7 +2,16 @@
 // A case file (suites/cases/*.toml, schema in suites/cases/README.md) resolved into one
 // parameter tree: the case's own keys, plus each parameter set it names in [parameter_sets]
 // (reference/data/params/<name>.toml) under the slot's prefix, with the case's tables of the same
-// slot name overriding single keys of the set. Then --set / --scale overrides are applied.
+// slot name overriding single keys of the set. Then the variant's settings (if one is asked for)
+// and the --set / --scale overrides are applied, in that order.
+//
+// Variants (DESIGN §11 "one folder per case variant"): a case file may declare
+//   [variants.<name>]
+//   description = "…"
+//   set = ["track.model=equivalent", …]   # the same key=value form as --set
+// A case spec "<file>@<name>" (or "<id>@<name>" where a case id is accepted) loads that variant;
+// its id is "<case-id>@<name>" (so its golden folder is golden/<case-id>@<name>/). The [variants]
+// tables never reach the model's tree.
 #include <string>
 #include <vector>
 
@@ -17,8 +26,11 @@ struct Override {
 };
 
 struct LoadedCase {
-  std::string path;        // as given
-  std::string id;          // case.id (defaults to the file's stem)
+  std::string path;        // the case file (without any @variant)
+  std::string id;          // case.id (defaults to the file's stem), + "@<variant>" for a variant
+  std::string base_id;     // case.id without the variant
+  std::string variant;     // the variant loaded ("" = the case as written)
+  std::vector<std::string> variants;  // every variant the file declares, in file order
   std::string kind;        // case.kind: which runner builds it ("quarter-car", ...)
   std::string description;
   std::vector<std::string> tags;
@@ -32,7 +44,20 @@ std::string reference_data_dir();
 // Directory of the source tree: $TTDYN_SOURCE_DIR, else the configured source root.
 std::string source_dir();
 
-LoadedCase load_case(const std::string& path, const std::vector<Override>& overrides = {});
+// `spec` is a case file path, optionally followed by "@<variant>".
+LoadedCase load_case(const std::string& spec, const std::vector<Override>& overrides = {});
+
+// A case spec split into its file and variant ("" when none). A path that exists as a file is
+// never split (file names may hold '@').
+struct CaseSpec {
+  std::string path, variant;
+  std::string text() const { return variant.empty() ? path : path + "@" + variant; }
+};
+CaseSpec split_case_spec(const std::string& spec);
+
+// The spec itself when it names a variant; else the case as written followed by each of its
+// variants (what `ttdyn check FILE` and `ttdyn golden update FILE` work through).
+std::vector<std::string> expand_variants(const std::string& spec);
 
 // 64-bit FNV-1a as 16 hex digits (stable across machines; not cryptographic).
 std::string fnv1a_hex(const std::string& bytes);

@@ -77,8 +77,13 @@ std::string default_golden_root() { return (fs::path(source_dir()) / "golden").s
 
 std::string resolve_case_path(const std::string& arg) {
   if (fs::exists(arg)) return arg;
-  const fs::path by_id = fs::path(source_dir()) / "suites" / "cases" / (arg + ".toml");
-  if (arg.find('/') == std::string::npos && fs::exists(by_id)) return by_id.string();
+  CaseSpec s = split_case_spec(arg);
+  if (fs::exists(s.path)) return s.text();
+  const fs::path by_id = fs::path(source_dir()) / "suites" / "cases" / (s.path + ".toml");
+  if (s.path.find('/') == std::string::npos && fs::exists(by_id)) {
+    s.path = by_id.string();
+    return s.text();
+  }
   throw InputError(fmt::format("{}: no such case file (nor a case id in {}/suites/cases/)", arg,
                                source_dir()));
 }

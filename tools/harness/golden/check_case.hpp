@@ -36,10 +36,12 @@ struct CaseCheck {
 std::string default_golden_root();
 
 // A case argument as given: a path to a case file, or a bare case id looked up as
-// <source>/suites/cases/<id>.toml. Throws InputError when neither exists.
+// <source>/suites/cases/<id>.toml, either optionally followed by "@<variant>" (kept in the result).
+// Throws InputError when neither exists.
 std::string resolve_case_path(const std::string& arg);
 
 // Every case file of <source>/suites/cases/, sorted, whose tags hold `tier` (all when empty).
+// Variants are not expanded (expand_variants in case_file.hpp); they share their case's tags.
 std::vector<std::string> cases_of_tier(const std::string& tier);
 
 // Runs and judges one case. A missing golden folder is a failed check ("golden" norm) with the

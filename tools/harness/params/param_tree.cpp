@@ -276,7 +276,8 @@ std::vector<std::string> ParamTree::texts(const std::string& key) const {
   return out;
 }
 
-void ParamTree::set(const std::string& key, const std::string& value_text_in) {
+void ParamTree::set(const std::string& key, const std::string& value_text_in,
+                    const std::string& file, long line) {
   auto it = entries_.find(key);
   if (it == entries_.end())
     throw InputError(fmt::format("--set {}: unknown key (see `ttdyn params CASE` for the paths)",
@@ -293,8 +294,8 @@ void ParamTree::set(const std::string& key, const std::string& value_text_in) {
     throw InputError(fmt::format("--set {}={}: expected a {}, got a {}", key, value_text_in,
                                  kind_of(old), kind_of(parsed)));
   it->second.value = parsed;
-  it->second.file = "--set";
-  it->second.line = 0;
+  it->second.file = file;
+  it->second.line = line;
 }
 
 void ParamTree::scale(const std::string& key, double factor) {

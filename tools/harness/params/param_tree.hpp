@@ -71,7 +71,9 @@ class ParamTree {
 
   // --set key=value: value is parsed as a TOML value (bare words become strings); the key must
   // exist and the new value must have the same kind (number/integer interchangeable).
-  void set(const std::string& key, const std::string& value_text);
+  // `file`/`line` record where the new value comes from (a case variant's line, or "--set").
+  void set(const std::string& key, const std::string& value_text,
+           const std::string& file = "--set", long line = 0);
   // --scale key=factor: multiplies a numeric leaf (or each element of a numeric array).
   void scale(const std::string& key, double factor);
 

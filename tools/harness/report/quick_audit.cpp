@@ -46,7 +46,15 @@ QuickAuditResult build_quick_audit_report(const QuickAuditOptions& opt) {
   co.overlay_all = opt.overlays;
   // A case that cannot be loaded or run is a failed row of the report, not an aborted report: the
   // main job must still say what else passed.
-  for (const auto& path : golden::cases_of_tier("")) {
+  std::vector<std::string> specs;
+  for (const auto& file : golden::cases_of_tier("")) {
+    try {
+      for (const auto& v : expand_variants(file)) specs.push_back(v);
+    } catch (const std::exception&) {
+      specs.push_back(file);  // its load error becomes the failed row below
+    }
+  }
+  for (const auto& path : specs) {
     try {
       const LoadedCase lc = load_case(path);
       if (!opt.tier.empty() &&
