@@ -10,6 +10,8 @@
 #include "tools/harness/report/quick_audit.hpp"
 #include "tools/harness/report/ride_figures.hpp"
 #include "tools/harness/report/track_figures.hpp"
+#include "tools/harness/report/v1_convergence.hpp"
+#include "tools/harness/report/v1_track_comparison.hpp"
 #include "tools/harness/golden/check_case.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
@@ -49,6 +51,10 @@ const bool registered = ttdyn::cli::register_command(
         qo.overlays = !opt->no_overlays;
         qo.echo = !opt->json;
         if (!opt->no_figures) {
+          const std::string golden_root =
+              opt->golden.empty() ? ttdyn::harness::golden::default_golden_root() : opt->golden;
+          qo.extra.append(ttdyn::harness::report::v1_track_comparison_section(qo.out_dir, golden_root));
+          qo.extra.append(ttdyn::harness::report::v1_convergence_section(golden_root));
           qo.extra.append(ttdyn::harness::report::track_receptance_section(qo.out_dir));
           qo.extra.append(ttdyn::harness::report::ride_psd_section(
               qo.out_dir, opt->golden.empty() ? ttdyn::harness::golden::default_golden_root()
