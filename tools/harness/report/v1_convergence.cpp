@@ -45,7 +45,6 @@ Report v1_convergence_section(const std::string& golden_root) {
       const std::string id = base + "@" + ref_step.variant;
       const fs::path p = fs::path(golden_root) / id / "series.csv";
       if (!fs::exists(p)) {
-        if (!vertical) continue;  // V1l-full does not declare the refinements (header)
         r.notes.push_back(fmt::format("V1 convergence: golden/{} absent (`ttdyn golden update {}`)",
                                       id, id));
         continue;
