@@ -62,7 +62,8 @@ const bool registered = ttdyn::cli::register_command(
           std::cout << fmt::format("{}: wrote {}/ ({} rows x {} channels, {} metrics) from "
                                    "revision {}; review it before committing\n",
                                    c.id, dir, run.series.rows(), run.series.channels.size(),
-                                   run.metrics.channels.size(), run.info.git_revision);
+                                   run.metrics.channels.size(), run.info.git_revision)
+                    << std::flush;  // one line per case as it completes, also into a pipe or log
         }
         return ttdyn::cli::exit_ok;
       };
