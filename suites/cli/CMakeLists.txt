@@ -34,7 +34,7 @@ ttdyn_cli_test(validate_missing_set EXIT 2 MATCH "parameter_sets.quarter_car.*no
                COMMAND validate ${BAD}/missing-parameter-set.toml)
 ttdyn_cli_test(validate_bad_variant EXIT 2 MATCH "bad-variant.toml:[0-9]+: variants.typo.set: variant 'typo': --set run.speed_kmhh: unknown key"
                COMMAND validate ${BAD}/bad-variant.toml)
-ttdyn_cli_test(validate_unknown_variant EXIT 2 MATCH "V1v-quick.toml: no variant 'nope' \\(declared: equivalent\\)"
+ttdyn_cli_test(validate_unknown_variant EXIT 2 MATCH "V1v-quick.toml: no variant 'nope' \\(declared: equivalent, versine, versine-equivalent\\)"
                COMMAND validate suites/cases/V1v-quick.toml@nope)
 ttdyn_cli_test(params_variant EXIT 0 MATCH "track.model = \"equivalent\" +# suites/cases/V1v-quick.toml:[0-9]+"
                COMMAND params suites/cases/V1v-quick.toml@equivalent)

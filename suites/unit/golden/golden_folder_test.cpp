@@ -97,6 +97,34 @@ TEST(Manifest, DefaultsFollowTheDocumentedRule) {
   EXPECT_EQ(m.channels[3].tolerance, 1e-12);
 }
 
+TEST(Manifest, RoundOffChannelsAndSolverResidualsGetAbsoluteDefaults) {
+  RunOutput r = synthetic_run();
+  // Zero by symmetry but for round-off (as a lateral channel under a vertical defect): 1e-12 m.
+  ttdyn::system::Channel noise{"body.y", "m", {}}, acc{"body.ay", "m/s2", {}};
+  for (std::size_t i = 0; i < r.series.channels[0].values.size(); ++i) {
+    noise.values.push_back(1e-12 * std::sin(0.37 * double(i)));
+    acc.values.push_back(2e-6 * std::cos(0.11 * double(i)));  // below the 1e-5 m/s² floor
+  }
+  r.series.channels.push_back(noise);
+  r.series.channels.push_back(acc);
+  add_metric(r.metrics, "static.car_relative_residual", "1", 4.6e-8);
+  add_metric(r.metrics, "static.track_relative_residual", "1", 3e-6);
+  const GoldenManifest m = make_manifest(r, nullptr);
+  ASSERT_EQ(m.channels.size(), 6u);
+  EXPECT_EQ(m.channels[1].norm, Norm::rms_rel);  // a physical channel (2 mm) keeps rms-rel
+  EXPECT_EQ(m.channels[4].channel, "body.y");
+  EXPECT_EQ(m.channels[4].norm, Norm::max_abs);
+  EXPECT_EQ(m.channels[4].tolerance, 1e-9);
+  EXPECT_EQ(m.channels[5].norm, Norm::max_abs);
+  EXPECT_EQ(m.channels[5].tolerance, 1e-5);
+  ASSERT_EQ(m.metrics.size(), 4u);
+  EXPECT_EQ(m.metrics[0].abs, default_metric_abs);  // an ordinary metric
+  EXPECT_EQ(m.metrics[2].abs, 1e-6);                // residual: the bound, at least
+  EXPECT_EQ(m.metrics[2].rel, 0.0);
+  EXPECT_DOUBLE_EQ(m.metrics[3].abs, 3e-5);         // 10 × a larger residual
+  EXPECT_EQ(round_off_floor("-"), 0.0);              // no floor for dimensionless channels
+}
+
 void expect_input_error(const std::string& text, const std::string& what) {
   try {
     parse_manifest(text, "bad.toml");

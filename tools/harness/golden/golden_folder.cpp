@@ -43,6 +43,9 @@ ChannelTolerance default_tolerance(const system::ChannelTable& series, std::size
   } else if (peak == 0.0) {
     t.norm = Norm::max_abs;
     t.tolerance = default_zero_channel_abs;
+  } else if (peak < round_off_floor(ch.unit)) {
+    t.norm = Norm::max_abs;
+    t.tolerance = round_off_floor(ch.unit);
   } else {
     t.norm = Norm::rms_rel;
     t.tolerance = default_rms_rel;
@@ -51,6 +54,22 @@ ChannelTolerance default_tolerance(const system::ChannelTable& series, std::size
 }
 
 }  // namespace
+
+double round_off_floor(const std::string& unit) {
+  if (unit == "m" || unit == "rad") return 1e-9;
+  if (unit == "m/s" || unit == "rad/s") return 1e-7;
+  if (unit == "m/s2" || unit == "rad/s2") return 1e-5;
+  if (unit == "N" || unit == "N*m" || unit == "N.m" || unit == "Nm") return 1e-3;
+  return 0.0;
+}
+
+MetricTolerance default_metric_tolerance(const std::string& name, double golden_value) {
+  const std::string suffix = "residual";
+  if (name.size() >= suffix.size() &&
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return MetricTolerance{name, std::max(default_residual_abs, 10.0 * std::abs(golden_value)), 0.0};
+  return MetricTolerance{name, default_metric_abs, default_metric_rel};
+}
 
 std::string golden_dir(const std::string& golden_root, const std::string& case_id) {
   return (fs::path(golden_root) / case_id).string();
@@ -187,7 +206,8 @@ GoldenManifest make_manifest(const RunOutput& run, const GoldenManifest* previou
   for (const auto& c : run.metrics.channels) {
     const MetricTolerance* kept = previous ? previous->metric_tolerance(c.name) : nullptr;
     m.metrics.push_back(kept ? *kept
-                             : MetricTolerance{c.name, default_metric_abs, default_metric_rel});
+                             : default_metric_tolerance(
+                                   c.name, c.values.empty() ? 0.0 : c.values.front()));
   }
   return m;
 }

@@ -9,6 +9,11 @@
 //   * a channel that is identically zero in the golden run: max-abs 1e-12 (channel units) — a
 //     relative norm is undefined there, and any physical departure from zero exceeds 1e-12 m, N,
 //     m/s².
+//   * a channel whose golden peak stays below its unit's round-off floor (round_off_floor: 1e-9 m
+//     or rad, 1e-7 m/s or rad/s, 1e-5 m/s² or rad/s², 1e-3 N or N·m): max-abs at that floor. Such a
+//     channel is zero by symmetry (lateral motion under a vertical defect) and carries only
+//     round-off (≈1e-12 m), whose relative change under any refactoring is O(1); the floor is
+//     orders below every physical response the cases produce (µm, m/s² × 1e-3, N).
 //   * every other channel: rms-rel 1e-6. Why this value: the golden CSV is %.10e, so reading it back
 //     costs at most 5e-11 relative per sample; a rebuild with the same compiler is bit-identical
 //     (the house determinism rule), and a change of optimisation flags (FMA contraction, -O2/-O3)
@@ -18,7 +23,10 @@
 //     orders above 1e-6, so the gate catches it. Cases with chaotic or strongly nonlinear response
 //     (flange contact, long random-track runs) may need a looser hand-edited tolerance or a
 //     correlation / band-db norm; the update keeps such edits.
-//   * scalar metrics: abs 1e-12 + rel 1e-6 × |golden|, for the same reasons.
+//   * scalar metrics: abs 1e-12 + rel 1e-6 × |golden|, for the same reasons — except a solver's
+//     leftover residual (a metric named "…residual"): abs max(1e-6, 10 × |golden|), rel 0. It is a
+//     convergence diagnostic whose bound the analytic tests assert (≤ 1e-6 of a weight), not a
+//     result, and it moves with round-off by O(1) of itself.
 #include <string>
 #include <vector>
 
@@ -34,6 +42,12 @@ inline constexpr double default_zero_channel_abs = 1e-12;
 inline constexpr double default_abscissa_fraction = 1e-6;  // of the sample interval
 inline constexpr double default_metric_abs = 1e-12;
 inline constexpr double default_metric_rel = 1e-6;
+inline constexpr double default_residual_abs = 1e-6;
+
+// The round-off floor of a channel unit (0 for units without one): see the defaults above.
+double round_off_floor(const std::string& unit);
+// Default tolerance of a metric without one (see above).
+MetricTolerance default_metric_tolerance(const std::string& name, double golden_value);
 
 struct GoldenFolder {
   std::string dir;
