@@ -37,12 +37,9 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
   lat_ = TimoshenkoModalFamily(r.E, r.G, r.rho, r.A, r.I_lateral, r.kappa_lateral, L, my_);
   ver_ = TimoshenkoModalFamily(r.E, r.G, r.rho, r.A, r.I_vertical, r.kappa_vertical, L, mz_);
   tor_ = TorsionModalFamily(r.G, r.K_torsion, r.rho, r.I_polar, L, mt_);
-  lambda_lat_ = wavenumbers(my_, L);
-  lambda_ver_ = wavenumbers(mz_, L);
-  lambda_tor_ = wavenumbers(mt_, L);
-  tr_lat_ = ShiftedSineTransform(n_, my_, L);
-  tr_ver_ = ShiftedSineTransform(n_, mz_, L);
-  tr_tor_ = ShiftedSineTransform(n_, mt_, L);
+  mmax_ = std::max({my_, mz_, mt_});
+  lambda_ = wavenumbers(mmax_, L);
+  tr_ = ShiftedSineTransform(n_, mmax_, L);
   sm_ = SleeperModal(p_.sleeper, ns_);
   window_ = MovingWindow(n_, p_.sleeper.spacing, opt_.initial_offset, opt_.speed);
   last_wraps_ = window_.at(0.0).wraps;
@@ -80,16 +77,12 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
   }
 
   for (int h = 0; h < 2; ++h) {
-    for (auto* v : {&zr_[h], &zrate_[h], &yr_[h], &yrate_[h], &pr_[h], &prate_[h], &rz_[h],
-                    &ry_[h], &rt_[h]})
-      v->assign(n_, 0.0);
-  }
-  const int mmax = std::max({my_, mz_, mt_});
-  for (int h = 0; h < 2; ++h) {
-    coef_s_[h].assign(mmax, 0.0);
-    coef_c_[h].assign(mmax, 0.0);
-    coef_d_[h].assign(mmax, 0.0);
-    modal_f_[h].assign(mmax, 0.0);
+    for (auto* v : {&vz_[h], &vy_[h], &vt_[h], &rz_[h], &ry_[h], &rt_[h]}) v->assign(n_, 0.0);
+    for (int fam = 0; fam < 3; ++fam) {
+      coef_s_[fam][h].assign(mmax_, 0.0);
+      coef_c_[fam][h].assign(mmax_, 0.0);
+    }
+    modal_f_[h].assign(mmax_, 0.0);
   }
   fs_.resize(ns_);
   qs_tmp_.resize(ns_);
@@ -149,27 +142,56 @@ RailMotion FlexibleTrack::rail_motion_at(Rail r, double xi, const ConstVecRef& x
   return m;
 }
 
-void FlexibleTrack::synthesize_rails(ShiftedSineTransform& tr, const Vec& lambda, double amp,
-                                     const Eigen::Index first[2], const ConstVecRef& x,
-                                     const ConstVecRef& v, double speed, double offset,
-                                     std::vector<double>* u, std::vector<double>* rate) {
-  const int m = tr.modes();
-  for (int h = 0; h < 2; ++h) {
-    const double* q = x.data() + first[h];
-    const double* qd = v.data() + first[h];
-    for (int k = 0; k < m; ++k) {
-      coef_d_[h][k] = amp * q[k];
-      coef_s_[h][k] = amp * qd[k];
+void FlexibleTrack::synthesize_pad_fields(const ConstVecRef& x, const ConstVecRef& v, double speed,
+                                          double offset) {
+  // Every pad force is linear in the rail's deflection and rate at the seat, so the combinations
+  // are formed on the modal coefficients (same sine basis for all three families) and only three
+  // fields per rail are synthesized instead of six (z, ż, y, ẏ, φ, φ̇): three transforms per step
+  // for both rails instead of six. Modes beyond a family's count have zero coefficients.
+  const auto& fp = p_.fastener;
+  const double kv = fp.K_vertical, cv = fp.C_vertical, kl = fp.K_lateral, cl = fp.C_lateral;
+  const double e2 = fp.pad_half_spacing * fp.pad_half_spacing, lever = fp.lateral_lever;
+  const double az = ver_.shape_amplitude(), ay = lat_.shape_amplitude(),
+               at = tor_.shape_amplitude();
+  for (Rail r : {Rail::left, Rail::right}) {
+    const int h = idx(r);
+    const double* qz = x.data() + vertical_q(r);
+    const double* qzd = v.data() + vertical_q(r);
+    const double* qy = x.data() + lateral_q(r);
+    const double* qyd = v.data() + lateral_q(r);
+    const double* qt = x.data() + torsion_q(r);
+    const double* qtd = v.data() + torsion_q(r);
+    double* sz = coef_s_[0][h].data();
+    double* cz = coef_c_[0][h].data();
+    double* sy = coef_s_[1][h].data();
+    double* cy = coef_c_[1][h].data();
+    double* st = coef_s_[2][h].data();
+    double* ct = coef_c_[2][h].data();
+    for (int k = 0; k < mmax_; ++k) {
+      // Mode k's deflection and rate amplitudes at the seat (rate without the convective part).
+      const double z = k < mz_ ? az * qz[k] : 0.0, zd = k < mz_ ? az * qzd[k] : 0.0;
+      const double y = k < my_ ? ay * qy[k] : 0.0, yd = k < my_ ? ay * qyd[k] : 0.0;
+      const double p = k < mt_ ? at * qt[k] : 0.0, pd = k < mt_ ? at * qtd[k] : 0.0;
       // ∂w/∂t − v·∂w/∂ξ with ∂/∂ξ sin(λξ) = λ·cos(λξ) (DESIGN §6: the convective part is kept).
-      coef_c_[h][k] = -speed * amp * lambda[k] * q[k];
+      const double conv = -speed * lambda_[k];
+      const double stretch = y - lever * p, stretch_d = yd - lever * pd;  // y − h·φ (DESIGN §6)
+      sz[k] = kv * z + cv * zd;
+      cz[k] = cv * conv * z;
+      sy[k] = kl * stretch + cl * stretch_d;
+      cy[k] = cl * conv * stretch;
+      st[k] = e2 * (kv * p + cv * pd);
+      ct[k] = e2 * cv * conv * p;
     }
   }
-  tr.synthesize_pair(coef_d_[0].data(), nullptr, coef_d_[1].data(), nullptr, offset, u[0].data(),
-                     u[1].data(), opt_.transform);
-  const bool conv = speed != 0.0;
-  tr.synthesize_pair(coef_s_[0].data(), conv ? coef_c_[0].data() : nullptr, coef_s_[1].data(),
-                     conv ? coef_c_[1].data() : nullptr, offset, rate[0].data(), rate[1].data(),
-                     opt_.transform);
+  const bool moving = speed != 0.0;
+  auto synth = [&](int fam, std::vector<double>* out) {
+    tr_.synthesize_pair(coef_s_[fam][0].data(), moving ? coef_c_[fam][0].data() : nullptr,
+                        coef_s_[fam][1].data(), moving ? coef_c_[fam][1].data() : nullptr, offset,
+                        out[0].data(), out[1].data(), opt_.transform);
+  };
+  synth(0, vz_);
+  synth(1, vy_);
+  synth(2, vt_);
 }
 
 void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const ConstVecRef& v,
@@ -189,20 +211,9 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
   }
 
   if (opt_.supported) {
-    {
-      const Eigen::Index vq[2] = {vertical_q(Rail::left), vertical_q(Rail::right)};
-      const Eigen::Index lq[2] = {lateral_q(Rail::left), lateral_q(Rail::right)};
-      const Eigen::Index tq[2] = {torsion_q(Rail::left), torsion_q(Rail::right)};
-      synthesize_rails(tr_ver_, lambda_ver_, ver_.shape_amplitude(), vq, x, v, speed, g.offset, zr_,
-                       zrate_);
-      synthesize_rails(tr_lat_, lambda_lat_, lat_.shape_amplitude(), lq, x, v, speed, g.offset, yr_,
-                       yrate_);
-      synthesize_rails(tr_tor_, lambda_tor_, tor_.shape_amplitude(), tq, x, v, speed, g.offset, pr_,
-                       prate_);
-    }
+    synthesize_pad_fields(x, v, speed, g.offset);
     const auto& fp = p_.fastener;
     const auto& bp = p_.ballast;
-    const double e2 = fp.pad_half_spacing * fp.pad_half_spacing;
     const double lever = fp.lateral_lever;
     for (int n = 0; n < n_; ++n) {
       const int s = window_.slot(g, n);
@@ -221,12 +232,12 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
         fs_ += (kb_int_[h] * Zb[h] + cb_int_[h] * Zbd[h]);
         // Fastener, vertical: the pair moves with the rail at the seat; the sleeper at the seat.
         const double zs = seat_shape_[h].dot(qs), zsd = seat_shape_[h].dot(qsd);
-        const double Rz = fp.K_vertical * (zr_[h][n] - zs) + fp.C_vertical * (zrate_[h][n] - zsd);
+        // (rail-side parts vz_, vy_, vt_ from synthesize_pad_fields)
+        const double Rz = vz_[h][n] - fp.K_vertical * zs - fp.C_vertical * zsd;
         // The pair at ±e restrains roll: moment K_pv·e²·φ + C_pv·e²·φ̇ (two springs of K_pv/2).
-        const double Mpair = fp.K_vertical * e2 * pr_[h][n] + fp.C_vertical * e2 * prate_[h][n];
+        const double Mpair = vt_[h][n];
         // Fastener, lateral, h below the torsion centre: stretch y − h·φ − Y_s (DESIGN §6).
-        const double Fy = fp.K_lateral * (yr_[h][n] - lever * pr_[h][n] - Ys) +
-                          fp.C_lateral * (yrate_[h][n] - lever * prate_[h][n] - Ysd);
+        const double Fy = vy_[h][n] - fp.K_lateral * Ys - fp.C_lateral * Ysd;
         fs_ += Rz * seat_shape_[h];
         fY += Fy;
         rz_[h][n] = -Rz;
@@ -253,18 +264,17 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
       }
     }
     // Pad reactions back onto the rail modes: the transposed transform.
-    auto add = [&](ShiftedSineTransform& tr, std::vector<double>* rr, double amp,
-                   Eigen::Index iL, Eigen::Index iR, int m) {
-      tr.adjoint_pair(rr[0].data(), rr[1].data(), g.offset, modal_f_[0].data(), modal_f_[1].data(),
+    auto add = [&](std::vector<double>* rr, double amp, Eigen::Index iL, Eigen::Index iR, int m) {
+      tr_.adjoint_pair(rr[0].data(), rr[1].data(), g.offset, modal_f_[0].data(), modal_f_[1].data(),
                       opt_.transform);
       for (int k = 0; k < m; ++k) {
         f[iL + k] += amp * modal_f_[0][k];
         f[iR + k] += amp * modal_f_[1][k];
       }
     };
-    add(tr_ver_, rz_, ver_.shape_amplitude(), vertical_q(Rail::left), vertical_q(Rail::right), mz_);
-    add(tr_lat_, ry_, lat_.shape_amplitude(), lateral_q(Rail::left), lateral_q(Rail::right), my_);
-    add(tr_tor_, rt_, tor_.shape_amplitude(), torsion_q(Rail::left), torsion_q(Rail::right), mt_);
+    add(rz_, ver_.shape_amplitude(), vertical_q(Rail::left), vertical_q(Rail::right), mz_);
+    add(ry_, lat_.shape_amplitude(), lateral_q(Rail::left), lateral_q(Rail::right), my_);
+    add(rt_, tor_.shape_amplitude(), torsion_q(Rail::left), torsion_q(Rail::right), mt_);
   } else {
     // Rails alone: the sleeper coordinates are inert (they stay in their initial state).
     f.segment(sleeper_base_, dofs_ - sleeper_base_).setZero();

@@ -104,12 +104,12 @@ class FlexibleTrack final : public TrackModel {
  private:
   static int idx(Rail r) { return r == Rail::left ? 0 : 1; }
   Eigen::Index rail_base(Rail r) const { return idx(r) * rail_size_; }
-  // For both rails (coordinates at x/v + first[0], + first[1]): u = amp·Σ sin·q and
-  // rate = amp·Σ (sin·q̇ − speed·λ·cos·q) on the sleeper grid, two rails per FFT.
-  void synthesize_rails(ShiftedSineTransform& tr, const Vec& lambda, double amp,
-                        const Eigen::Index first[2], const ConstVecRef& x, const ConstVecRef& v,
-                        double speed, double offset, std::vector<double>* u,
-                        std::vector<double>* rate);
+  // The rail-side parts of the pad forces at every seat of both rails, synthesized directly from
+  // modal combinations (they are linear in the rail motion): vz_ = K_pv·z_r + C_pv·ż_r,
+  // vy_ = K_pl·(y_r − h·φ_r) + C_pl·(ẏ_r − h·φ̇_r), vt_ = e²·(K_pv·φ_r + C_pv·φ̇_r), where a rate
+  // is the one seen by the travelling sleeper, Σ amp·(q̇·sin − speed·λ·q·cos).
+  void synthesize_pad_fields(const ConstVecRef& x, const ConstVecRef& v, double speed,
+                             double offset);
   void apply_stiffness(double t, const Vec& p, Vec& out);
   void apply_preconditioner(const Vec& r, Vec& z) const;
   void build_preconditioner();
@@ -121,8 +121,9 @@ class FlexibleTrack final : public TrackModel {
   Eigen::Index rail_size_ = 0, sleeper_base_ = 0, slot_size_ = 0, dofs_ = 0;
   TimoshenkoModalFamily lat_, ver_;
   TorsionModalFamily tor_;
-  Vec lambda_lat_, lambda_ver_, lambda_tor_;
-  ShiftedSineTransform tr_lat_, tr_ver_, tr_tor_;
+  int mmax_ = 0;  // max(my_, mz_, mt_): one transform serves all families (same grid and sines)
+  Vec lambda_;    // kπ/l_r, k = 1..mmax_
+  ShiftedSineTransform tr_;
   SleeperModal sm_;
   MovingWindow window_;
   long last_wraps_ = 0;
@@ -140,9 +141,10 @@ class FlexibleTrack final : public TrackModel {
   Eigen::MatrixXd shape_lat_, shape_ver_, shape_tor_;
 
   // Scratch (preallocated).
-  std::vector<double> zr_[2], zrate_[2], yr_[2], yrate_[2], pr_[2], prate_[2];
+  std::vector<double> vz_[2], vy_[2], vt_[2];
   std::vector<double> rz_[2], ry_[2], rt_[2];
-  std::vector<double> coef_s_[2], coef_c_[2], coef_d_[2], modal_f_[2];
+  // Modal sine / cosine coefficients of vz_, vy_, vt_ ([family][rail], family 0 z, 1 y, 2 φ).
+  std::vector<double> coef_s_[3][2], coef_c_[3][2], modal_f_[2];
   Vec fs_, qs_tmp_;
 
   // Static-solve preconditioner: rail 2×2 blocks and one dense factor for every sleeper slot.

@@ -11,8 +11,7 @@ ShiftedSineTransform::ShiftedSineTransform(int points, int modes, double length)
       buf_out_(2 * points), buf_aux_(2 * points) {
   if (points < 1 || modes < 1 || !(length > 0.0))
     throw std::invalid_argument("ShiftedSineTransform: points, modes and length must be positive");
-  // Build the FFT plan now so the first step does not allocate.
-  fft_.fwd(buf_out_.data(), buf_in_.data(), 2 * n_);
+  fft_ = MixedRadixFft(2 * n_);  // plans and scratch now, so the first step does not allocate
 }
 
 void ShiftedSineTransform::compute_twiddles(double offset) {
@@ -47,9 +46,8 @@ void ShiftedSineTransform::synthesize(const double* s, const double* c, double o
     return;
   }
   compute_twiddles(offset);
-  const int L = 2 * n_;
   fold(s, c, buf_in_);
-  fft_.fwd(buf_out_.data(), buf_in_.data(), L);
+  fft_.fwd(buf_out_.data(), buf_in_.data());
   for (int n = 0; n < n_; ++n) u[n] = buf_out_[n].real();
 }
 
@@ -84,7 +82,7 @@ void ShiftedSineTransform::synthesize_pair(const double* s1, const double* c1, c
     return 0.5 * (x[j] + std::conj(x[j == 0 ? 0 : L - j]));
   };
   for (int j = 0; j < L; ++j) buf_out_[j] = herm(buf_in_, j) + I * herm(buf_aux_, j);
-  fft_.fwd(buf_in_.data(), buf_out_.data(), L);
+  fft_.fwd(buf_in_.data(), buf_out_.data());
   for (int n = 0; n < n_; ++n) {
     u1[n] = buf_in_[n].real();
     u2[n] = buf_in_[n].imag();
@@ -102,7 +100,7 @@ void ShiftedSineTransform::adjoint_pair(const double* r1, const double* r2, doub
   const int L = 2 * n_;
   for (int n = 0; n < n_; ++n) buf_in_[n] = std::complex<double>(r1[n], r2[n]);
   for (int n = n_; n < L; ++n) buf_in_[n] = std::complex<double>(0.0, 0.0);
-  fft_.fwd(buf_out_.data(), buf_in_.data(), L);
+  fft_.fwd(buf_out_.data(), buf_in_.data());
   // Z = R1 + i·R2 with R1, R2 spectra of real inputs: R1_j = (Z_j + conj Z_{−j})/2,
   // R2_j = (Z_j − conj Z_{−j})/(2i).
   for (int k = 1; k <= m_; ++k) {
@@ -132,7 +130,7 @@ void ShiftedSineTransform::adjoint(const double* r, double offset, double* f,
   const int L = 2 * n_;
   for (int n = 0; n < n_; ++n) buf_in_[n] = std::complex<double>(r[n], 0.0);
   for (int n = n_; n < L; ++n) buf_in_[n] = std::complex<double>(0.0, 0.0);
-  fft_.fwd(buf_out_.data(), buf_in_.data(), L);
+  fft_.fwd(buf_out_.data(), buf_in_.data());
   // fwd gives Σ_n r_n e^{−2πi jn/L}; its conjugate is Σ_n r_n e^{+iπjn/N}.
   for (int k = 1; k <= m_; ++k)
     f[k - 1] = (twiddle_[k - 1] * std::conj(buf_out_[k % L])).imag();

@@ -13,11 +13,12 @@
 // A direct O(N·M) summation with std::sin/std::cos is kept for tests and the benchmark.
 //
 // Twiddles come from a rotation recurrence re-seeded with exact sincos every 64 modes, so their
-// error stays below ~1e-14. Nothing allocates after construction.
+// error stays below ~1e-14. Nothing allocates after construction. The FFT is mixed_radix_fft.hpp
+// (kissfft with a hand-written butterfly for a prime factor above 5 of 2N).
 #include <complex>
 #include <vector>
 
-#include <unsupported/Eigen/FFT>
+#include "model/track/mixed_radix_fft.hpp"
 
 namespace ttdyn::track {
 
@@ -56,7 +57,7 @@ class ShiftedSineTransform {
   int n_ = 0, m_ = 0;
   double length_ = 0.0;
   std::vector<std::complex<double>> twiddle_, buf_in_, buf_out_, buf_aux_;
-  Eigen::FFT<double> fft_;
+  MixedRadixFft fft_;  // length 2N; kissfft with the awkward prime (7 for N = 700) peeled off
 };
 
 }  // namespace ttdyn::track
