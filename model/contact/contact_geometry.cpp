@@ -18,6 +18,15 @@ struct WheelRailGeometry::PoseCache {
   double cr, sr;                  // rail roll
   double tz;                      // torsion centre depth in the rail frame
   double rail_roll;
+  // Coarse pass (see trace() for the full form). With σ = sign(cos ψ) and
+  // K = √(cos²ψ + sin²ψ·sin²φ), the trace-line equation of a point with tangent (t_y, t_z) has
+  // √(A² + B²) = |t_y|·K, u = g·t_z/t_y, sin θ = u·a − v·b, cos θ = v·a + u·b (v = √(1 − u²)),
+  // a = |cos ψ|/K, b = σ·sin ψ·sin φ/K, g = −σ·sin ψ·cos φ/K; the wheel point (p_x, p_y, p_z) then
+  // maps to the rail frame by one affine map (wheelset rotation and centre, rail translation and
+  // roll about the torsion centre, composed).
+  double kp, a, b, g;
+  double ry0, ryx, ryy, ryz;  // rail_y = ry0 + ryx·p_x + ryy·p_y + ryz·p_z
+  double rz0, rzx, rzy, rzz;  // rail_z = rz0 + rzx·p_x + rzy·p_y + rzz·p_z
 };
 
 Profile rotated_profile(const Profile& p, double angle) {
@@ -65,6 +74,17 @@ WheelRailGeometry::WheelRailGeometry(const Profile& wheel, const Profile& rail,
   rail_origin_y_ = 0.5 * mounting_.gauge - y_gauge;
   wheel_origin_y_ = 0.5 * mounting_.flange_back_distance - mounting_.flange_back_position;
   torsion_centre_z_ = z_top + mounting_.torsion_centre_depth;
+
+  // Pose-independent constants of the coarse pass.
+  coarse_wheel_.reserve(wheel_samples_.samples.size());
+  for (const ProfileSample& w : wheel_samples_.samples)
+    coarse_wheel_.push_back({wheel_origin_y_ + w.y, mounting_.nominal_radius + w.z, std::abs(w.ty),
+                             w.ty != 0.0 ? w.tz / w.ty : 0.0});
+  rail_slope_.assign(rs.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < rs.size(); ++i) {
+    const double dy = rs[i + 1].y - rs[i].y;
+    if (dy > 0.0) rail_slope_[i] = (rs[i + 1].z - rs[i].z) / dy;
+  }
 }
 
 LocalPose WheelRailGeometry::to_local(const WheelsetPose& ws, const RailPose& rail) const {
@@ -89,6 +109,24 @@ WheelRailGeometry::PoseCache WheelRailGeometry::make_cache(const LocalPose& pose
   c.sr = std::sin(pose.rail.roll);
   c.tz = torsion_centre_z_;
   c.rail_roll = pose.rail.roll;
+  const double sigma = c.cpsi < 0.0 ? -1.0 : 1.0;
+  c.kp = std::sqrt(c.cpsi * c.cpsi + c.spsi * c.spsi * c.sphi * c.sphi);
+  c.a = std::abs(c.cpsi) / c.kp;
+  c.b = sigma * c.spsi * c.sphi / c.kp;
+  c.g = -sigma * c.spsi * c.cphi / c.kp;
+  // Track position P = (cy, cz) + R(ψ)R(φ)·p (rows y, z of trace()), then
+  // rail_y = cr·(P_y − y0) + sr·(P_z − z0 − tz), rail_z = −sr·(P_y − y0) + cr·(P_z − z0 − tz) + tz.
+  const double dy0 = c.cy - c.rail_y0, dz0 = c.cz - c.rail_z0 - c.tz;
+  const double py_x = c.spsi, py_y = c.cpsi * c.cphi, py_z = -c.cpsi * c.sphi;
+  const double pz_y = c.sphi, pz_z = c.cphi;
+  c.ry0 = c.cr * dy0 + c.sr * dz0;
+  c.ryx = c.cr * py_x;
+  c.ryy = c.cr * py_y + c.sr * pz_y;
+  c.ryz = c.cr * py_z + c.sr * pz_z;
+  c.rz0 = -c.sr * dy0 + c.cr * dz0 + c.tz;
+  c.rzx = -c.sr * py_x;
+  c.rzy = -c.sr * py_y + c.cr * pz_y;
+  c.rzz = -c.sr * py_z + c.cr * pz_z;
   return c;
 }
 
@@ -132,23 +170,24 @@ double WheelRailGeometry::rail_z_linear(double y, std::size_t& hint) const {
   while (i + 2 < s.size() && y > s[i + 1].y) ++i;
   while (i > 0 && y < s[i].y) --i;
   hint = i;
-  const double dy = s[i + 1].y - s[i].y;
-  if (!(dy > 0.0)) return std::min(s[i].z, s[i + 1].z);
-  const double t = (y - s[i].y) / dy;
-  return s[i].z + t * (s[i + 1].z - s[i].z);
+  if (!(s[i + 1].y > s[i].y)) return std::min(s[i].z, s[i + 1].z);
+  return s[i].z + (y - s[i].y) * rail_slope_[i];
 }
 
-ProfileSample WheelRailGeometry::rail_at_y(double y) const {
+ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints) const {
   const auto& s = rail_samples_.samples;
-  // Bracketing samples by y, then the spline root y(s) = y inside them (safeguarded Newton).
-  auto it = std::upper_bound(s.begin(), s.end(), y,
-                             [](double v, const ProfileSample& p) { return v < p.y; });
-  std::size_t i = it == s.begin() ? 0 : static_cast<std::size_t>(it - s.begin()) - 1;
+  // Bracketing samples by y — the last sample with s[i].y <= y (0 if none), at most size − 2, as an
+  // upper_bound would give — walked from the previous call's bracket; then the spline root
+  // y(s) = y inside them (safeguarded Newton).
+  std::size_t i = std::min(hints.rail_sample, s.size() - 1);
+  while (i + 1 < s.size() && s[i + 1].y <= y) ++i;
+  while (i > 0 && s[i].y > y) --i;
+  hints.rail_sample = i;
   i = std::min(i, s.size() - 2);
   double lo = s[i].s, hi = s[i + 1].s;
   const double dy = s[i + 1].y - s[i].y;
   double x = dy > 0.0 ? lo + (hi - lo) * std::clamp((y - s[i].y) / dy, 0.0, 1.0) : 0.5 * (lo + hi);
-  ProfileSample e = rail_.at(x);
+  ProfileSample e = rail_.at(x, hints.rail_knot);
   for (int k = 0; k < 30; ++k) {
     const double f = e.y - y;
     if (std::abs(f) < 1e-14) break;
@@ -158,25 +197,27 @@ ProfileSample WheelRailGeometry::rail_at_y(double y) const {
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (hi - lo < 1e-15) break;
     x = next;
-    e = rail_.at(x);
+    e = rail_.at(x, hints.rail_knot);
   }
   return e;
 }
 
-double WheelRailGeometry::refined_separation(const PoseCache& c, double s, double& rail_s) const {
-  const ProfileSample w = wheel_.at(s);
+double WheelRailGeometry::refined_separation(const PoseCache& c, double s, double& rail_s,
+                                             Hints& hints) const {
+  const ProfileSample w = wheel_.at(s, hints.wheel);
   const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
   if (!t.ok) return inf;
   const auto& rs = rail_samples_.samples;
   if (t.rail_y < rs.front().y || t.rail_y > rs.back().y) return inf;
-  const ProfileSample r = rail_at_y(t.rail_y);
+  const ProfileSample r = rail_at_y(t.rail_y, hints);
   rail_s = r.s;
   return r.z - t.rail_z;
 }
 
 double WheelRailGeometry::separation_at(const LocalPose& pose, double wheel_s) const {
   double rail_s = 0.0;
-  return refined_separation(make_cache(pose), wheel_s, rail_s);
+  Hints hints;
+  return refined_separation(make_cache(pose), wheel_s, rail_s, hints);
 }
 
 void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& out) const {
@@ -203,11 +244,28 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
   };
   std::size_t hint = 0;
   double prev2 = inf, prev1 = inf;
+  // A point's rail-frame y differs from ry0 + ryy·p_y by at most (|ryx| + |ryz|)·radius
+  // (|sin θ|, |cos θ| ≤ 1): points surely beyond the rail's lateral extent are not over the rail
+  // (separation +inf, as rail_z_linear would return) and skip the trace. The 1e-9 m margin covers
+  // the rounding of the bound.
+  const double rail_y_lo = rail_samples_.samples.front().y - 1e-9;
+  const double rail_y_hi = rail_samples_.samples.back().y + 1e-9;
+  const double lean = std::abs(c.ryx) + std::abs(c.ryz);
   for (std::size_t i = 0; i <= ws.size(); ++i) {
     double cur = inf;
     if (i < ws.size()) {
-      const Eval t = trace(c, ws[i].y, ws[i].z, ws[i].ty, ws[i].tz);
-      if (t.ok) cur = rail_z_linear(t.rail_y, hint) - t.rail_z;
+      // trace() on the prepared constants (PoseCache): the same point up to round-off.
+      const CoarseSample& w = coarse_wheel_[i];
+      const double centre_y = c.ry0 + c.ryy * w.axle_y, reach = lean * w.radius;
+      const bool over_rail = centre_y + reach >= rail_y_lo && centre_y - reach <= rail_y_hi;
+      const double u = c.g * w.slope;
+      if (over_rail && w.abs_ty * c.kp > 1e-12 && std::abs(u) < 1.0) {
+        const double v = std::sqrt(1.0 - u * u);
+        const double px = w.radius * (u * c.a - v * c.b), pz = w.radius * (v * c.a + u * c.b);
+        const double rail_y = c.ry0 + c.ryx * px + c.ryy * w.axle_y + c.ryz * pz;
+        const double rail_z = c.rz0 + c.rzx * px + c.rzy * w.axle_y + c.rzz * pz;
+        cur = rail_z_linear(rail_y, hint) - rail_z;
+      }
     }
     if (i >= 1 && std::isfinite(prev1) && prev1 < prev2 && prev1 <= cur) offer(prev1, i - 1);
     prev2 = prev1;
@@ -221,17 +279,18 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
   const double h0 = wheel_.length() / static_cast<double>(ws.size() - 1);
   std::array<ContactCandidate, ContactGeometry::max_candidates> refined{};
   std::size_t n_ref = 0;
+  Hints hints;
   for (std::size_t k = 0; k < n_best; ++k) {
     double s0 = ws[best[k].index].s, h = h0, rs = 0.0;
-    double f0 = refined_separation(c, s0, rs);
+    double f0 = refined_separation(c, s0, rs, hints);
     // Far candidates (more than 1 mm above the deepest one) cannot touch in this step: skip them.
     if (best[k].value > best[0].value + 1e-3) break;
     // Two parabolic steps (bracket h0, then h0/8) bring s within the quadratic basin; Newton below
     // does the rest.
     for (int it = 0; it < 2; ++it) {
       double dummy = 0.0;
-      const double fm = refined_separation(c, std::max(s0 - h, 0.0), dummy);
-      const double fp = refined_separation(c, std::min(s0 + h, wheel_.length()), dummy);
+      const double fm = refined_separation(c, std::max(s0 - h, 0.0), dummy, hints);
+      const double fp = refined_separation(c, std::min(s0 + h, wheel_.length()), dummy, hints);
       double step = 0.0;
       const double curv = fm - 2.0 * f0 + fp;
       if (std::isfinite(fm) && std::isfinite(fp) && curv > 0.0) {
@@ -243,7 +302,7 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
       }
       const double s1 = std::clamp(s0 + step, 0.0, wheel_.length());
       double rs1 = 0.0;
-      const double f1 = refined_separation(c, s1, rs1);
+      const double f1 = refined_separation(c, s1, rs1, hints);
       if (f1 <= f0) {
         s0 = s1;
         f0 = f1;
@@ -258,8 +317,8 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
       constexpr double d = 1e-6;
       if (s0 - d < 0.0 || s0 + d > wheel_.length()) break;
       double dummy = 0.0;
-      const double fm = refined_separation(c, s0 - d, dummy);
-      const double fp = refined_separation(c, s0 + d, dummy);
+      const double fm = refined_separation(c, s0 - d, dummy, hints);
+      const double fp = refined_separation(c, s0 + d, dummy, hints);
       const double curv = (fm - 2.0 * f0 + fp) / (d * d);
       if (!std::isfinite(fm) || !std::isfinite(fp) || !(curv > 0.0)) break;
       const double step = -(fp - fm) / (2.0 * d) / curv;
@@ -267,7 +326,7 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
       if (!(std::abs(step) < std::max(4.0 * d, 8.0 * h))) break;
       double rs1 = 0.0;
       const double s1 = s0 + step;
-      const double f1 = refined_separation(c, s1, rs1);
+      const double f1 = refined_separation(c, s1, rs1, hints);
       if (!(f1 <= f0 + 1e-15)) break;
       s0 = s1;
       f0 = f1;
@@ -292,7 +351,7 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
       std::swap(refined[j], refined[j - 1]);
   for (std::size_t k = 0; k < n_ref; ++k) {
     auto& cand = refined[k];
-    const ProfileSample w = wheel_.at(cand.wheel_s);
+    const ProfileSample w = wheel_.at(cand.wheel_s, hints.wheel);
     const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
     cand.wheel_profile_y = w.y;
     cand.rail_profile_y = t.rail_y;
@@ -300,9 +359,9 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
   }
 
   const ContactCandidate& best_c = refined[0];
-  const ProfileSample w = wheel_.at(best_c.wheel_s);
+  const ProfileSample w = wheel_.at(best_c.wheel_s, hints.wheel);
   const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
-  const ProfileSample r = rail_at_y(t.rail_y);
+  const ProfileSample r = rail_at_y(t.rail_y, hints);
   out.found = true;
   out.separation = best_c.separation;
   out.contact_angle_rail = -std::atan2(r.tz, r.ty);

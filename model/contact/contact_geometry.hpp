@@ -25,9 +25,14 @@
 // ~1e−11 m in arc length). The contact is the deepest candidate — one point per wheel, as in the
 // paper; a simultaneous second (tread + flange) contact is reported as a candidate but carries no
 // force. Separation Δz > 0 is a gap (no force); Δz < 0 a penetration.
-// Cost: ≈ 12–15 µs per wheel (suites/bench/contact_wheel.cpp); no allocation.
+// The coarse pass runs on per-sample constants prepared at construction (trace line in closed form
+// with one square root, the pose folded into one affine map to the rail frame, rail segment slopes);
+// it only brackets the minima, which the refinement then finds on the splines with the exact trace
+// and cached spline segments, so the result does not depend on the coarse arithmetic beyond round-off.
+// Cost: ≈ 12–15 µs per wheel before this (suites/bench/contact_wheel.cpp); no allocation.
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "model/contact/mounting.hpp"
 #include "model/contact/profile.hpp"
@@ -130,16 +135,29 @@ class WheelRailGeometry {
     double px = 0, py = 0, pz = 0;     // wheel point, side-local track frame
     double rail_y = 0, rail_z = 0;     // wheel point in the rail frame
   };
+  // Segment hints of the refinement (wheel knots, rail samples, rail knots).
+  struct Hints {
+    std::size_t wheel = 0, rail_sample = 0, rail_knot = 0;
+  };
+  // Pose-independent data of one wheel sample for the coarse pass.
+  struct CoarseSample {
+    double axle_y;    // axle coordinate of the point (wheel_origin_y + y) [m]
+    double radius;    // nominal radius + z [m]
+    double abs_ty;    // |t_y| of the unit tangent
+    double slope;     // t_z / t_y (0 where t_y = 0; such a point is rejected by abs_ty)
+  };
   PoseCache make_cache(const LocalPose& pose) const;
   Eval trace(const PoseCache& c, double y_p, double z_p, double ty, double tz) const;
   double rail_z_linear(double y, std::size_t& hint) const;
-  ProfileSample rail_at_y(double y) const;
-  double refined_separation(const PoseCache& c, double s, double& rail_s) const;
+  ProfileSample rail_at_y(double y, Hints& hints) const;
+  double refined_separation(const PoseCache& c, double s, double& rail_s, Hints& hints) const;
 
   Profile wheel_, rail_;
   Mounting mounting_;
   Side side_;
   SampledProfile wheel_samples_, rail_samples_;
+  std::vector<CoarseSample> coarse_wheel_;
+  std::vector<double> rail_slope_;  // dz/dy of rail sample segment i (0 where dy = 0)
   double rail_origin_y_ = 0.0, wheel_origin_y_ = 0.0, torsion_centre_z_ = 0.0;
 };
 

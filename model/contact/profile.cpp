@@ -76,9 +76,29 @@ std::size_t Profile::segment_of(double s) const {
   return static_cast<std::size_t>(it - s_.begin()) - 1;
 }
 
+std::size_t Profile::segment_of(double s, std::size_t hint) const {
+  // The segment segment_of(s) returns is the one with s_i <= s < s_{i+1} (ends clamped), so a
+  // hint that satisfies this is the answer; try it and its two neighbours first.
+  const std::size_t last = s_.size() - 2;
+  if (s > s_.front() && s < s_.back()) {
+    for (std::size_t i : {hint, hint + 1, hint - 1})  // hint − 1 wraps to a huge value at 0
+      if (i <= last && s_[i] <= s && s < s_[i + 1]) return i;
+  }
+  return segment_of(s);
+}
+
 ProfileSample Profile::at(double s) const {
   s = std::clamp(s, s_.front(), s_.back());
-  const std::size_t i = segment_of(s);
+  return evaluate(s, segment_of(s));
+}
+
+ProfileSample Profile::at(double s, std::size_t& hint) const {
+  s = std::clamp(s, s_.front(), s_.back());
+  hint = segment_of(s, hint);
+  return evaluate(s, hint);
+}
+
+ProfileSample Profile::evaluate(double s, std::size_t i) const {
   const double h = s_[i + 1] - s_[i];
   const double a = (s_[i + 1] - s) / h, b = (s - s_[i]) / h;
   // Cubic spline on [s_i, s_i+1] in the standard (a, b) form; first and second derivatives by s.

@@ -45,14 +45,21 @@ class Profile {
 
   // Interpolated point at arc length s (clamped to [0, length()]); binary search for the segment.
   ProfileSample at(double s) const;
+  // The same point, trying the knot segment `hint` (and its neighbours) before the binary search,
+  // and leaving the segment used in `hint`: identical results, O(1) for a search that moves in
+  // small steps (the contact refinement).
+  ProfileSample at(double s, std::size_t& hint) const;
   // Index i of the knot segment [s_i, s_{i+1}] containing s.
   std::size_t segment_of(double s) const;
+  std::size_t segment_of(double s, std::size_t hint) const;
 
   double y_min() const { return y_min_; }
   double y_max() const { return y_max_; }
   double z_min() const { return z_min_; }  // the highest point (z down)
 
  private:
+  ProfileSample evaluate(double s, std::size_t segment) const;
+
   std::string name_;
   std::vector<ProfilePoint> points_;
   std::vector<double> s_;        // knot arc lengths
