@@ -66,6 +66,14 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
     kb_int_[h] = kp * sm_.half_integral(h);
     cb_int_[h] = cp * sm_.half_integral(h);
   }
+  // Row-major sleeper matrices for the per-step kernel: the modal stiffness joins the ballast's.
+  sleeper_k_.assign(std::size_t(ns_) * ns_, 0.0);
+  sleeper_c_.assign(std::size_t(ns_) * ns_, 0.0);
+  for (int i = 0; i < ns_; ++i)
+    for (int j = 0; j < ns_; ++j) {
+      sleeper_k_[i * ns_ + j] = kb_ss_(i, j) + (i == j ? sm_.stiffness()[i] : 0.0);
+      sleeper_c_[i * ns_ + j] = cb_ss_(i, j);
+    }
   k_shear_ = d_.ballast_shear ? p_.ballast.K_shear : 0.0;
   c_shear_ = d_.ballast_shear ? p_.ballast.C_shear : 0.0;
 
@@ -84,8 +92,6 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
     }
     modal_f_[h].assign(mmax_, 0.0);
   }
-  fs_.resize(ns_);
-  qs_tmp_.resize(ns_);
   build_preconditioner();
 }
 
@@ -194,6 +200,82 @@ void FlexibleTrack::synthesize_pad_fields(const ConstVecRef& x, const ConstVecRe
   synth(2, vt_);
 }
 
+template <int NS>
+void FlexibleTrack::sleeper_forces(const MovingWindow::Geometry& g, const ConstVecRef& x,
+                                   const ConstVecRef& v, VecRef f) {
+  // NS > 0: the mode count known at compile time (loops unrolled); NS = 0: ns_ at run time.
+  const int ns = NS > 0 ? NS : ns_;
+  const auto& fp = p_.fastener;
+  const auto& bp = p_.ballast;
+  const double lever = fp.lateral_lever;
+  const double* K = sleeper_k_.data();  // row-major ns × ns, see the constructor
+  const double* C = sleeper_c_.data();
+  const double* seat[2] = {seat_shape_[0].data(), seat_shape_[1].data()};
+  const double* kbi[2] = {kb_int_[0].data(), kb_int_[1].data()};
+  const double* cbi[2] = {cb_int_[0].data(), cb_int_[1].data()};
+  const double* X = x.data();
+  const double* V = v.data();
+  double* F = f.data();
+  int s_next = window_.slot(g, 0), s_prev = -1;
+  for (int n = 0; n < n_; ++n) {
+    const int s = s_next;
+    s_next = n < n_ - 1 ? window_.slot(g, n + 1) : -1;
+    const Eigen::Index b = slot_base(s);
+    const double* qs = X + b;
+    const double* qsd = V + b;
+    const double Ys = X[b + ns], Ysd = V[b + ns];
+    const double Zb[2] = {X[b + ns + 1], X[b + ns + 2]};
+    const double Zbd[2] = {V[b + ns + 1], V[b + ns + 2]};
+    // Modal displacements and rates at the seats and the half-support integrals.
+    double zs[2] = {0.0, 0.0}, zsd[2] = {0.0, 0.0}, ks[2] = {0.0, 0.0}, cs[2] = {0.0, 0.0};
+    for (int j = 0; j < ns; ++j)
+      for (int h = 0; h < 2; ++h) {
+        zs[h] += seat[h][j] * qs[j];
+        zsd[h] += seat[h][j] * qsd[j];
+        ks[h] += kbi[h][j] * qs[j];
+        cs[h] += cbi[h][j] * qsd[j];
+      }
+    double Rz[2];
+    double fY = -p_.sleeper.K_lateral_ballast * Ys - p_.sleeper.C_lateral_ballast * Ysd;
+    for (int h = 0; h < 2; ++h) {
+      // Fastener, vertical: the pair moves with the rail at the seat (vz_, the rail-side part
+      // from synthesize_pad_fields), the sleeper at the seat.
+      Rz[h] = vz_[h][n] - fp.K_vertical * zs[h] - fp.C_vertical * zsd[h];
+      // The pair at ±e restrains roll: moment K_pv·e²·φ + C_pv·e²·φ̇ (two springs of K_pv/2).
+      const double Mpair = vt_[h][n];
+      // Fastener, lateral, h below the torsion centre: stretch y − h·φ − Y_s (DESIGN §6).
+      const double Fy = vy_[h][n] - fp.K_lateral * Ys - fp.C_lateral * Ysd;
+      fY += Fy;
+      rz_[h][n] = -Rz[h];
+      ry_[h][n] = -Fy;
+      rt_[h][n] = -Mpair + lever * Fy;
+    }
+    // Sleeper modes: elastic modal stiffness and distributed ballast support (Eq. (16)), the
+    // blocks under both halves and the two pads.
+    for (int i = 0; i < ns; ++i) {
+      double fi = 0.0;
+      for (int j = 0; j < ns; ++j) fi -= K[i * ns + j] * qs[j] + C[i * ns + j] * qsd[j];
+      for (int h = 0; h < 2; ++h) fi += kbi[h][i] * Zb[h] + cbi[h][i] * Zbd[h] + Rz[h] * seat[h][i];
+      F[b + i] = fi;
+    }
+    F[b + ns] = fY;
+    // Ballast blocks (Eqs. (19)–(20)): support from the sleeper half, subgrade, shear to the
+    // neighbours along the track (a fixed block beyond each window end) and across.
+    for (int h = 0; h < 2; ++h) {
+      double fb = ks[h] - bp.K_sleeper * Zb[h] + cs[h] - bp.C_sleeper * Zbd[h];
+      fb -= bp.K_subgrade * Zb[h] + bp.C_subgrade * Zbd[h];
+      const double zr = s_prev >= 0 ? X[slot_base(s_prev) + ns + 1 + h] : 0.0;
+      const double zrd = s_prev >= 0 ? V[slot_base(s_prev) + ns + 1 + h] : 0.0;
+      const double zf = s_next >= 0 ? X[slot_base(s_next) + ns + 1 + h] : 0.0;
+      const double zfd = s_next >= 0 ? V[slot_base(s_next) + ns + 1 + h] : 0.0;
+      fb -= k_shear_ * ((Zb[h] - zr) + (Zb[h] - zf) + (Zb[h] - Zb[1 - h]));
+      fb -= c_shear_ * ((Zbd[h] - zrd) + (Zbd[h] - zfd) + (Zbd[h] - Zbd[1 - h]));
+      F[b + ns + 1 + h] = fb;
+    }
+    s_prev = s;
+  }
+}
+
 void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const ConstVecRef& v,
                                        double speed, bool with_loads, VecRef f) {
   const MovingWindow::Geometry g = window_.at(t);
@@ -212,57 +294,9 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
 
   if (opt_.supported) {
     synthesize_pad_fields(x, v, speed, g.offset);
-    const auto& fp = p_.fastener;
-    const auto& bp = p_.ballast;
-    const double lever = fp.lateral_lever;
-    for (int n = 0; n < n_; ++n) {
-      const int s = window_.slot(g, n);
-      const Eigen::Index b = slot_base(s);
-      const auto qs = x.segment(b, ns_);
-      const auto qsd = v.segment(b, ns_);
-      const double Ys = x[b + ns_], Ysd = v[b + ns_];
-      const double Zb[2] = {x[b + ns_ + 1], x[b + ns_ + 2]};
-      const double Zbd[2] = {v[b + ns_ + 1], v[b + ns_ + 2]};
-      // Sleeper: elastic modal stiffness, distributed ballast support (Eq. (16)).
-      fs_.noalias() = -kb_ss_ * qs;
-      fs_.noalias() -= cb_ss_ * qsd;
-      fs_ -= sm_.stiffness().cwiseProduct(qs);
-      double fY = -p_.sleeper.K_lateral_ballast * Ys - p_.sleeper.C_lateral_ballast * Ysd;
-      for (int h = 0; h < 2; ++h) {
-        fs_ += (kb_int_[h] * Zb[h] + cb_int_[h] * Zbd[h]);
-        // Fastener, vertical: the pair moves with the rail at the seat; the sleeper at the seat.
-        const double zs = seat_shape_[h].dot(qs), zsd = seat_shape_[h].dot(qsd);
-        // (rail-side parts vz_, vy_, vt_ from synthesize_pad_fields)
-        const double Rz = vz_[h][n] - fp.K_vertical * zs - fp.C_vertical * zsd;
-        // The pair at ±e restrains roll: moment K_pv·e²·φ + C_pv·e²·φ̇ (two springs of K_pv/2).
-        const double Mpair = vt_[h][n];
-        // Fastener, lateral, h below the torsion centre: stretch y − h·φ − Y_s (DESIGN §6).
-        const double Fy = vy_[h][n] - fp.K_lateral * Ys - fp.C_lateral * Ysd;
-        fs_ += Rz * seat_shape_[h];
-        fY += Fy;
-        rz_[h][n] = -Rz;
-        ry_[h][n] = -Fy;
-        rt_[h][n] = -Mpair + lever * Fy;
-      }
-      f.segment(b, ns_) = fs_;
-      f[b + ns_] = fY;
-      // Ballast blocks (Eqs. (19)–(20)): support from the sleeper half, subgrade, shear to the
-      // neighbours along the track (a fixed block beyond each window end) and across.
-      const int s_rear = n > 0 ? window_.slot(g, n - 1) : -1;
-      const int s_front = n < n_ - 1 ? window_.slot(g, n + 1) : -1;
-      for (int h = 0; h < 2; ++h) {
-        double fb = kb_int_[h].dot(qs) - bp.K_sleeper * Zb[h] + cb_int_[h].dot(qsd) -
-                    bp.C_sleeper * Zbd[h];
-        fb -= bp.K_subgrade * Zb[h] + bp.C_subgrade * Zbd[h];
-        const double zr = s_rear >= 0 ? x[slot_base(s_rear) + ns_ + 1 + h] : 0.0;
-        const double zrd = s_rear >= 0 ? v[slot_base(s_rear) + ns_ + 1 + h] : 0.0;
-        const double zf = s_front >= 0 ? x[slot_base(s_front) + ns_ + 1 + h] : 0.0;
-        const double zfd = s_front >= 0 ? v[slot_base(s_front) + ns_ + 1 + h] : 0.0;
-        fb -= k_shear_ * ((Zb[h] - zr) + (Zb[h] - zf) + (Zb[h] - Zb[1 - h]));
-        fb -= c_shear_ * ((Zbd[h] - zrd) + (Zbd[h] - zfd) + (Zbd[h] - Zbd[1 - h]));
-        f[b + ns_ + 1 + h] = fb;
-      }
-    }
+    // The six sleeper modes of the default discretization get an unrolled kernel.
+    if (ns_ == 6) sleeper_forces<6>(g, x, v, f);
+    else sleeper_forces<0>(g, x, v, f);
     // Pad reactions back onto the rail modes: the transposed transform.
     auto add = [&](std::vector<double>* rr, double amp, Eigen::Index iL, Eigen::Index iR, int m) {
       tr_.adjoint_pair(rr[0].data(), rr[1].data(), g.offset, modal_f_[0].data(), modal_f_[1].data(),

@@ -110,6 +110,10 @@ class FlexibleTrack final : public TrackModel {
   // is the one seen by the travelling sleeper, Σ amp·(q̇·sin − speed·λ·q·cos).
   void synthesize_pad_fields(const ConstVecRef& x, const ConstVecRef& v, double speed,
                              double offset);
+  // Sleeper and block forces and the pad reactions rz_, ry_, rt_ of every seat (NS: see .cpp).
+  template <int NS>
+  void sleeper_forces(const MovingWindow::Geometry& g, const ConstVecRef& x, const ConstVecRef& v,
+                      VecRef f);
   void apply_stiffness(double t, const Vec& p, Vec& out);
   void apply_preconditioner(const Vec& r, Vec& z) const;
   void build_preconditioner();
@@ -131,6 +135,7 @@ class FlexibleTrack final : public TrackModel {
   // Sleeper-side constants.
   Vec seat_shape_[2];            // mode shapes at the left / right rail seat
   Eigen::MatrixXd kb_ss_, cb_ss_;  // distributed ballast support projected on the modes
+  std::vector<double> sleeper_k_, sleeper_c_;  // kb_ss_ + modal stiffness, cb_ss_; row-major
   Vec kb_int_[2], cb_int_[2];     // coupling of the modes to the left / right block
   double k_shear_ = 0.0, c_shear_ = 0.0;
   Vec mass_;
@@ -145,7 +150,6 @@ class FlexibleTrack final : public TrackModel {
   std::vector<double> rz_[2], ry_[2], rt_[2];
   // Modal sine / cosine coefficients of vz_, vy_, vt_ ([family][rail], family 0 z, 1 y, 2 φ).
   std::vector<double> coef_s_[3][2], coef_c_[3][2], modal_f_[2];
-  Vec fs_, qs_tmp_;
 
   // Static-solve preconditioner: rail 2×2 blocks and one dense factor for every sleeper slot.
   Vec pre_lat_a_, pre_ver_a_, pre_tor_;
