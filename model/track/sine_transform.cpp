@@ -8,7 +8,7 @@ namespace ttdyn::track {
 
 ShiftedSineTransform::ShiftedSineTransform(int points, int modes, double length)
     : n_(points), m_(modes), length_(length), twiddle_(modes), buf_in_(2 * points),
-      buf_out_(2 * points), buf_aux_(2 * points) {
+      buf_out_(2 * points) {
   if (points < 1 || modes < 1 || !(length > 0.0))
     throw std::invalid_argument("ShiftedSineTransform: points, modes and length must be positive");
   fft_ = MixedRadixFft(2 * n_);  // plans and scratch now, so the first step does not allocate
@@ -73,15 +73,21 @@ void ShiftedSineTransform::synthesize_pair(const double* s1, const double* c1, c
   }
   compute_twiddles(offset);
   const int L = 2 * n_;
-  fold(s1, c1, buf_in_);
-  fold(s2, c2, buf_aux_);
   // Hermitian parts: Re(fwd(x))_n = fwd(h)_n with h_j = (x_j + conj(x_{L−j}))/2, a real output;
-  // h1 + i·h2 then transforms to u1 + i·u2.
-  const std::complex<double> I(0.0, 1.0);
-  auto herm = [&](const std::vector<std::complex<double>>& x, int j) {
-    return 0.5 * (x[j] + std::conj(x[j == 0 ? 0 : L - j]));
-  };
-  for (int j = 0; j < L; ++j) buf_out_[j] = herm(buf_in_, j) + I * herm(buf_aux_, j);
+  // h1 + i·h2 then transforms to u1 + i·u2. The folded coefficient x_j of mode k (j = k mod L)
+  // enters h at j as x_j/2 and at L − j as conj(x_j)/2, so both inputs are folded straight into
+  // one buffer (no separate fold and symmetrization passes).
+  std::fill(buf_out_.begin(), buf_out_.end(), std::complex<double>(0.0, 0.0));
+  for (int k = 1; k <= m_; ++k) {
+    const int j = k % L, jm = j == 0 ? 0 : L - j;
+    const double tr = twiddle_[k - 1].real(), ti = twiddle_[k - 1].imag();
+    // x = conj((c − i·s)·τ)/2 for each input, as in fold().
+    const double ca = c1 ? c1[k - 1] : 0.0, cb = c2 ? c2[k - 1] : 0.0;
+    const double a1 = 0.5 * (ca * tr + s1[k - 1] * ti), b1 = 0.5 * (s1[k - 1] * tr - ca * ti);
+    const double a2 = 0.5 * (cb * tr + s2[k - 1] * ti), b2 = 0.5 * (s2[k - 1] * tr - cb * ti);
+    buf_out_[j] += std::complex<double>(a1 - b2, b1 + a2);    // x1 + i·x2
+    buf_out_[jm] += std::complex<double>(a1 + b2, a2 - b1);   // conj(x1) + i·conj(x2)
+  }
   fft_.fwd(buf_in_.data(), buf_out_.data());
   for (int n = 0; n < n_; ++n) {
     u1[n] = buf_in_[n].real();

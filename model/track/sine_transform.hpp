@@ -56,7 +56,7 @@ class ShiftedSineTransform {
   double twiddle_offset_ = -1.0;
   int n_ = 0, m_ = 0;
   double length_ = 0.0;
-  std::vector<std::complex<double>> twiddle_, buf_in_, buf_out_, buf_aux_;
+  std::vector<std::complex<double>> twiddle_, buf_in_, buf_out_;
   MixedRadixFft fft_;  // length 2N; kissfft with the awkward prime (7 for N = 700) peeled off
 };
 
