@@ -7,145 +7,172 @@
 namespace ttdyn::track {
 namespace {
 
-// Largest prime factor of n above 5, or 1 when n = 2^a·3^b·5^c.
-int awkward_prime_factor(int n) {
-  for (int f : {2, 3, 5})
-    while (n % f == 0) n /= f;
-  int largest = 1;
-  for (int f = 7; f <= n; f += 2) {
-    while (n % f == 0) {
-      largest = f;
-      n /= f;
-    }
-  }
-  return largest;
+using Complex = MixedRadixFft::Complex;
+
+// Written out so that no NaN-checking library multiply (__muldc3) is involved.
+inline Complex mul(Complex a, Complex b) {
+  return Complex(a.real() * b.real() - a.imag() * b.imag(),
+                 a.real() * b.imag() + a.imag() * b.real());
 }
 
 }  // namespace
 
 MixedRadixFft::MixedRadixFft(int length) : length_(length) {
   if (length < 1) throw std::invalid_argument("MixedRadixFft: length must be >= 1");
-  p_ = awkward_prime_factor(length);
-  m_ = length / p_;
-  if (p_ > 1) {
-    twiddle_.resize(length);
-    for (int n2 = 0; n2 < p_; ++n2)
-      for (int k1 = 0; k1 < m_; ++k1) {
-        // Reduce the exponent mod L first so the angle stays in [0, 2π): exact to rounding.
-        const long e = (static_cast<long>(n2) * k1) % length;
-        const double a = -2.0 * M_PI * static_cast<double>(e) / length;
-        twiddle_[n2 * m_ + k1] = Complex(std::cos(a), std::sin(a));
+  int rest = length;
+  while (rest % 4 == 0) radix_.push_back(4), rest /= 4;
+  while (rest % 2 == 0) radix_.push_back(2), rest /= 2;
+  for (int f = 3; rest > 1; f += 2)
+    while (rest % f == 0) radix_.push_back(f), rest /= f;
+  int n = length;
+  int largest = 1;
+  for (int P : radix_) {
+    const int m = n / P;
+    twiddle_at_.push_back(twiddle_.size());
+    for (int p = 0; p < m; ++p)
+      for (int t = 1; t < P; ++t) {
+        // Exponent reduced mod n first so the angle stays in [0, 2π): exact to rounding.
+        const long e = (static_cast<long>(p) * t) % n;
+        const double a = -2.0 * M_PI * static_cast<double>(e) / n;
+        twiddle_.emplace_back(std::cos(a), std::sin(a));
       }
-    cos_.resize(p_);
-    sin_.resize(p_);
-    for (int j = 0; j < p_; ++j) {
-      cos_[j] = std::cos(2.0 * M_PI * j / p_);
-      sin_[j] = std::sin(2.0 * M_PI * j / p_);
+    root_at_.push_back(cos_.size());
+    for (int j = 0; j < P; ++j) {
+      cos_.push_back(std::cos(2.0 * M_PI * j / P));
+      sin_.push_back(std::sin(2.0 * M_PI * j / P));
     }
-    sub_in_.assign(length, Complex(0.0, 0.0));
-    sub_out_.assign(length, Complex(0.0, 0.0));
-    scratch_.assign(2 * p_, Complex(0.0, 0.0));
-  } else {
-    sub_in_.assign(length, Complex(0.0, 0.0));
-    sub_out_.assign(length, Complex(0.0, 0.0));
+    largest = std::max(largest, P);
+    n = m;
   }
-  // Build kissfft's plan (and its scratch buffer) now so that fwd() never allocates. A length-1
-  // DFT is the identity and is done without kissfft.
-  if (m_ > 1) fft_.fwd(sub_out_.data(), sub_in_.data(), m_);
+  work_.assign(length, Complex(0.0, 0.0));
+  scratch_.assign(3 * largest, Complex(0.0, 0.0));
 }
 
 void MixedRadixFft::fwd(Complex* dst, const Complex* src) {
-  if (p_ == 1) {
-    if (m_ == 1) dst[0] = src[0];
-    else fft_.fwd(dst, src, m_);
+  const int stages = static_cast<int>(radix_.size());
+  if (stages == 0) {
+    dst[0] = src[0];
     return;
   }
-  // Stride-p subsequences, one contiguous block of m per residue n₂, then their DFTs.
-  for (int n2 = 0; n2 < p_; ++n2) {
-    Complex* block = sub_in_.data() + n2 * m_;
-    for (int n1 = 0; n1 < m_; ++n1) block[n1] = src[n1 * p_ + n2];
-  }
-  if (m_ > 1) {
-    for (int n2 = 0; n2 < p_; ++n2)
-      fft_.fwd(sub_out_.data() + n2 * m_, sub_in_.data() + n2 * m_, m_);
-  } else {
-    std::copy(sub_in_.begin(), sub_in_.end(), sub_out_.begin());
-  }
-  switch (p_) {
-    case 7: butterflies<7>(dst); break;
-    case 11: butterflies<11>(dst); break;
-    case 13: butterflies<13>(dst); break;
-    default: butterflies_generic(dst); break;
+  // Ping-pong between dst and work_, starting so that the last stage writes dst.
+  const Complex* in = src;
+  int n = length_, s = 1;
+  for (int i = 0; i < stages; ++i) {
+    Complex* out = (stages - 1 - i) % 2 == 0 ? dst : work_.data();
+    const Complex* tw = twiddle_.data() + twiddle_at_[i];
+    const double* c = cos_.data() + root_at_[i];
+    const double* sn = sin_.data() + root_at_[i];
+    switch (radix_[i]) {
+      case 2: stage2(n, s, in, out, tw); break;
+      case 4: stage4(n, s, in, out, tw); break;
+      case 3: stage_odd<3>(n, s, in, out, tw, c, sn); break;
+      case 5: stage_odd<5>(n, s, in, out, tw, c, sn); break;
+      case 7: stage_odd<7>(n, s, in, out, tw, c, sn); break;
+      default: stage_generic(radix_[i], n, s, in, out, tw, c, sn); break;
+    }
+    in = out;
+    s *= radix_[i];
+    n /= radix_[i];
   }
 }
 
-// The p-point DFT of the twiddled t_j = e^{−2πi·j·k₁/L}·Y_j(k₁) for every k₁: with
-// a_j = t_j + t_{p−j} and b_j = t_j − t_{p−j} (j = 1…(p−1)/2),
-//   X_0 = t_0 + Σ a_j,   X_k, X_{p−k} = t_0 + Σ_j a_j·cos(2πjk/p) ∓ i·Σ_j b_j·sin(2πjk/p).
+void MixedRadixFft::stage2(int n, int s, const Complex* x, Complex* y, const Complex* tw) const {
+  const int m = n / 2;
+  for (int p = 0; p < m; ++p) {
+    const Complex w = tw[p];
+    for (int q = 0; q < s; ++q) {
+      const Complex a = x[q + s * p], b = x[q + s * (p + m)];
+      y[q + s * (2 * p)] = a + b;
+      y[q + s * (2 * p + 1)] = mul(a - b, w);
+    }
+  }
+}
+
+void MixedRadixFft::stage4(int n, int s, const Complex* x, Complex* y, const Complex* tw) const {
+  const int m = n / 4;
+  for (int p = 0; p < m; ++p) {
+    const Complex w1 = tw[3 * p], w2 = tw[3 * p + 1], w3 = tw[3 * p + 2];
+    for (int q = 0; q < s; ++q) {
+      const Complex a0 = x[q + s * p], a1 = x[q + s * (p + m)], a2 = x[q + s * (p + 2 * m)],
+                    a3 = x[q + s * (p + 3 * m)];
+      const Complex e0 = a0 + a2, e1 = a0 - a2, o0 = a1 + a3, o1 = a1 - a3;
+      const Complex mi_o1(o1.imag(), -o1.real());  // −i·o1 (e^{−2πi/4} = −i)
+      Complex* o = y + q + s * (4 * p);
+      o[0] = e0 + o0;
+      o[s] = mul(e1 + mi_o1, w1);
+      o[2 * s] = mul(e0 - o0, w2);
+      o[3 * s] = mul(e1 - mi_o1, w3);
+    }
+  }
+}
+
+// Odd radix P: with a_j + a_{P−j} = σ_j and a_j − a_{P−j} = δ_j (j = 1…(P−1)/2),
+//   b_0 = a_0 + Σ σ_j,   b_k, b_{P−k} = a_0 + Σ_j σ_j·cos(2πjk/P) ∓ i·Σ_j δ_j·sin(2πjk/P).
 template <int P>
-void MixedRadixFft::butterflies(Complex* dst) {
+void MixedRadixFft::stage_odd(int n, int s, const Complex* x, Complex* y, const Complex* tw,
+                              const double* c, const double* sn) const {
   constexpr int H = (P - 1) / 2;
-  double c[P], s[P];
-  for (int j = 0; j < P; ++j) {
-    c[j] = cos_[j];
-    s[j] = sin_[j];
-  }
-  const Complex* y = sub_out_.data();
-  const Complex* w = twiddle_.data();
-  for (int k1 = 0; k1 < m_; ++k1) {
-    Complex t[P];
-    t[0] = y[k1];
-    for (int j = 1; j < P; ++j) t[j] = y[j * m_ + k1] * w[j * m_ + k1];
-    Complex a[H + 1], b[H + 1];
-    Complex x0 = t[0];
-    for (int j = 1; j <= H; ++j) {
-      a[j] = t[j] + t[P - j];
-      b[j] = t[j] - t[P - j];
-      x0 += a[j];
-    }
-    dst[k1] = x0;
-    for (int k = 1; k <= H; ++k) {
-      Complex re = t[0], im(0.0, 0.0);
+  const int m = n / P;
+  for (int p = 0; p < m; ++p) {
+    const Complex* w = tw + p * (P - 1);
+    for (int q = 0; q < s; ++q) {
+      Complex a[P];
+      for (int r = 0; r < P; ++r) a[r] = x[q + s * (p + r * m)];
+      Complex sum[H + 1], dif[H + 1];
+      Complex b0 = a[0];
       for (int j = 1; j <= H; ++j) {
-        const int jk = (j * k) % P;
-        re += c[jk] * a[j];
-        im += s[jk] * b[j];
+        sum[j] = a[j] + a[P - j];
+        dif[j] = a[j] - a[P - j];
+        b0 += sum[j];
       }
-      // −i·im = (im.imag, −im.real).
-      const Complex rot(im.imag(), -im.real());
-      dst[k1 + k * m_] = re + rot;
-      dst[k1 + (P - k) * m_] = re - rot;
+      Complex* o = y + q + s * (P * p);
+      o[0] = b0;
+      for (int k = 1; k <= H; ++k) {
+        Complex re = a[0], im(0.0, 0.0);
+        for (int j = 1; j <= H; ++j) {
+          const int jk = (j * k) % P;
+          re += c[jk] * sum[j];
+          im += sn[jk] * dif[j];
+        }
+        const Complex rot(im.imag(), -im.real());  // −i·im
+        o[k * s] = mul(re + rot, w[k - 1]);
+        o[(P - k) * s] = mul(re - rot, w[P - k - 1]);
+      }
     }
   }
 }
 
-void MixedRadixFft::butterflies_generic(Complex* dst) {
-  const int P = p_, H = (P - 1) / 2;
+void MixedRadixFft::stage_generic(int P, int n, int s, const Complex* x, Complex* y,
+                                  const Complex* tw, const double* c, const double* sn) {
+  // The same butterfly as stage_odd with P known only at run time (scratch preallocated).
+  const int H = (P - 1) / 2;
+  const int m = n / P;
   Complex* a = scratch_.data();
-  Complex* b = scratch_.data() + P;
-  const Complex* y = sub_out_.data();
-  const Complex* w = twiddle_.data();
-  for (int k1 = 0; k1 < m_; ++k1) {
-    const Complex t0 = y[k1];
-    Complex x0 = t0;
-    for (int j = 1; j <= H; ++j) {
-      const Complex tj = y[j * m_ + k1] * w[j * m_ + k1];
-      const Complex tpj = y[(P - j) * m_ + k1] * w[(P - j) * m_ + k1];
-      a[j] = tj + tpj;
-      b[j] = tj - tpj;
-      x0 += a[j];
-    }
-    dst[k1] = x0;
-    for (int k = 1; k <= H; ++k) {
-      Complex re = t0, im(0.0, 0.0);
+  Complex* sum = scratch_.data() + P;
+  Complex* dif = scratch_.data() + 2 * P;
+  for (int p = 0; p < m; ++p) {
+    const Complex* w = tw + p * (P - 1);
+    for (int q = 0; q < s; ++q) {
+      for (int r = 0; r < P; ++r) a[r] = x[q + s * (p + r * m)];
+      Complex b0 = a[0];
       for (int j = 1; j <= H; ++j) {
-        const int jk = (j * k) % P;
-        re += cos_[jk] * a[j];
-        im += sin_[jk] * b[j];
+        sum[j] = a[j] + a[P - j];
+        dif[j] = a[j] - a[P - j];
+        b0 += sum[j];
       }
-      const Complex rot(im.imag(), -im.real());
-      dst[k1 + k * m_] = re + rot;
-      dst[k1 + (P - k) * m_] = re - rot;
+      Complex* o = y + q + s * (P * p);
+      o[0] = b0;
+      for (int k = 1; k <= H; ++k) {
+        Complex re = a[0], im(0.0, 0.0);
+        for (int j = 1; j <= H; ++j) {
+          const int jk = (j * k) % P;
+          re += c[jk] * sum[j];
+          im += sn[jk] * dif[j];
+        }
+        const Complex rot(im.imag(), -im.real());
+        o[k * s] = mul(re + rot, w[k - 1]);
+        o[(P - k) * s] = mul(re - rot, w[P - k - 1]);
+      }
     }
   }
 }

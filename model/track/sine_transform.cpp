@@ -109,13 +109,14 @@ void ShiftedSineTransform::adjoint_pair(const double* r1, const double* r2, doub
   fft_.fwd(buf_out_.data(), buf_in_.data());
   // Z = R1 + i·R2 with R1, R2 spectra of real inputs: R1_j = (Z_j + conj Z_{−j})/2,
   // R2_j = (Z_j − conj Z_{−j})/(2i).
+  // In real arithmetic with z = Z_j, w = Z_{−j}: R1 = ((z_r + w_r) + i(z_i − w_i))/2,
+  // R2 = ((z_i + w_i) + i(w_r − z_r))/2, and Im(τ·conj(R)) = τ_i·R_r − τ_r·R_i.
   for (int k = 1; k <= m_; ++k) {
     const int j = k % L;
-    const std::complex<double> z = buf_out_[j], zc = std::conj(buf_out_[j == 0 ? 0 : L - j]);
-    const std::complex<double> R1 = 0.5 * (z + zc);
-    const std::complex<double> R2 = std::complex<double>(0.0, -0.5) * (z - zc);
-    f1[k - 1] = (twiddle_[k - 1] * std::conj(R1)).imag();
-    f2[k - 1] = (twiddle_[k - 1] * std::conj(R2)).imag();
+    const std::complex<double> z = buf_out_[j], w = buf_out_[j == 0 ? 0 : L - j];
+    const double tr = twiddle_[k - 1].real(), ti = twiddle_[k - 1].imag();
+    f1[k - 1] = 0.5 * (ti * (z.real() + w.real()) - tr * (z.imag() - w.imag()));
+    f2[k - 1] = 0.5 * (ti * (z.imag() + w.imag()) - tr * (w.real() - z.real()));
   }
 }
 

@@ -1,4 +1,4 @@
-// The rail transform's FFT alone (DESIGN §13): Eigen's kissfft vs the hand-peeled prime radix of
+// The rail transform's FFT alone (DESIGN §13): Eigen's kissfft vs the Stockham mixed-radix FFT of
 // model/track/mixed_radix_fft.hpp, at the track's 2N = 1400 (= 2³·5²·7, 700 sleepers), at
 // 2N = 1440 (no prime above 5) and at 2N = 2800 (1400 sleepers).
 #include <benchmark/benchmark.h>
@@ -39,7 +39,7 @@ void BM_MixedRadixFft(benchmark::State& state) {
     fft.fwd(y.data(), x.data());
     benchmark::DoNotOptimize(y.data());
   }
-  state.counters["peeled_radix"] = fft.peeled_radix();
+  state.counters["stages"] = static_cast<double>(fft.radices().size());
 }
 
 BENCHMARK(BM_EigenFft)->Arg(1400)->Arg(1440)->Arg(2800)->Unit(benchmark::kMicrosecond);

@@ -1,6 +1,6 @@
-// The hand-peeled Cooley–Tukey level (model/track/mixed_radix_fft.hpp) against a direct DFT summed
-// in long double and against Eigen's FFT, for lengths with the factor 7 (the track's 2N = 1400),
-// 11, 13, 17 (the generic butterfly), none (plain kissfft) and degenerate ones (m = 1, p² | L).
+// The Stockham mixed-radix FFT (model/track/mixed_radix_fft.hpp) against a direct DFT summed in
+// long double and against Eigen's FFT, for lengths with the factor 7 (the track's 2N = 1400), with
+// 11, 13, 17 (the generic butterfly), with 3 and without odd primes, and degenerate ones (1, 7, 7²).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,33 +53,36 @@ double relative_max_error(const std::vector<Complex>& a, const std::vector<Compl
 }
 
 struct LengthCase {
-  int length, radix;  // expected peeled radix
+  int length;
+  std::vector<int> radices;  // expected stages: 4s, then 2, then odd primes ascending
 };
 
 class MixedRadixAgreement : public ::testing::TestWithParam<LengthCase> {};
 
 TEST_P(MixedRadixAgreement, EqualsDirectDftToRoundOff) {
-  const auto [L, radix] = GetParam();
+  const int L = GetParam().length;
   MixedRadixFft fft(L);
   EXPECT_EQ(fft.length(), L);
-  EXPECT_EQ(fft.peeled_radix(), radix);
+  EXPECT_EQ(fft.radices(), GetParam().radices);
   std::mt19937_64 g(777u + L);
   std::vector<Complex> x(L), y(L);
   for (int trial = 0; trial < 2; ++trial) {
     for (auto& v : x) v = Complex(uniform(g), uniform(g));
     fft.fwd(y.data(), x.data());
-    // A radix-2/3/5/p FFT in double has an error growing like ε·log L (~1e-15 here); 1e-12 leaves
-    // room for the twiddle products yet would catch a wrong twiddle or index (an O(1) error).
+    // An FFT in double has an error growing like ε·log L (~1e-15 here); 1e-12 leaves room for the
+    // twiddle products yet catches a wrong twiddle, root or index (an O(1) error).
     EXPECT_LT(relative_max_error(y, direct_dft(x)), 1e-12) << "L = " << L;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Lengths, MixedRadixAgreement,
-                         ::testing::Values(LengthCase{1400, 7}, LengthCase{700, 7},
-                                           LengthCase{1200, 1}, LengthCase{1100, 11},
-                                           LengthCase{182, 13}, LengthCase{170, 17},
-                                           LengthCase{7, 7}, LengthCase{49, 7},
-                                           LengthCase{1, 1}));
+                         ::testing::Values(LengthCase{1400, {4, 2, 5, 5, 7}},
+                                           LengthCase{700, {4, 5, 5, 7}},
+                                           LengthCase{1200, {4, 4, 3, 5, 5}},
+                                           LengthCase{1100, {4, 5, 5, 11}},
+                                           LengthCase{182, {2, 7, 13}},
+                                           LengthCase{170, {2, 5, 17}}, LengthCase{7, {7}},
+                                           LengthCase{49, {7, 7}}, LengthCase{1, {}}));
 
 TEST(MixedRadixFft, MatchesEigenFftForTheTrackLength) {
   // The track transform (2N = 1400) must be interchangeable with Eigen's: same sign and scaling.
@@ -95,7 +98,7 @@ TEST(MixedRadixFft, MatchesEigenFftForTheTrackLength) {
 }
 
 TEST(MixedRadixFft, IsDeterministic) {
-  // Same input → the same bits (house rule); the scratch buffers carry no state between calls.
+  // Same input → the same bits (house rule); the work buffer carries no state between calls.
   const int L = 1400;
   MixedRadixFft fft(L);
   std::mt19937_64 g(5u);
