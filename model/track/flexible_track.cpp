@@ -83,6 +83,8 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
     mass_[slot_base(s) + ns_ + 1] = p_.ballast.block_mass;
     mass_[slot_base(s) + ns_ + 2] = p_.ballast.block_mass;
   }
+  // A product per coordinate instead of a division (exact for the unit modal masses).
+  inv_mass_ = mass_.cwiseInverse();
 
   for (int h = 0; h < 2; ++h) {
     for (auto* v : {&vz_[h], &vy_[h], &vt_[h], &rz_[h], &ry_[h], &rt_[h]}) v->assign(n_, 0.0);
@@ -329,7 +331,7 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
 
 void FlexibleTrack::accelerations(double t, const ConstVecRef& x, const ConstVecRef& v, VecRef a) {
   generalized_forces(t, x, v, opt_.speed, true, a);
-  a.array() /= mass_.array();
+  a.array() *= inv_mass_.array();
 }
 
 void FlexibleTrack::after_step(double t, VecRef x, VecRef v) {

@@ -138,7 +138,7 @@ class FlexibleTrack final : public TrackModel {
   std::vector<double> sleeper_k_, sleeper_c_;  // kb_ss_ + modal stiffness, cb_ss_; row-major
   Vec kb_int_[2], cb_int_[2];     // coupling of the modes to the left / right block
   double k_shear_ = 0.0, c_shear_ = 0.0;
-  Vec mass_;
+  Vec mass_, inv_mass_;
 
   // Load points: mass-normalized shapes at each point, one column per point.
   std::vector<LoadPoint> points_;
