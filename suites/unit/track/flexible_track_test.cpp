@@ -139,6 +139,63 @@ TEST(FlexibleTrack, FastAndDirectTransformsGiveTheSameForces) {
   EXPECT_LT((a1 - a2).cwiseAbs().maxCoeff(), 1e-10 * a2.cwiseAbs().maxCoeff());
 }
 
+TEST(FlexibleTrack, PadForcesMatchTheRailMotionAtEverySeatForUnequalModeCounts) {
+  // The pad fields are formed in modal space over max(modes) with zeros beyond each family's
+  // count (synthesize_pad_fields); check them, seat by seat, against the rail motion summed
+  // directly (rail_motion_at) and the sleeper's own motion, with three different mode counts.
+  // Speed 0: no convective term, so the direct rates are the modal ones.
+  TrackParameters p;
+  TrackDiscretization d = small_window(18.0, 0);
+  d.modes_lateral = 41;
+  d.modes_vertical = 57;
+  d.modes_torsion = 23;
+  FlexibleTrackOptions o;
+  o.initial_offset = 0.21;
+  FlexibleTrack t(p, d, o);
+  Vec x(t.dofs()), v(t.dofs()), f(t.dofs());
+  std::srand(11);
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    x[i] = 1e-4 * (std::rand() / double(RAND_MAX) - 0.5);
+    v[i] = 1e-2 * (std::rand() / double(RAND_MAX) - 0.5);
+  }
+  t.generalized_forces(0.0, x, v, 0.0, false, f);
+  const auto g = t.window().at(0.0);
+  const auto& fp = p.fastener;
+  const auto& sm = t.sleeper_modes();
+  const int ns = sm.modes();
+  const double y_seat[2] = {0.5 * p.sleeper.length - p.sleeper.rail_seat_offset,
+                            0.5 * p.sleeper.length + p.sleeper.rail_seat_offset};
+  double worst_z = 0.0, worst_y = 0.0, scale_z = 0.0, scale_y = 0.0;
+  for (int n = 0; n < t.sleepers(); ++n) {
+    const int s = t.window().slot(g, n);
+    const Eigen::Index b = t.slot_base(s);
+    const double xi = g.offset + n * p.sleeper.spacing;
+    double fy_expected = -p.sleeper.K_lateral_ballast * x[b + ns] -
+                         p.sleeper.C_lateral_ballast * v[b + ns];
+    for (Rail r : {Rail::left, Rail::right}) {
+      const int h = r == Rail::left ? 0 : 1;
+      const RailMotion m = t.rail_motion_at(r, xi, x, v);
+      double zs = 0.0, zsd = 0.0;
+      for (int j = 0; j < ns; ++j) {
+        zs += sm.shape(j, y_seat[h]) * x[b + j];
+        zsd += sm.shape(j, y_seat[h]) * v[b + j];
+      }
+      const double Rz = fp.K_vertical * (m.z - zs) + fp.C_vertical * (m.zdot - zsd);
+      const double got = t.seat_vertical_forces(r)[n];
+      worst_z = std::max(worst_z, std::abs(got + Rz));
+      scale_z = std::max(scale_z, std::abs(Rz));
+      fy_expected += fp.K_lateral * (m.y - fp.lateral_lever * m.phi - x[b + ns]) +
+                     fp.C_lateral * (m.ydot - fp.lateral_lever * m.phidot - v[b + ns]);
+    }
+    worst_y = std::max(worst_y, std::abs(f[b + ns] - fy_expected));
+    scale_y = std::max(scale_y, std::abs(fy_expected));
+  }
+  // Sums of ~60 modes and a transform of 2N = 60 points: round-off ~1e-14 of the largest force;
+  // a dropped mode, a wrong amplitude or a wrong lever gives an O(1) relative error.
+  EXPECT_LT(worst_z, 1e-10 * scale_z);
+  EXPECT_LT(worst_y, 1e-10 * scale_y);
+}
+
 TEST(FlexibleTrack, UndampedFreeVibrationConservesEnergy) {
   // With every damper set to zero and the track at rest in the window (v = 0), the coupled
   // rail–pad–sleeper–ballast system is conservative: E = ½vᵀMv + ½xᵀKx must stay constant.
