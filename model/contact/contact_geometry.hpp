@@ -29,7 +29,9 @@
 // with one square root, the pose folded into one affine map to the rail frame, rail segment slopes);
 // it only brackets the minima, which the refinement then finds on the splines with the exact trace
 // and cached spline segments, so the result does not depend on the coarse arithmetic beyond round-off.
-// Cost: ≈ 12–15 µs per wheel before this (suites/bench/contact_wheel.cpp); no allocation.
+// Cost of one wheel's contact (geometry + Hertz + creep, suites/bench/contact_wheel.cpp): ≈ 7 µs on
+// the tread, ≈ 9 µs in flange contact (≈ 11–13 µs with the plain trace() coarse pass); no
+// allocation.
 #include <array>
 #include <cstddef>
 #include <vector>
