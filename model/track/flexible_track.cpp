@@ -37,12 +37,9 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
   lat_ = TimoshenkoModalFamily(r.E, r.G, r.rho, r.A, r.I_lateral, r.kappa_lateral, L, my_);
   ver_ = TimoshenkoModalFamily(r.E, r.G, r.rho, r.A, r.I_vertical, r.kappa_vertical, L, mz_);
   tor_ = TorsionModalFamily(r.G, r.K_torsion, r.rho, r.I_polar, L, mt_);
-  lambda_lat_ = wavenumbers(my_, L);
-  lambda_ver_ = wavenumbers(mz_, L);
-  lambda_tor_ = wavenumbers(mt_, L);
-  tr_lat_ = ShiftedSineTransform(n_, my_, L);
-  tr_ver_ = ShiftedSineTransform(n_, mz_, L);
-  tr_tor_ = ShiftedSineTransform(n_, mt_, L);
+  mmax_ = std::max({my_, mz_, mt_});
+  lambda_ = wavenumbers(mmax_, L);
+  tr_ = ShiftedSineTransform(n_, mmax_, L);
   sm_ = SleeperModal(p_.sleeper, ns_);
   window_ = MovingWindow(n_, p_.sleeper.spacing, opt_.initial_offset, opt_.speed);
   last_wraps_ = window_.at(0.0).wraps;
@@ -69,6 +66,14 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
     kb_int_[h] = kp * sm_.half_integral(h);
     cb_int_[h] = cp * sm_.half_integral(h);
   }
+  // Row-major sleeper matrices for the per-step kernel: the modal stiffness joins the ballast's.
+  sleeper_k_.assign(std::size_t(ns_) * ns_, 0.0);
+  sleeper_c_.assign(std::size_t(ns_) * ns_, 0.0);
+  for (int i = 0; i < ns_; ++i)
+    for (int j = 0; j < ns_; ++j) {
+      sleeper_k_[i * ns_ + j] = kb_ss_(i, j) + (i == j ? sm_.stiffness()[i] : 0.0);
+      sleeper_c_[i * ns_ + j] = cb_ss_(i, j);
+    }
   k_shear_ = d_.ballast_shear ? p_.ballast.K_shear : 0.0;
   c_shear_ = d_.ballast_shear ? p_.ballast.C_shear : 0.0;
 
@@ -78,21 +83,17 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
     mass_[slot_base(s) + ns_ + 1] = p_.ballast.block_mass;
     mass_[slot_base(s) + ns_ + 2] = p_.ballast.block_mass;
   }
+  // A product per coordinate instead of a division (exact for the unit modal masses).
+  inv_mass_ = mass_.cwiseInverse();
 
   for (int h = 0; h < 2; ++h) {
-    for (auto* v : {&zr_[h], &zrate_[h], &yr_[h], &yrate_[h], &pr_[h], &prate_[h], &rz_[h],
-                    &ry_[h], &rt_[h]})
-      v->assign(n_, 0.0);
+    for (auto* v : {&vz_[h], &vy_[h], &vt_[h], &rz_[h], &ry_[h], &rt_[h]}) v->assign(n_, 0.0);
+    for (int fam = 0; fam < 3; ++fam) {
+      coef_s_[fam][h].assign(mmax_, 0.0);
+      coef_c_[fam][h].assign(mmax_, 0.0);
+    }
+    modal_f_[h].assign(mmax_, 0.0);
   }
-  const int mmax = std::max({my_, mz_, mt_});
-  for (int h = 0; h < 2; ++h) {
-    coef_s_[h].assign(mmax, 0.0);
-    coef_c_[h].assign(mmax, 0.0);
-    coef_d_[h].assign(mmax, 0.0);
-    modal_f_[h].assign(mmax, 0.0);
-  }
-  fs_.resize(ns_);
-  qs_tmp_.resize(ns_);
   build_preconditioner();
 }
 
@@ -149,27 +150,132 @@ RailMotion FlexibleTrack::rail_motion_at(Rail r, double xi, const ConstVecRef& x
   return m;
 }
 
-void FlexibleTrack::synthesize_rails(ShiftedSineTransform& tr, const Vec& lambda, double amp,
-                                     const Eigen::Index first[2], const ConstVecRef& x,
-                                     const ConstVecRef& v, double speed, double offset,
-                                     std::vector<double>* u, std::vector<double>* rate) {
-  const int m = tr.modes();
-  for (int h = 0; h < 2; ++h) {
-    const double* q = x.data() + first[h];
-    const double* qd = v.data() + first[h];
-    for (int k = 0; k < m; ++k) {
-      coef_d_[h][k] = amp * q[k];
-      coef_s_[h][k] = amp * qd[k];
+void FlexibleTrack::synthesize_pad_fields(const ConstVecRef& x, const ConstVecRef& v, double speed,
+                                          double offset) {
+  // Every pad force is linear in the rail's deflection and rate at the seat, so the combinations
+  // are formed on the modal coefficients (same sine basis for all three families) and only three
+  // fields per rail are synthesized instead of six (z, ż, y, ẏ, φ, φ̇): three transforms per step
+  // for both rails instead of six. Modes beyond a family's count have zero coefficients.
+  const auto& fp = p_.fastener;
+  const double kv = fp.K_vertical, cv = fp.C_vertical, kl = fp.K_lateral, cl = fp.C_lateral;
+  const double e2 = fp.pad_half_spacing * fp.pad_half_spacing, lever = fp.lateral_lever;
+  const double az = ver_.shape_amplitude(), ay = lat_.shape_amplitude(),
+               at = tor_.shape_amplitude();
+  for (Rail r : {Rail::left, Rail::right}) {
+    const int h = idx(r);
+    const double* qz = x.data() + vertical_q(r);
+    const double* qzd = v.data() + vertical_q(r);
+    const double* qy = x.data() + lateral_q(r);
+    const double* qyd = v.data() + lateral_q(r);
+    const double* qt = x.data() + torsion_q(r);
+    const double* qtd = v.data() + torsion_q(r);
+    double* sz = coef_s_[0][h].data();
+    double* cz = coef_c_[0][h].data();
+    double* sy = coef_s_[1][h].data();
+    double* cy = coef_c_[1][h].data();
+    double* st = coef_s_[2][h].data();
+    double* ct = coef_c_[2][h].data();
+    for (int k = 0; k < mmax_; ++k) {
+      // Mode k's deflection and rate amplitudes at the seat (rate without the convective part).
+      const double z = k < mz_ ? az * qz[k] : 0.0, zd = k < mz_ ? az * qzd[k] : 0.0;
+      const double y = k < my_ ? ay * qy[k] : 0.0, yd = k < my_ ? ay * qyd[k] : 0.0;
+      const double p = k < mt_ ? at * qt[k] : 0.0, pd = k < mt_ ? at * qtd[k] : 0.0;
       // ∂w/∂t − v·∂w/∂ξ with ∂/∂ξ sin(λξ) = λ·cos(λξ) (DESIGN §6: the convective part is kept).
-      coef_c_[h][k] = -speed * amp * lambda[k] * q[k];
+      const double conv = -speed * lambda_[k];
+      const double stretch = y - lever * p, stretch_d = yd - lever * pd;  // y − h·φ (DESIGN §6)
+      sz[k] = kv * z + cv * zd;
+      cz[k] = cv * conv * z;
+      sy[k] = kl * stretch + cl * stretch_d;
+      cy[k] = cl * conv * stretch;
+      st[k] = e2 * (kv * p + cv * pd);
+      ct[k] = e2 * cv * conv * p;
     }
   }
-  tr.synthesize_pair(coef_d_[0].data(), nullptr, coef_d_[1].data(), nullptr, offset, u[0].data(),
-                     u[1].data(), opt_.transform);
-  const bool conv = speed != 0.0;
-  tr.synthesize_pair(coef_s_[0].data(), conv ? coef_c_[0].data() : nullptr, coef_s_[1].data(),
-                     conv ? coef_c_[1].data() : nullptr, offset, rate[0].data(), rate[1].data(),
-                     opt_.transform);
+  const bool moving = speed != 0.0;
+  auto synth = [&](int fam, std::vector<double>* out) {
+    tr_.synthesize_pair(coef_s_[fam][0].data(), moving ? coef_c_[fam][0].data() : nullptr,
+                        coef_s_[fam][1].data(), moving ? coef_c_[fam][1].data() : nullptr, offset,
+                        out[0].data(), out[1].data(), opt_.transform);
+  };
+  synth(0, vz_);
+  synth(1, vy_);
+  synth(2, vt_);
+}
+
+template <int NS>
+void FlexibleTrack::sleeper_forces(const MovingWindow::Geometry& g, const ConstVecRef& x,
+                                   const ConstVecRef& v, VecRef f) {
+  // NS > 0: the mode count known at compile time (loops unrolled); NS = 0: ns_ at run time.
+  const int ns = NS > 0 ? NS : ns_;
+  const auto& fp = p_.fastener;
+  const auto& bp = p_.ballast;
+  const double lever = fp.lateral_lever;
+  const double* K = sleeper_k_.data();  // row-major ns × ns, see the constructor
+  const double* C = sleeper_c_.data();
+  const double* seat[2] = {seat_shape_[0].data(), seat_shape_[1].data()};
+  const double* kbi[2] = {kb_int_[0].data(), kb_int_[1].data()};
+  const double* cbi[2] = {cb_int_[0].data(), cb_int_[1].data()};
+  const double* X = x.data();
+  const double* V = v.data();
+  double* F = f.data();
+  int s_next = window_.slot(g, 0), s_prev = -1;
+  for (int n = 0; n < n_; ++n) {
+    const int s = s_next;
+    s_next = n < n_ - 1 ? window_.slot(g, n + 1) : -1;
+    const Eigen::Index b = slot_base(s);
+    const double* qs = X + b;
+    const double* qsd = V + b;
+    const double Ys = X[b + ns], Ysd = V[b + ns];
+    const double Zb[2] = {X[b + ns + 1], X[b + ns + 2]};
+    const double Zbd[2] = {V[b + ns + 1], V[b + ns + 2]};
+    // Modal displacements and rates at the seats and the half-support integrals.
+    double zs[2] = {0.0, 0.0}, zsd[2] = {0.0, 0.0}, ks[2] = {0.0, 0.0}, cs[2] = {0.0, 0.0};
+    for (int j = 0; j < ns; ++j)
+      for (int h = 0; h < 2; ++h) {
+        zs[h] += seat[h][j] * qs[j];
+        zsd[h] += seat[h][j] * qsd[j];
+        ks[h] += kbi[h][j] * qs[j];
+        cs[h] += cbi[h][j] * qsd[j];
+      }
+    double Rz[2];
+    double fY = -p_.sleeper.K_lateral_ballast * Ys - p_.sleeper.C_lateral_ballast * Ysd;
+    for (int h = 0; h < 2; ++h) {
+      // Fastener, vertical: the pair moves with the rail at the seat (vz_, the rail-side part
+      // from synthesize_pad_fields), the sleeper at the seat.
+      Rz[h] = vz_[h][n] - fp.K_vertical * zs[h] - fp.C_vertical * zsd[h];
+      // The pair at ±e restrains roll: moment K_pv·e²·φ + C_pv·e²·φ̇ (two springs of K_pv/2).
+      const double Mpair = vt_[h][n];
+      // Fastener, lateral, h below the torsion centre: stretch y − h·φ − Y_s (DESIGN §6).
+      const double Fy = vy_[h][n] - fp.K_lateral * Ys - fp.C_lateral * Ysd;
+      fY += Fy;
+      rz_[h][n] = -Rz[h];
+      ry_[h][n] = -Fy;
+      rt_[h][n] = -Mpair + lever * Fy;
+    }
+    // Sleeper modes: elastic modal stiffness and distributed ballast support (Eq. (16)), the
+    // blocks under both halves and the two pads.
+    for (int i = 0; i < ns; ++i) {
+      double fi = 0.0;
+      for (int j = 0; j < ns; ++j) fi -= K[i * ns + j] * qs[j] + C[i * ns + j] * qsd[j];
+      for (int h = 0; h < 2; ++h) fi += kbi[h][i] * Zb[h] + cbi[h][i] * Zbd[h] + Rz[h] * seat[h][i];
+      F[b + i] = fi;
+    }
+    F[b + ns] = fY;
+    // Ballast blocks (Eqs. (19)–(20)): support from the sleeper half, subgrade, shear to the
+    // neighbours along the track (a fixed block beyond each window end) and across.
+    for (int h = 0; h < 2; ++h) {
+      double fb = ks[h] - bp.K_sleeper * Zb[h] + cs[h] - bp.C_sleeper * Zbd[h];
+      fb -= bp.K_subgrade * Zb[h] + bp.C_subgrade * Zbd[h];
+      const double zr = s_prev >= 0 ? X[slot_base(s_prev) + ns + 1 + h] : 0.0;
+      const double zrd = s_prev >= 0 ? V[slot_base(s_prev) + ns + 1 + h] : 0.0;
+      const double zf = s_next >= 0 ? X[slot_base(s_next) + ns + 1 + h] : 0.0;
+      const double zfd = s_next >= 0 ? V[slot_base(s_next) + ns + 1 + h] : 0.0;
+      fb -= k_shear_ * ((Zb[h] - zr) + (Zb[h] - zf) + (Zb[h] - Zb[1 - h]));
+      fb -= c_shear_ * ((Zbd[h] - zrd) + (Zbd[h] - zfd) + (Zbd[h] - Zbd[1 - h]));
+      F[b + ns + 1 + h] = fb;
+    }
+    s_prev = s;
+  }
 }
 
 void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const ConstVecRef& v,
@@ -189,82 +295,22 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
   }
 
   if (opt_.supported) {
-    {
-      const Eigen::Index vq[2] = {vertical_q(Rail::left), vertical_q(Rail::right)};
-      const Eigen::Index lq[2] = {lateral_q(Rail::left), lateral_q(Rail::right)};
-      const Eigen::Index tq[2] = {torsion_q(Rail::left), torsion_q(Rail::right)};
-      synthesize_rails(tr_ver_, lambda_ver_, ver_.shape_amplitude(), vq, x, v, speed, g.offset, zr_,
-                       zrate_);
-      synthesize_rails(tr_lat_, lambda_lat_, lat_.shape_amplitude(), lq, x, v, speed, g.offset, yr_,
-                       yrate_);
-      synthesize_rails(tr_tor_, lambda_tor_, tor_.shape_amplitude(), tq, x, v, speed, g.offset, pr_,
-                       prate_);
-    }
-    const auto& fp = p_.fastener;
-    const auto& bp = p_.ballast;
-    const double e2 = fp.pad_half_spacing * fp.pad_half_spacing;
-    const double lever = fp.lateral_lever;
-    for (int n = 0; n < n_; ++n) {
-      const int s = window_.slot(g, n);
-      const Eigen::Index b = slot_base(s);
-      const auto qs = x.segment(b, ns_);
-      const auto qsd = v.segment(b, ns_);
-      const double Ys = x[b + ns_], Ysd = v[b + ns_];
-      const double Zb[2] = {x[b + ns_ + 1], x[b + ns_ + 2]};
-      const double Zbd[2] = {v[b + ns_ + 1], v[b + ns_ + 2]};
-      // Sleeper: elastic modal stiffness, distributed ballast support (Eq. (16)).
-      fs_.noalias() = -kb_ss_ * qs;
-      fs_.noalias() -= cb_ss_ * qsd;
-      fs_ -= sm_.stiffness().cwiseProduct(qs);
-      double fY = -p_.sleeper.K_lateral_ballast * Ys - p_.sleeper.C_lateral_ballast * Ysd;
-      for (int h = 0; h < 2; ++h) {
-        fs_ += (kb_int_[h] * Zb[h] + cb_int_[h] * Zbd[h]);
-        // Fastener, vertical: the pair moves with the rail at the seat; the sleeper at the seat.
-        const double zs = seat_shape_[h].dot(qs), zsd = seat_shape_[h].dot(qsd);
-        const double Rz = fp.K_vertical * (zr_[h][n] - zs) + fp.C_vertical * (zrate_[h][n] - zsd);
-        // The pair at ±e restrains roll: moment K_pv·e²·φ + C_pv·e²·φ̇ (two springs of K_pv/2).
-        const double Mpair = fp.K_vertical * e2 * pr_[h][n] + fp.C_vertical * e2 * prate_[h][n];
-        // Fastener, lateral, h below the torsion centre: stretch y − h·φ − Y_s (DESIGN §6).
-        const double Fy = fp.K_lateral * (yr_[h][n] - lever * pr_[h][n] - Ys) +
-                          fp.C_lateral * (yrate_[h][n] - lever * prate_[h][n] - Ysd);
-        fs_ += Rz * seat_shape_[h];
-        fY += Fy;
-        rz_[h][n] = -Rz;
-        ry_[h][n] = -Fy;
-        rt_[h][n] = -Mpair + lever * Fy;
-      }
-      f.segment(b, ns_) = fs_;
-      f[b + ns_] = fY;
-      // Ballast blocks (Eqs. (19)–(20)): support from the sleeper half, subgrade, shear to the
-      // neighbours along the track (a fixed block beyond each window end) and across.
-      const int s_rear = n > 0 ? window_.slot(g, n - 1) : -1;
-      const int s_front = n < n_ - 1 ? window_.slot(g, n + 1) : -1;
-      for (int h = 0; h < 2; ++h) {
-        double fb = kb_int_[h].dot(qs) - bp.K_sleeper * Zb[h] + cb_int_[h].dot(qsd) -
-                    bp.C_sleeper * Zbd[h];
-        fb -= bp.K_subgrade * Zb[h] + bp.C_subgrade * Zbd[h];
-        const double zr = s_rear >= 0 ? x[slot_base(s_rear) + ns_ + 1 + h] : 0.0;
-        const double zrd = s_rear >= 0 ? v[slot_base(s_rear) + ns_ + 1 + h] : 0.0;
-        const double zf = s_front >= 0 ? x[slot_base(s_front) + ns_ + 1 + h] : 0.0;
-        const double zfd = s_front >= 0 ? v[slot_base(s_front) + ns_ + 1 + h] : 0.0;
-        fb -= k_shear_ * ((Zb[h] - zr) + (Zb[h] - zf) + (Zb[h] - Zb[1 - h]));
-        fb -= c_shear_ * ((Zbd[h] - zrd) + (Zbd[h] - zfd) + (Zbd[h] - Zbd[1 - h]));
-        f[b + ns_ + 1 + h] = fb;
-      }
-    }
+    synthesize_pad_fields(x, v, speed, g.offset);
+    // The six sleeper modes of the default discretization get an unrolled kernel.
+    if (ns_ == 6) sleeper_forces<6>(g, x, v, f);
+    else sleeper_forces<0>(g, x, v, f);
     // Pad reactions back onto the rail modes: the transposed transform.
-    auto add = [&](ShiftedSineTransform& tr, std::vector<double>* rr, double amp,
-                   Eigen::Index iL, Eigen::Index iR, int m) {
-      tr.adjoint_pair(rr[0].data(), rr[1].data(), g.offset, modal_f_[0].data(), modal_f_[1].data(),
+    auto add = [&](std::vector<double>* rr, double amp, Eigen::Index iL, Eigen::Index iR, int m) {
+      tr_.adjoint_pair(rr[0].data(), rr[1].data(), g.offset, modal_f_[0].data(), modal_f_[1].data(),
                       opt_.transform);
       for (int k = 0; k < m; ++k) {
         f[iL + k] += amp * modal_f_[0][k];
         f[iR + k] += amp * modal_f_[1][k];
       }
     };
-    add(tr_ver_, rz_, ver_.shape_amplitude(), vertical_q(Rail::left), vertical_q(Rail::right), mz_);
-    add(tr_lat_, ry_, lat_.shape_amplitude(), lateral_q(Rail::left), lateral_q(Rail::right), my_);
-    add(tr_tor_, rt_, tor_.shape_amplitude(), torsion_q(Rail::left), torsion_q(Rail::right), mt_);
+    add(rz_, ver_.shape_amplitude(), vertical_q(Rail::left), vertical_q(Rail::right), mz_);
+    add(ry_, lat_.shape_amplitude(), lateral_q(Rail::left), lateral_q(Rail::right), my_);
+    add(rt_, tor_.shape_amplitude(), torsion_q(Rail::left), torsion_q(Rail::right), mt_);
   } else {
     // Rails alone: the sleeper coordinates are inert (they stay in their initial state).
     f.segment(sleeper_base_, dofs_ - sleeper_base_).setZero();
@@ -285,7 +331,7 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
 
 void FlexibleTrack::accelerations(double t, const ConstVecRef& x, const ConstVecRef& v, VecRef a) {
   generalized_forces(t, x, v, opt_.speed, true, a);
-  a.array() /= mass_.array();
+  a.array() *= inv_mass_.array();
 }
 
 void FlexibleTrack::after_step(double t, VecRef x, VecRef v) {

@@ -8,11 +8,10 @@ namespace ttdyn::track {
 
 ShiftedSineTransform::ShiftedSineTransform(int points, int modes, double length)
     : n_(points), m_(modes), length_(length), twiddle_(modes), buf_in_(2 * points),
-      buf_out_(2 * points), buf_aux_(2 * points) {
+      buf_out_(2 * points) {
   if (points < 1 || modes < 1 || !(length > 0.0))
     throw std::invalid_argument("ShiftedSineTransform: points, modes and length must be positive");
-  // Build the FFT plan now so the first step does not allocate.
-  fft_.fwd(buf_out_.data(), buf_in_.data(), 2 * n_);
+  fft_ = MixedRadixFft(2 * n_);  // plans and scratch now, so the first step does not allocate
 }
 
 void ShiftedSineTransform::compute_twiddles(double offset) {
@@ -47,9 +46,8 @@ void ShiftedSineTransform::synthesize(const double* s, const double* c, double o
     return;
   }
   compute_twiddles(offset);
-  const int L = 2 * n_;
   fold(s, c, buf_in_);
-  fft_.fwd(buf_out_.data(), buf_in_.data(), L);
+  fft_.fwd(buf_out_.data(), buf_in_.data());
   for (int n = 0; n < n_; ++n) u[n] = buf_out_[n].real();
 }
 
@@ -75,16 +73,22 @@ void ShiftedSineTransform::synthesize_pair(const double* s1, const double* c1, c
   }
   compute_twiddles(offset);
   const int L = 2 * n_;
-  fold(s1, c1, buf_in_);
-  fold(s2, c2, buf_aux_);
   // Hermitian parts: Re(fwd(x))_n = fwd(h)_n with h_j = (x_j + conj(x_{L−j}))/2, a real output;
-  // h1 + i·h2 then transforms to u1 + i·u2.
-  const std::complex<double> I(0.0, 1.0);
-  auto herm = [&](const std::vector<std::complex<double>>& x, int j) {
-    return 0.5 * (x[j] + std::conj(x[j == 0 ? 0 : L - j]));
-  };
-  for (int j = 0; j < L; ++j) buf_out_[j] = herm(buf_in_, j) + I * herm(buf_aux_, j);
-  fft_.fwd(buf_in_.data(), buf_out_.data(), L);
+  // h1 + i·h2 then transforms to u1 + i·u2. The folded coefficient x_j of mode k (j = k mod L)
+  // enters h at j as x_j/2 and at L − j as conj(x_j)/2, so both inputs are folded straight into
+  // one buffer (no separate fold and symmetrization passes).
+  std::fill(buf_out_.begin(), buf_out_.end(), std::complex<double>(0.0, 0.0));
+  for (int k = 1; k <= m_; ++k) {
+    const int j = k % L, jm = j == 0 ? 0 : L - j;
+    const double tr = twiddle_[k - 1].real(), ti = twiddle_[k - 1].imag();
+    // x = conj((c − i·s)·τ)/2 for each input, as in fold().
+    const double ca = c1 ? c1[k - 1] : 0.0, cb = c2 ? c2[k - 1] : 0.0;
+    const double a1 = 0.5 * (ca * tr + s1[k - 1] * ti), b1 = 0.5 * (s1[k - 1] * tr - ca * ti);
+    const double a2 = 0.5 * (cb * tr + s2[k - 1] * ti), b2 = 0.5 * (s2[k - 1] * tr - cb * ti);
+    buf_out_[j] += std::complex<double>(a1 - b2, b1 + a2);    // x1 + i·x2
+    buf_out_[jm] += std::complex<double>(a1 + b2, a2 - b1);   // conj(x1) + i·conj(x2)
+  }
+  fft_.fwd(buf_in_.data(), buf_out_.data());
   for (int n = 0; n < n_; ++n) {
     u1[n] = buf_in_[n].real();
     u2[n] = buf_in_[n].imag();
@@ -102,16 +106,17 @@ void ShiftedSineTransform::adjoint_pair(const double* r1, const double* r2, doub
   const int L = 2 * n_;
   for (int n = 0; n < n_; ++n) buf_in_[n] = std::complex<double>(r1[n], r2[n]);
   for (int n = n_; n < L; ++n) buf_in_[n] = std::complex<double>(0.0, 0.0);
-  fft_.fwd(buf_out_.data(), buf_in_.data(), L);
+  fft_.fwd(buf_out_.data(), buf_in_.data());
   // Z = R1 + i·R2 with R1, R2 spectra of real inputs: R1_j = (Z_j + conj Z_{−j})/2,
   // R2_j = (Z_j − conj Z_{−j})/(2i).
+  // In real arithmetic with z = Z_j, w = Z_{−j}: R1 = ((z_r + w_r) + i(z_i − w_i))/2,
+  // R2 = ((z_i + w_i) + i(w_r − z_r))/2, and Im(τ·conj(R)) = τ_i·R_r − τ_r·R_i.
   for (int k = 1; k <= m_; ++k) {
     const int j = k % L;
-    const std::complex<double> z = buf_out_[j], zc = std::conj(buf_out_[j == 0 ? 0 : L - j]);
-    const std::complex<double> R1 = 0.5 * (z + zc);
-    const std::complex<double> R2 = std::complex<double>(0.0, -0.5) * (z - zc);
-    f1[k - 1] = (twiddle_[k - 1] * std::conj(R1)).imag();
-    f2[k - 1] = (twiddle_[k - 1] * std::conj(R2)).imag();
+    const std::complex<double> z = buf_out_[j], w = buf_out_[j == 0 ? 0 : L - j];
+    const double tr = twiddle_[k - 1].real(), ti = twiddle_[k - 1].imag();
+    f1[k - 1] = 0.5 * (ti * (z.real() + w.real()) - tr * (z.imag() - w.imag()));
+    f2[k - 1] = 0.5 * (ti * (z.imag() + w.imag()) - tr * (w.real() - z.real()));
   }
 }
 
@@ -132,7 +137,7 @@ void ShiftedSineTransform::adjoint(const double* r, double offset, double* f,
   const int L = 2 * n_;
   for (int n = 0; n < n_; ++n) buf_in_[n] = std::complex<double>(r[n], 0.0);
   for (int n = n_; n < L; ++n) buf_in_[n] = std::complex<double>(0.0, 0.0);
-  fft_.fwd(buf_out_.data(), buf_in_.data(), L);
+  fft_.fwd(buf_out_.data(), buf_in_.data());
   // fwd gives Σ_n r_n e^{−2πi jn/L}; its conjugate is Σ_n r_n e^{+iπjn/N}.
   for (int k = 1; k <= m_; ++k)
     f[k - 1] = (twiddle_[k - 1] * std::conj(buf_out_[k % L])).imag();

@@ -13,11 +13,12 @@
 // A direct O(N·M) summation with std::sin/std::cos is kept for tests and the benchmark.
 //
 // Twiddles come from a rotation recurrence re-seeded with exact sincos every 64 modes, so their
-// error stays below ~1e-14. Nothing allocates after construction.
+// error stays below ~1e-14. Nothing allocates after construction. The FFT is mixed_radix_fft.hpp
+// (a Stockham mixed-radix FFT with hand-written butterflies, ≈ 3.5× kissfft at 2N = 1400).
 #include <complex>
 #include <vector>
 
-#include <unsupported/Eigen/FFT>
+#include "model/track/mixed_radix_fft.hpp"
 
 namespace ttdyn::track {
 
@@ -55,8 +56,8 @@ class ShiftedSineTransform {
   double twiddle_offset_ = -1.0;
   int n_ = 0, m_ = 0;
   double length_ = 0.0;
-  std::vector<std::complex<double>> twiddle_, buf_in_, buf_out_, buf_aux_;
-  Eigen::FFT<double> fft_;
+  std::vector<std::complex<double>> twiddle_, buf_in_, buf_out_;
+  MixedRadixFft fft_;  // length 2N
 };
 
 }  // namespace ttdyn::track
