@@ -5,3 +5,7 @@ add_library(ttdyn_model STATIC ${TTDYN_MODEL_SOURCES})
 target_include_directories(ttdyn_model PUBLIC "${TTDYN_SOURCE_ROOT}")
 target_link_libraries(ttdyn_model PUBLIC Eigen3::Eigen PRIVATE ttdyn::warnings)
 add_library(ttdyn::model ALIAS ttdyn_model)
+# The train's car and connection loops carry OpenMP annotations (model/system/train.cpp); the
+# thread count is set by model/system/threads.hpp (default 1). libgomp comes with Debian's gcc.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(ttdyn_model PUBLIC OpenMP::OpenMP_CXX)

@@ -51,6 +51,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   const contact::WheelRailContactResult& result(int wheelset, int side) const {
     return results_[wheelset][side];
   }
+  int wheelsets() const { return static_cast<int>(rails_.size()); }
   double static_height_offset() const { return z0_; }
   double static_rolling_radius() const { return rolling_radius_; }
 

@@ -13,7 +13,8 @@ Train::Train(const std::vector<vehicle::VehicleParameters>& cars, const track::A
   if (cars.empty()) throw std::invalid_argument("train: the formation has no cars");
   if (contacts.size() != cars.size())
     throw std::invalid_argument("train: one contact model per car is required");
-  if (!(intercar.car_centre_spacing > 0.0))
+  // The spacing is needed only to place a second car (a one-car train has no connections).
+  if (cars.size() > 1 && !(intercar.car_centre_spacing > 0.0))
     throw std::invalid_argument("train: intercar.geometry.car_centre_spacing must be > 0");
   const int n = static_cast<int>(cars.size());
   for (int k = 0; k < n; ++k) {
@@ -46,7 +47,10 @@ coupling::CarBodyMotion Train::body_motion(int car, Eigen::Ref<const Vec> x,
 
 void Train::update_connections(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v) {
   // (1) Each connection reads two car bodies and writes only its own buffer.
+  // Parallel over connections (OpenMP, schedule(static)): no shared writes, so the result does
+  // not depend on the thread count (issue 5).
   const int nc = connections();
+#pragma omp parallel for schedule(static) if (nc > 1)
   for (int k = 0; k < nc; ++k) {
     const double s_front = car_centre(k, t), s_rear = car_centre(k + 1, t);
     const coupling::ConnectionFrame fr =
@@ -71,8 +75,12 @@ void Train::update_connections(double t, Eigen::Ref<const Vec> x, Eigen::Ref<con
 void Train::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
                           Eigen::Ref<Vec> a) {
   update_connections(t, x, v);
-  // (3) Each car on its own segment.
-  for (int k = 0; k < cars(); ++k) {
+  // (3) Each car on its own segment, in parallel (OpenMP, schedule(static)): a car writes only
+  // its own state segment, its own body loads and its own contact slots (wheelsets 4k..4k+3 of
+  // a shared ProfileWheelsetContact), so any thread count gives the same bits.
+  const int n = cars();
+#pragma omp parallel for schedule(static) if (n > 1)
+  for (int k = 0; k < n; ++k) {
     const Eigen::Index o = offset_[k], n = cars_[k]->size();
     cars_[k]->accelerations(t, x.segment(o, n), v.segment(o, n), a.segment(o, n));
   }

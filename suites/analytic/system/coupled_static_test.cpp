@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "model/system/coupled_vehicle_track.hpp"
+#include "model/system/coupled_train_track.hpp"
 #include "model/track/equivalent_track.hpp"
 #include "model/track/flexible_track.hpp"
 #include "tools/harness/case/case_file.hpp"
@@ -42,21 +42,21 @@ double mean_wheelset_z(const Static& st) {
 TEST(CoupledStatic, FlexibleTrackWheelLoadsAreP0AndSumToTheWeight) {
   const Static st = solve("flexible");
   ASSERT_TRUE(st.r.converged);
-  const double weight = st.s->car->weight();
+  const double weight = st.s->car().weight();
   double sum = 0.0;
   for (int k = 0; k < 4; ++k)
     for (int s = 0; s < 2; ++s) {
       // Issue 8: 64.7 kN within 0.5 % (the pitch of the car body shares the load unevenly by a
       // few 1e-4 only; the rail stiffness under the wheels does not change a statically
       // determinate-enough load split noticeably).
-      EXPECT_NEAR(st.r.wheel_loads[k][s] / 64.7e3, 1.0, 5e-3) << "ws" << k + 1 << " side " << s;
-      sum += st.r.wheel_loads[k][s];
+      EXPECT_NEAR(st.r.wheel_loads[0][k][s] / 64.7e3, 1.0, 5e-3) << "ws" << k + 1 << " side " << s;
+      sum += st.r.wheel_loads[0][k][s];
     }
   // The car's Newton bound 1e-9 per body limits the sum to ~1e-8 of the weight.
   EXPECT_NEAR(sum / weight, 1.0, 1e-8);
   // The car solve's own bound, and the consistency re-evaluation on the final rails (which the
   // last car solve used: the rails changed by ≤ 1e-10 m since).
-  EXPECT_LE(st.r.car.max_relative_residual, st.r.car.bound);
+  EXPECT_LE(st.r.cars[0].max_relative_residual, st.r.cars[0].bound);
   EXPECT_LE(st.r.car_relative_residual, 1e-6);
   EXPECT_LE(st.r.track.relative_residual, 1e-8);
   EXPECT_GE(st.r.iterations, 2);
@@ -99,14 +99,14 @@ TEST(CoupledStatic, RailDeflectionUnderTheWheelsMatchesTheTrackAlone) {
   eq.set_load_points(pts);
   for (int k = 0; k < 4; ++k)
     for (int s = 0; s < 2; ++s) {
-      const double z = st.r.rails[k][s].z;
+      const double z = st.r.rails[0][k][s].z;
       const double z_alone = alone.rail_motion(2 * k + s, x, v).z;
       // Same static solver and loads: agreement to the iterative solver's tolerance.
       EXPECT_NEAR(z / z_alone, 1.0, 1e-6) << "ws" << k + 1 << " side " << s;
       // Order of magnitude of DESIGN §10.4 (≈ 1 mm under a 64.7 kN wheel on this track).
       EXPECT_GT(z, 0.5e-3);
       EXPECT_LT(z, 2.0e-3);
-      const double z_eq = st.r.wheel_loads[k][s] / eq.vertical_stiffness(2 * k + s);
+      const double z_eq = st.r.wheel_loads[0][k][s] / eq.vertical_stiffness(2 * k + s);
       EXPECT_NEAR(z / z_eq, 1.0, 0.05) << "ws" << k + 1 << " side " << s;
     }
 }
@@ -120,9 +120,9 @@ TEST(CoupledStatic, WheelDeflectionOrderingRigidEquivalentFlexible) {
   double rail_f = 0.0, rail_e = 0.0;
   for (int k = 0; k < 4; ++k)
     for (int s = 0; s < 2; ++s) {
-      rail_f += flex.r.rails[k][s].z / 8.0;
-      rail_e += eq.r.rails[k][s].z / 8.0;
-      EXPECT_EQ(rigid.r.rails[k][s].z, 0.0);
+      rail_f += flex.r.rails[0][k][s].z / 8.0;
+      rail_e += eq.r.rails[0][k][s].z / 8.0;
+      EXPECT_EQ(rigid.r.rails[0][k][s].z, 0.0);
     }
   EXPECT_LT(zr, ze);
   EXPECT_LT(zr, zf);

@@ -1,4 +1,4 @@
-// The coupled car–track system (model/system/coupled_vehicle_track.hpp): no allocation per
+// The coupled car–track system (model/system/coupled_train_track.hpp; VTM = its one-car formation): no allocation per
 // integrator step, bit-identical repeated runs, the rigid track reproducing the car alone, and the
 // load points placed in the window as DESIGN §6 asks. This file replaces the global operator new
 // of unit_system with a counting one (read only around the calls under test).
@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "model/integrator/zhai_explicit.hpp"
-#include "model/system/coupled_vehicle_track.hpp"
+#include "model/system/coupled_train_track.hpp"
 #include "model/vehicle/static_equilibrium.hpp"
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
@@ -70,10 +70,10 @@ TEST(CoupledSystem, TwoRunsAreBitIdentical) {
 TEST(CoupledSystem, RigidTrackReproducesTheCarAlone) {
   auto s = setup("rigid", "V1v-quick.toml");
   ASSERT_EQ(s->system->track_size(), 0);
-  const auto car_static = vehicle::solve_static_equilibrium(*s->car);
-  integrator::ZhaiExplicit integ(s->car->size(), s->dt);
-  integ.initialize(*s->car, 0.0, car_static.x, Eigen::VectorXd::Zero(s->car->size()));
-  for (int n = 0; n < 1000; ++n) integ.step(*s->car);
+  const auto car_static = vehicle::solve_static_equilibrium(s->car());
+  integrator::ZhaiExplicit integ(s->car().size(), s->dt);
+  integ.initialize(s->car(), 0.0, car_static.x, Eigen::VectorXd::Zero(s->car().size()));
+  for (int n = 0; n < 1000; ++n) integ.step(s->car());
   const Eigen::VectorXd coupled = run(*s, 1000);
   ASSERT_EQ(coupled.size(), integ.x().size());
   for (Eigen::Index i = 0; i < coupled.size(); ++i) EXPECT_EQ(coupled[i], integ.x()[i]) << i;
@@ -86,7 +86,7 @@ TEST(CoupledSystem, LoadPointsFollowThePlacementRule) {
   const auto& sys = *s->system;
   const double l = 150.0, clear = 65.0;  // V1v-quick: window_length, front_clearance
   EXPECT_DOUBLE_EQ(sys.load_point(0), l - clear);
-  const auto& b = s->car->bodies();
+  const auto& b = s->car().bodies();
   for (int k = 1; k < 4; ++k)
     EXPECT_NEAR(sys.load_point(0) - sys.load_point(k),
                 b[vehicle::Car::wheelset(0)].s_offset - b[vehicle::Car::wheelset(k)].s_offset,

@@ -27,7 +27,8 @@ const std::vector<CaseKind>& case_kinds();
 RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt);
 void validate_quarter_car_case(const LoadedCase& c);
 
-// One car (VTM) on the profile contact, rigid track (vehicle_case.cpp).
+// A formation of N cars (VTM: one) on the profile contact, rigid / equivalent / flexible track
+// (vehicle_case.cpp).
 RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt);
 void validate_vehicle_case(const LoadedCase& c);
 

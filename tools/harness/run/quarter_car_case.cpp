@@ -11,6 +11,7 @@
 #include "model/vehicle/quarter_car.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/run/case_kinds.hpp"
+#include "tools/harness/run/progress.hpp"
 
 namespace ttdyn::harness {
 namespace {
@@ -115,12 +116,15 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions&) {
     rec.push(row);
   };
   record();
+  Progress progress(c.id.c_str(), steps, speed * dt);
   const auto t_loop = std::chrono::steady_clock::now();
   for (long n = 1; n <= steps; ++n) {
     integ.step(model);
     if (rec.due(n)) record();
+    progress.update(n);
   }
   const auto t_end = std::chrono::steady_clock::now();
+  progress.finish();
 
   RunOutput out;
   out.info.setup_s = std::chrono::duration<double>(t_loop - t_setup).count();

@@ -1,16 +1,21 @@
-// Runner of case.kind = "vehicle" (issues 4, 8): a car through the profile contact on the rigid,
-// equivalent or flexible track, one coupled system (model/system/coupled_vehicle_track.hpp).
+// Runner of case.kind = "vehicle" (issues 4, 5, 8): a formation of N cars (VTM: N = 1) through the
+// profile contact on the rigid, equivalent or flexible track, one coupled system
+// (model/system/coupled_train_track.hpp).
 #include "tools/harness/run/vehicle_case.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "model/contact/wheel_rail_pair.hpp"
 #include "model/integrator/zhai_explicit.hpp"
-#include "model/system/coupled_vehicle_track.hpp"
+#include "model/system/coupled_train_track.hpp"
+#include "model/system/threads.hpp"
+#include "model/system/train.hpp"
 #include "model/system/profile_wheelset_contact.hpp"
 #include "model/track/equivalent_track.hpp"
 #include "model/track/alignment.hpp"
@@ -20,9 +25,11 @@
 #include "tools/harness/excitation/irregularity_loader.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/params/contact_params.hpp"
+#include "tools/harness/params/intercar_params.hpp"
 #include "tools/harness/params/track_params.hpp"
 #include "tools/harness/params/vehicle_params.hpp"
 #include "tools/harness/run/case_kinds.hpp"
+#include "tools/harness/run/progress.hpp"
 
 namespace ttdyn::harness {
 namespace {
@@ -97,6 +104,24 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   s->s0 = t.number_or("run.start", 0.0);
   s->rate = t.number("output.rate_hz", Range::positive());
   s->floor_height = t.number("output.floor_height", Range::positive());
+  // Formation (issue 5): formation.cars identical cars of the `vehicle` set, joined by the
+  // `intercar` set (car-centre spacing from it). No [formation]: one car (VTM). The intercar set
+  // is read whenever its slot is present, so `--set formation.cars=1` on a train case leaves no
+  // key unread.
+  s->cars = static_cast<int>(t.integer_or("formation.cars", 1, Range::between(1, 64)));
+  const bool has_intercar = !t.keys_under("intercar").empty();
+  if (has_intercar) s->intercar = load_intercar_parameters(t);
+  if (s->cars > 1 && !has_intercar)
+    throw InputError(fmt::format("{}: a formation of {} cars needs the inter-car connections: add "
+                                 "intercar = \"crh380a-intercar\" to [parameter_sets]",
+                                 t.where("formation.cars"), s->cars));
+  // Car-loop threads (OpenMP; results do not depend on it): run.threads, else OMP_NUM_THREADS,
+  // else 1 (the machine may be shared; DESIGN §13 asks for one-core numbers).
+  if (t.has("run.threads")) {
+    s->threads = static_cast<int>(t.integer("run.threads", Range::between(1, 256)));
+  } else if (const char* env = std::getenv("OMP_NUM_THREADS"); env && std::atoi(env) > 0) {
+    s->threads = std::atoi(env);
+  }
   try {
     s->left = std::make_unique<contact::WheelRailPair>(
         profiles.wheel, profiles.rail, s->contact.mounting, contact::Side::left,
@@ -105,9 +130,14 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
         profiles.wheel, profiles.rail, s->contact.mounting, contact::Side::right,
         s->contact.material, s->contact.search);
     s->wheel_rail = std::make_unique<system::ProfileWheelsetContact>(
-        *s->left, *s->right, s->line, *s->irregularity, 4, s->vehicle.static_wheel_load());
-    s->car = std::make_unique<vehicle::Car>(s->vehicle, s->line, *s->wheel_rail,
-                                            vehicle::CarRunning{s->speed, s->s0, 0});
+        *s->left, *s->right, s->line, *s->irregularity, 4 * s->cars,
+        s->vehicle.static_wheel_load());
+    const std::vector<vehicle::VehicleParameters> formation(static_cast<std::size_t>(s->cars),
+                                                            s->vehicle);
+    const std::vector<vehicle::WheelsetContact*> contacts(static_cast<std::size_t>(s->cars),
+                                                          s->wheel_rail.get());
+    s->train = std::make_unique<system::Train>(formation, s->line, contacts, s->intercar,
+                                               system::TrainRunning{s->speed, s->s0});
     track::FlexibleTrackOptions flex;
     flex.speed = s->speed;
     if (s->track_option != track::TrackOption::rigid) {
@@ -116,11 +146,12 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
     }
     s->track = track::make_track(s->track_option, structure, disc, flex);
     try {
-      s->system = std::make_unique<system::CoupledVehicleTrack>(*s->car, *s->wheel_rail,
-                                                                *s->track, place);
+      s->system = std::make_unique<system::CoupledTrainTrack>(*s->train, *s->wheel_rail,
+                                                              *s->track, place);
     } catch (const std::invalid_argument& e) {
-      const std::string key =
-          t.has("track.front_clearance") ? "track.front_clearance" : "track.model";
+      const std::string key = t.has("track.window_length")   ? "track.window_length"
+                              : t.has("track.front_clearance") ? "track.front_clearance"
+                                                               : "track.model";
       throw InputError(fmt::format("{}: {}", t.where(key), e.what()));
     }
   } catch (const std::invalid_argument& e) {
@@ -154,20 +185,38 @@ system::CoupledStepLimit check_step(VehicleSetup& s, const LoadedCase& c, const 
 
 VehicleStaticReport static_vehicle_case(const LoadedCase& c) {
   auto s = build_vehicle_model(c);
+  system::set_thread_count(s->threads);
   const auto st = solve_static(*s, c);
   VehicleStaticReport r;
-  r.wheel_loads.push_back(st.car.wheel_loads);
-  r.total_weight = st.car.total_weight;
-  r.wheel_load_sum = st.car.wheel_load_sum;
-  r.max_residual = st.car.max_force_residual;
-  r.max_relative_residual = st.car.max_relative_residual;
-  r.bound = st.car.bound;
-  r.iterations = st.car.iterations;
+  r.moving_rails = s->track_option != track::TrackOption::rigid;
+  r.coupled_iterations = st.iterations;
+  r.max_connection_force = st.max_connection_force;
+  r.max_connection_force_relative = st.max_connection_force_relative;
+  r.bound = 0.0;
+  for (std::size_t k = 0; k < st.cars.size(); ++k) {
+    const auto& car = st.cars[k];
+    r.wheel_loads.push_back(st.wheel_loads[k]);
+    r.total_weight += car.total_weight;
+    r.wheel_load_sum += car.wheel_load_sum;
+    r.max_residual = std::max(r.max_residual, car.max_force_residual);
+    if (car.max_relative_residual >= r.max_relative_residual) {
+      r.max_relative_residual = car.max_relative_residual;
+      r.iterations = car.iterations;
+    }
+    r.bound = std::max(r.bound, car.bound);
+    if (r.moving_rails) {
+      std::array<std::array<double, 2>, 4> z{};
+      for (int w = 0; w < 4; ++w)
+        for (int side = 0; side < 2; ++side) z[w][side] = st.rails[k][w][side].z;
+      r.rail_deflection.push_back(z);
+    }
+  }
   return r;
 }
 
 void validate_vehicle_case(const LoadedCase& c) {
   auto s = build_vehicle_model(c);
+  system::set_thread_count(s->threads);
   const auto st = solve_static(*s, c);
   check_step(*s, c, st.x);
 }
@@ -175,64 +224,95 @@ void validate_vehicle_case(const LoadedCase& c) {
 RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   const auto t_setup = std::chrono::steady_clock::now();
   auto s = build_vehicle_model(c);
-  vehicle::Car& car = *s->car;
-  system::CoupledVehicleTrack& sys = *s->system;
+  system::set_thread_count(s->threads);
+  system::Train& train = *s->train;
+  system::CoupledTrainTrack& sys = *s->system;
+  const int ncars = train.cars();
   const bool moving_rails = s->track_option != track::TrackOption::rigid;
   const auto st = solve_static(*s, c);
   const auto lim = check_step(*s, c, st.x);
-  const Eigen::VectorXd xs_car = st.x.head(sys.car_size());
+  const Eigen::VectorXd xs_train = st.x.head(sys.train_size());
 
   const long steps = std::lround(s->distance / s->speed / s->dt);
   const long every = std::max(1L, std::lround(1.0 / (s->rate * s->dt)));
-  const vehicle::CarChannels channels(car, "car1", s->floor_height);
+  // Channels: car1 … carN with the car's own names (DESIGN §3), then the rail motion under every
+  // wheelset (numbered over the train: car k's wheelset j is ws 4(k−1)+j), then the inter-car
+  // connections k = 1 … N−1 (between car k and car k+1).
+  std::vector<vehicle::CarChannels> channels;
+  channels.reserve(static_cast<std::size_t>(ncars));
+  for (int k = 0; k < ncars; ++k)
+    channels.emplace_back(train.car(k), fmt::format("car{}", k + 1), s->floor_height);
   system::ChannelRecorder rec(every);
   rec.add("t", "s");
   rec.add("s", "m");
-  for (const auto& spec : channels.specs()) rec.add(spec.name, spec.unit);
+  for (const auto& ch : channels)
+    for (const auto& spec : ch.specs()) rec.add(spec.name, spec.unit);
   // Rail motion under each wheel (only with a moving track: the rigid cases keep their columns).
   if (moving_rails)
-    for (int w = 0; w < 4; ++w)
+    for (int w = 0; w < sys.wheelsets(); ++w)
       for (int side = 0; side < 2; ++side) {
         const std::string p = fmt::format("track.ws{}.{}.", w + 1, side ? "R" : "L");
         rec.add(p + "rail_z", "m");
         rec.add(p + "rail_y", "m");
         rec.add(p + "rail_roll", "rad");
       }
+  for (int k = 0; k < train.connections(); ++k) {
+    const std::string p = fmt::format("coupler{}.", k + 1);
+    rec.add(p + "F", "N");       // axial, > 0 tension
+    rec.add(p + "dx", "m");      // elongation from the nominal length
+    rec.add(fmt::format("damper{}.L.F", k + 1), "N");
+    rec.add(fmt::format("damper{}.R.F", k + 1), "N");
+    rec.add(fmt::format("diaphragm{}.Fy", k + 1), "N");  // on the front body, its frame
+    rec.add(fmt::format("diaphragm{}.Fz", k + 1), "N");
+  }
   rec.reserve(static_cast<std::size_t>(steps / every + 2));
   std::vector<double> row(rec.table().channels.size());
 
   integrator::ZhaiExplicit integ(sys.size(), s->dt);
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
-  const std::size_t n_car_cols = 2 + channels.specs().size();
   auto record = [&] {
-    // Re-evaluate at the recorded state so that the car's diagnostics (contact, elements) belong
-    // to it (the integrator's last evaluation was at exactly this state).
+    // The car's diagnostics (contact, elements) belong to the recorded state: the integrator's
+    // last evaluation was at exactly this state.
     row[0] = integ.time();
-    row[1] = car.body_track_position(vehicle::Car::kCarBody, integ.time());
-    const Eigen::Index nc = sys.car_size();
-    channels.values(car, integ.x().head(nc), integ.v().head(nc), integ.a().head(nc), xs_car,
-                    row.data() + 2);
-    if (moving_rails) {
-      std::size_t col = n_car_cols;
-      for (int w = 0; w < 4; ++w)
+    row[1] = train.car(0).body_track_position(vehicle::Car::kCarBody, integ.time());
+    std::size_t col = 2;
+    for (int k = 0; k < ncars; ++k) {
+      const Eigen::Index o = train.offset(k), n = train.car(k).size();
+      channels[k].values(train.car(k), integ.x().segment(o, n), integ.v().segment(o, n),
+                         integ.a().segment(o, n), xs_train.segment(o, n), row.data() + col);
+      col += channels[k].size();
+    }
+    if (moving_rails)
+      for (int w = 0; w < sys.wheelsets(); ++w)
         for (int side = 0; side < 2; ++side) {
           const auto& r = sys.rail_at_wheel(w, side);
           row[col++] = r.z;
           row[col++] = r.y;
           row[col++] = r.phi;
         }
+    for (int k = 0; k < train.connections(); ++k) {
+      const auto& L = train.connection_loads(k);
+      row[col++] = L.coupler.force;
+      row[col++] = L.coupler.elongation;
+      row[col++] = L.damper[0].force;
+      row[col++] = L.damper[1].force;
+      row[col++] = L.diaphragm.force[1];
+      row[col++] = L.diaphragm.force[2];
     }
     rec.push(row);
   };
   record();
+  Progress progress(c.id.c_str(), steps, s->speed * s->dt);
   const auto t_loop = std::chrono::steady_clock::now();
   for (long n = 1; n <= steps; ++n) {
     const double t0 = integ.time();
     integ.step(sys);
     sys.after_step(t0, integ.time(), integ.x_mut(), integ.v_mut());
     if (rec.due(n)) record();
+    progress.update(n);
   }
   const auto t_end = std::chrono::steady_clock::now();
+  progress.finish();
 
   RunOutput out;
   out.series = rec.table();
@@ -242,23 +322,33 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   out.info.dofs = static_cast<long>(sys.size());
   out.info.setup_s = std::chrono::duration<double>(t_loop - t_setup).count();
   out.info.loop_s = std::chrono::duration<double>(t_end - t_loop).count();
-  add_metric(out.metrics, "static.wheel_load_sum", "N", st.car.wheel_load_sum);
-  add_metric(out.metrics, "static.total_weight", "N", st.car.total_weight);
+  double load_sum = 0.0, weight = 0.0;
+  for (const auto& car : st.cars) {
+    load_sum += car.wheel_load_sum;
+    weight += car.total_weight;
+  }
+  add_metric(out.metrics, "static.wheel_load_sum", "N", load_sum);
+  add_metric(out.metrics, "static.total_weight", "N", weight);
   add_metric(out.metrics, "static.contact_height_offset", "m", s->wheel_rail->static_height_offset());
-  for (int w = 0; w < 4; ++w)
-    for (int side = 0; side < 2; ++side)
-      add_metric(out.metrics, fmt::format("static.car1.ws{}.{}.P", w + 1, side ? "R" : "L"), "N",
-                 st.wheel_loads[w][side]);
+  for (int k = 0; k < ncars; ++k)
+    for (int w = 0; w < 4; ++w)
+      for (int side = 0; side < 2; ++side)
+        add_metric(out.metrics, fmt::format("static.car{}.ws{}.{}.P", k + 1, w + 1, side ? "R" : "L"),
+                   "N", st.wheel_loads[k][w][side]);
   if (moving_rails) {
     add_metric(out.metrics, "static.coupled_iterations", "1", st.iterations);
     add_metric(out.metrics, "static.car_relative_residual", "1", st.car_relative_residual);
     add_metric(out.metrics, "static.track_relative_residual", "1", st.track.relative_residual);
-    for (int w = 0; w < 4; ++w)
-      for (int side = 0; side < 2; ++side)
-        add_metric(out.metrics, fmt::format("static.car1.ws{}.{}.rail_z", w + 1, side ? "R" : "L"),
-                   "m", st.rails[w][side].z);
+    for (int k = 0; k < ncars; ++k)
+      for (int w = 0; w < 4; ++w)
+        for (int side = 0; side < 2; ++side)
+          add_metric(out.metrics,
+                     fmt::format("static.car{}.ws{}.{}.rail_z", k + 1, w + 1, side ? "R" : "L"), "m",
+                     st.rails[k][w][side].z);
     add_metric(out.metrics, "dt_limit", "s", lim.dt_limit);
   }
+  if (ncars > 1)
+    add_metric(out.metrics, "static.max_connection_force", "N", st.max_connection_force);
   return out;
 }
 

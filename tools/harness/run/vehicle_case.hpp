@@ -1,7 +1,9 @@
 #pragma once
-// case.kind = "vehicle": one car (VTM) of the crh380a set on the profile-based wheel–rail contact
-// (DESIGN §4, §7), coupled to the rigid, equivalent or flexible track (track.model; DESIGN §6) by
-// model/system/coupled_vehicle_track.hpp. Keys: suites/cases/README.md, section "vehicle".
+// case.kind = "vehicle": a formation of N cars of the `vehicle` set (formation.cars; 1 = VTM, the
+// default; 8 = the paper's TTM) joined by the `intercar` connection set, on the profile-based
+// wheel–rail contact (DESIGN §4, §5, §7), coupled to the rigid, equivalent or flexible track
+// (track.model; DESIGN §6) by model/system/coupled_train_track.hpp — one code path for VTM and
+// TTM. Keys: suites/cases/README.md, sections "vehicle" and "formation".
 #include <array>
 #include <memory>
 #include <vector>
@@ -9,8 +11,10 @@
 #include "model/contact/contact_parameters.hpp"
 #include "model/contact/wheel_rail_pair.hpp"
 #include "model/excitation/irregularity.hpp"
-#include "model/system/coupled_vehicle_track.hpp"
+#include "model/coupling/intercar_parameters.hpp"
+#include "model/system/coupled_train_track.hpp"
 #include "model/system/profile_wheelset_contact.hpp"
+#include "model/system/train.hpp"
 #include "model/track/alignment.hpp"
 #include "model/track/equivalent_track.hpp"
 #include "model/vehicle/car.hpp"
@@ -23,12 +27,19 @@ namespace ttdyn::harness {
 
 struct VehicleStaticReport {
   std::vector<std::array<std::array<double, 2>, 4>> wheel_loads;  // [car][wheelset][L/R], N
-  double total_weight = 0.0;       // N
-  double wheel_load_sum = 0.0;     // N
-  double max_residual = 0.0;       // N (largest body force residual)
+  double total_weight = 0.0;       // N, whole formation
+  double wheel_load_sum = 0.0;     // N, whole formation
+  double max_residual = 0.0;       // N (largest body force residual, worst car)
   double max_relative_residual = 0.0;
   double bound = 0.0;
-  int iterations = 0;
+  int iterations = 0;              // Newton iterations of the worst car's last solve
+  // Coupled system (flexible / equivalent track): car-static ↔ track-static alternations and the
+  // rail deflection under each wheel [car][wheelset][L/R] (m, z down). Empty / 0 on rigid track.
+  bool moving_rails = false;
+  int coupled_iterations = 0;
+  std::vector<std::array<std::array<double, 2>, 4>> rail_deflection;
+  double max_connection_force = 0.0;  // N, largest inter-car load at the static state
+  double max_connection_force_relative = 0.0;  // of the lightest car's weight
 };
 
 // Everything a vehicle case builds, in dependency order (members reference earlier members).
@@ -38,12 +49,16 @@ struct VehicleSetup {
   std::unique_ptr<contact::WheelRailPair> left, right;
   std::unique_ptr<excitation::Irregularity> irregularity;
   track::Alignment line;
-  std::unique_ptr<system::ProfileWheelsetContact> wheel_rail;
-  std::unique_ptr<vehicle::Car> car;
+  coupling::InterCarParameters intercar;  // from the `intercar` slot (needed for cars > 1)
+  int cars = 1;                           // formation.cars
+  int threads = 1;                        // run.threads (or OMP_NUM_THREADS), car-loop threads
+  std::unique_ptr<system::ProfileWheelsetContact> wheel_rail;  // serves all 4N wheelsets
+  std::unique_ptr<system::Train> train;
   std::unique_ptr<track::TrackModel> track;
-  std::unique_ptr<system::CoupledVehicleTrack> system;
+  std::unique_ptr<system::CoupledTrainTrack> system;
   track::TrackOption track_option = track::TrackOption::rigid;
   double speed = 0, distance = 0, dt = 0, rate = 0, floor_height = 0, s0 = 0;
+  vehicle::Car& car(int k = 0) { return train->car(k); }
 };
 
 // Reads the case (every key) and builds the coupled model; InputError on bad input. For tests

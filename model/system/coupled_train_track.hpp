@@ -1,0 +1,143 @@
+#pragma once
+// A train of N cars (model/system/train.hpp) coupled to one track model through the profile
+// wheel–rail contact (DESIGN §5, §6, §7.2, §8; paper Eqs. (8)–(12)): one state vector
+// [train segment (car 1 … car N) | track segment] integrated by Zhai's method (the System concept
+// of model/integrator/zhai_explicit.hpp). VTM is the one-car formation of this same class
+// (issue 5: VTM and TTM differ only in the formation).
+//
+// One ProfileWheelsetContact serves all 4N wheelsets (car c's wheelset k has contact index
+// w = 4c + k, as model/system/train.hpp numbers them); wheel (w, side s) is track load point
+// j = 2w + s. Per evaluation:
+//   1. the rail's motion at every wheel's load point (track.rail_motion) → contact.set_rail_motion;
+//   2. the train's accelerations: connection loads, then every car (the car loop may run in
+//      parallel, Train::accelerations), each evaluating its contact on those rails;
+//   3. the contact's load ON each rail (action = −reaction, DESIGN §14 last item), in track axes
+//      (z down, y right), and its torsion moment about the rail's torsion centre → track.set_load;
+//   4. the track's accelerations under those loads.
+// The wheels' load points are fixed in the moving window (the train's nominal positions; the
+// sleepers travel backward, DESIGN §6): the leading wheelset of car 1 sits front_clearance behind
+// the window front, every other wheelset behind it by its nominal distance along the train (car
+// spacing plus the offset in its car). The contact point's small longitudinal offset from the axle
+// (RailLoad::x, ≈ mm at yaw) is not used for the load position.
+// The same code path serves track.model = flexible | equivalent | rigid (the rigid track has no
+// coordinates and returns zero rail motion, so the train then runs exactly as on its own).
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "model/system/profile_wheelset_contact.hpp"
+#include "model/system/train.hpp"
+#include "model/track/track_model.hpp"
+#include "model/vehicle/static_equilibrium.hpp"
+
+namespace ttdyn::system {
+
+struct CoupledPlacement {
+  // Window length l_r [m] (0 for the rigid track, which has no window).
+  double window_length = 0.0;
+  // Distance from the window front to the leading wheelset [m] (DESIGN §6 default ≥ 60 m).
+  double front_clearance = 60.0;
+  // Minimum clearances the placement must respect (0 for tests on short windows).
+  double min_front_clearance = 60.0;
+  double min_rear_clearance = 60.0;
+};
+
+struct CoupledStaticOptions {
+  int max_iterations = 30;
+  double load_tolerance = 1e-7;        // relative change of every wheel load between iterations
+  double deflection_tolerance = 1e-10; // m, change of every rail deflection at a wheel
+  vehicle::StaticOptions car{};
+  // Car residual bound on deflected rails (relative to each body's weight). On moved, rolled rails
+  // the profile contact's residual has a floor of ≈ 2e−9 of the body weights (seen on V1v-quick:
+  // Newton stalls at 2.3e−9, i.e. 5e−5 N on a wheelset), above the 1e−9 of the undeflected solve.
+  double deflected_rail_bound = 1e-8;
+};
+
+using WheelArray = std::array<std::array<double, 2>, 4>;                 // [wheelset][L/R]
+using RailArray = std::array<std::array<track::RailMotion, 2>, 4>;       // [wheelset][L/R]
+
+struct CoupledStaticResult {
+  Eigen::VectorXd x;  // static state of the coupled system (velocities zero)
+  int iterations = 0;  // car-static / track-static alternations
+  bool converged = false;
+  double last_load_change = 0.0;        // relative, of the last iteration
+  double last_deflection_change = 0.0;  // m
+  std::vector<vehicle::StaticResult> cars;  // each car's last static solve (on the final rails)
+  track::StaticSolveReport track;           // the track's last static solve
+  // Final residuals at the static state of the coupled system, evaluated once more with
+  // everything consistent: the worst car's largest body force residual relative to its weight
+  // share (connections applied).
+  double car_relative_residual = 0.0;
+  // Largest inter-car connection load at the static state (train_static.hpp's measure), N, and
+  // relative to the lightest car's weight (0 for one car).
+  double max_connection_force = 0.0;
+  double max_connection_force_relative = 0.0;
+  std::vector<WheelArray> wheel_loads;  // P [car][wheelset][side], N
+  std::vector<RailArray> rails;         // rail motion at each wheel [car][wheelset][side]
+};
+
+struct CoupledStepLimit {
+  double dt_limit = 0.0;         // the smaller of the two limits
+  double car_dt_limit = 0.0;     // the cars' (rails fixed), smallest Car::step_limit
+  double track_dt_limit = 0.0;   // the track's highest mode (∞ for the rigid track)
+  std::string governed_by;
+};
+
+class CoupledTrainTrack {
+ public:
+  using Vec = Eigen::VectorXd;
+
+  // Sets the track's load points (two per wheelset); may allocate. The train, contact and track
+  // must outlive this object; the contact must serve the train's 4N wheelsets (indices 0..4N−1).
+  // Throws std::invalid_argument when the window cannot hold the train with its clearances.
+  CoupledTrainTrack(Train& train, ProfileWheelsetContact& contact, track::TrackModel& track,
+                    const CoupledPlacement& placement);
+
+  Eigen::Index size() const { return nc_ + nt_; }
+  Eigen::Index train_size() const { return nc_; }
+  Eigen::Index track_size() const { return nt_; }
+  int cars() const { return train_.cars(); }
+  int wheelsets() const { return 4 * train_.cars(); }
+
+  // System concept. No allocation.
+  void accelerations(double t, const Vec& x, const Vec& v, Vec& a);
+  // After every accepted integrator step (moving-window events, cant-rate jumps of a linear ramp).
+  void after_step(double t0, double t1, Vec& x, Vec& v);
+
+  // Static equilibrium before t = 0: alternate the cars' static solves on fixed rails (each car
+  // with its neighbours' connections live, block Gauss–Seidel from car 1 back) and the track's
+  // static solve under all wheels' rail loads until the wheel loads and the rail deflections stop
+  // changing. Throws std::runtime_error when it does not converge.
+  CoupledStaticResult static_equilibrium(const CoupledStaticOptions& opt = {});
+
+  // Largest stable Δt: min of the cars' (at the static state) and the track's highest mode.
+  CoupledStepLimit step_limit(const Vec& x_static);
+
+  // Window coordinate of wheelset w (0-based over the train: car c's wheelset k is 4c + k).
+  double load_point(int wheelset) const { return xi_[wheelset]; }
+  const track::RailMotion& rail_at_wheel(int wheelset, int side) const {
+    return rails_[wheelset][side];
+  }
+  Train& train() { return train_; }
+  const Train& train() const { return train_; }
+  track::TrackModel& track() { return track_; }
+
+ private:
+  // Rail motion at every wheel from the track segment, into the contact.
+  void push_rails(const Eigen::Ref<const Vec>& xt, const Eigen::Ref<const Vec>& vt);
+  // Rail loads from the contact into the track.
+  void push_loads();
+  // Wheel loads of car c from its last evaluation.
+  WheelArray car_wheel_loads(int c) const;
+
+  Train& train_;
+  ProfileWheelsetContact& contact_;
+  track::TrackModel& track_;
+  Eigen::Index nc_ = 0, nt_ = 0;
+  std::vector<double> xi_;
+  std::vector<std::array<track::RailMotion, 2>> rails_;
+  Vec train_a_;  // scratch for the static solve
+};
+
+}  // namespace ttdyn::system
