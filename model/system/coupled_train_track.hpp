@@ -52,6 +52,11 @@ struct CoupledStaticOptions {
   // the profile contact's residual has a floor of ≈ 2e−9 of the body weights (seen on V1v-quick:
   // Newton stalls at 2.3e−9, i.e. 5e−5 N on a wheelset), above the 1e−9 of the undeflected solve.
   double deflected_rail_bound = 1e-8;
+  // Stop a car's Newton solve on deflected rails once its residual is within the bound and an
+  // iteration no longer reduces it tenfold (the floor above). Off by default: the VTM goldens were
+  // made with the full 30 iterations per solve; trains switch it on (30 iterations × 8 cars ×
+  // every alternation would cost ≈ 30 s of setup for nothing — the floor is reached in 3–4).
+  bool stop_at_residual_floor = false;
 };
 
 using WheelArray = std::array<std::array<double, 2>, 4>;                 // [wheelset][L/R]

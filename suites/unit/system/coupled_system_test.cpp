@@ -11,6 +11,7 @@
 
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/coupled_train_track.hpp"
+#include "model/system/threads.hpp"
 #include "model/vehicle/static_equilibrium.hpp"
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
@@ -30,7 +31,7 @@ std::unique_ptr<harness::VehicleSetup> setup(const std::string& model, const std
 // Runs `steps` steps from the coupled static state at the case's Δt; returns the final state.
 Eigen::VectorXd run(harness::VehicleSetup& s, long steps, long* allocs = nullptr) {
   auto& sys = *s.system;
-  const auto st = sys.static_equilibrium();
+  const auto st = sys.static_equilibrium(harness::static_options(s));
   integrator::ZhaiExplicit integ(sys.size(), s.dt);
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
   const long before = ttdyn::test::allocation_count();
@@ -51,6 +52,19 @@ TEST(CoupledSystem, NoAllocationPerStepOnEveryTrack) {
     run(*s, 3000, &allocs);
     EXPECT_EQ(allocs, 0) << model;
   }
+}
+
+// The 8-car train (issue 5) on the flexible track, with 1 and 2 car-loop threads: no step
+// allocates (OpenMP's thread pool is started by the static solve, before the count).
+TEST(CoupledSystem, NoAllocationPerStepForTheTrain) {
+  for (int threads : {1, 2}) {
+    system::set_thread_count(threads);
+    auto s = setup("flexible", "TTM-V1v-quick.toml");
+    long allocs = -1;
+    run(*s, 300, &allocs);
+    EXPECT_EQ(allocs, 0) << threads << " threads";
+  }
+  system::set_thread_count(1);
 }
 
 TEST(CoupledSystem, TwoRunsAreBitIdentical) {

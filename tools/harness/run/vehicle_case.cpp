@@ -160,11 +160,17 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   return s;
 }
 
+system::CoupledStaticOptions static_options(const VehicleSetup& s) {
+  system::CoupledStaticOptions o;
+  o.stop_at_residual_floor = s.cars > 1;  // VTM keeps the solve its goldens were made with
+  return o;
+}
+
 namespace {
 
 system::CoupledStaticResult solve_static(VehicleSetup& s, const LoadedCase& c) {
   try {
-    return s.system->static_equilibrium();
+    return s.system->static_equilibrium(static_options(s));
   } catch (const std::runtime_error& e) {
     throw InputError(fmt::format("{}: static equilibrium not found: {}", c.path, e.what()));
   }
