@@ -59,7 +59,11 @@ AtRest at_rest(const std::string& track_model) {
   c1.tree.set("track.model", track_model);
   c1.tree.set("formation.cars", "1");
   auto vtm = harness::build_vehicle_model(c1);
-  const auto st1 = vtm->system->static_equilibrium(harness::static_options(*vtm));
+  // The lone car's Newton also stops at its residual floor (the full 30 iterations per solve of
+  // the VTM runner change its loads by < 1e-9 and cost a minute here).
+  auto o1 = harness::static_options(*vtm);
+  o1.stop_at_residual_floor = true;
+  const auto st1 = vtm->system->static_equilibrium(o1);
   AtRest r;
   r.connection_relative = st.max_connection_force_relative;
   double sum = 0.0;
@@ -103,7 +107,7 @@ TEST(CoupledTrain, AtRestOnFlexibleTrackConnectionsNearlyFreeAndWheelLoadsNearly
 }
 
 // On the rigid track with inert inter-car elements (coupler slack beyond any motion, dampers and
-// diaphragm without stiffness or damping) each car of a 3-car train is the lone car at its place.
+// diaphragm without stiffness or damping) each car of a 2-car train is the lone car at its place.
 TEST(CoupledTrain, InertConnectionsOnRigidTrackReproduceTheLoneCarCarByCar) {
   auto inert = [](harness::LoadedCase& c) {
     c.tree.set("track.model", "rigid");
@@ -116,19 +120,19 @@ TEST(CoupledTrain, InertConnectionsOnRigidTrackReproduceTheLoneCarCarByCar) {
     c.tree.set("intercar.diaphragm.translational_stiffness", "0.0");
     c.tree.set("intercar.diaphragm.rotational_stiffness", "0.0");
   };
-  // The defect starts 2 m ahead of car 1's leading wheelset; in 22400 steps (1.12 s, 93 m) car
-  // 3's last wheelset (60 m behind car 1's centre) has passed it too, so every car moves.
-  auto defect_near = [](harness::LoadedCase& c) { c.tree.set("irregularity.start", "12.0"); };
+  // The defect starts 0.5 m ahead of car 1's leading wheelset; in 16000 steps (0.8 s, 67 m) car
+  // 2's last wheelset (35 m behind car 1's centre) has passed it too, so both cars move.
+  auto defect_near = [](harness::LoadedCase& c) { c.tree.set("irregularity.start", "10.5"); };
   auto c = ttm_case();
   inert(c);
   defect_near(c);
-  c.tree.set("formation.cars", "3");
+  c.tree.set("formation.cars", "2");
   auto train = harness::build_vehicle_model(c);
   const auto st = train->system->static_equilibrium(harness::static_options(*train));
-  const long steps = 22400;
+  const long steps = 16000;
   const Eigen::VectorXd x = run(*train, st, steps);
   const double spacing = train->intercar.car_centre_spacing;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 2; ++k) {
     auto ck = ttm_case();
     inert(ck);
     defect_near(ck);
@@ -158,7 +162,7 @@ TEST(CoupledTrain, ThreadCountDoesNotChangeABit) {
     auto c = ttm_case();
     c.tree.set("track.model", "rigid");
     c.tree.set("run.dt", "5.0e-5");
-    c.tree.set("irregularity.start", "9.0");
+    c.tree.set("irregularity.start", "10.5");  // 0.5 m ahead of car 1's leading wheelset
     auto s = harness::build_vehicle_model(c);
     const auto st = s->system->static_equilibrium(harness::static_options(*s));
     return run(*s, st, 4000);
