@@ -90,8 +90,24 @@ vehicle::StaticResult car_static_from(vehicle::Car& car, Eigen::VectorXd x,
     }
     for (Eigen::Index q = 0; q < m; ++q) rf[q] = r[unknowns[q]];
     const Eigen::VectorXd dx = J.fullPivLu().solve(-rf);
-    for (Eigen::Index c = 0; c < m; ++c) x[unknowns[c]] += dx[c];
-    residual(x, r);
+    if (!stop_at_floor) {
+      for (Eigen::Index c = 0; c < m; ++c) x[unknowns[c]] += dx[c];
+      residual(x, r);
+      continue;
+    }
+    // Damped Newton (with the floor stop only: the VTM goldens keep the plain steps): halve the
+    // step while the residual grows — near a jump of the contact point (flange, two-point
+    // contact on an irregular rail) the full step can leave the region where the tangent holds.
+    const double current = res.max_relative_residual;
+    const Eigen::VectorXd x_old = x;
+    double lambda = 1.0;
+    for (int half = 0; half <= 12; ++half, lambda *= 0.5) {
+      x = x_old;
+      for (Eigen::Index c = 0; c < m; ++c) x[unknowns[c]] += lambda * dx[c];
+      residual(x, r);
+      measure();
+      if (res.max_relative_residual < current) break;
+    }
   }
   res.converged = res.max_relative_residual <= opt.relative_bound;
   if (!res.converged) {
@@ -189,6 +205,17 @@ void CoupledTrainTrack::push_loads() {
     }
 }
 
+bool CoupledTrainTrack::irregular_start(int c) const {
+  const vehicle::Car& car = train_.car(c);
+  for (int k = 0; k < 4; ++k) {
+    const auto e =
+        contact_.irregularity().at(car.body_track_position(vehicle::Car::wheelset(k), 0.0));
+    for (const auto* r : {&e.left, &e.right})
+      if (r->vertical != 0.0 || r->lateral != 0.0) return true;
+  }
+  return false;
+}
+
 WheelArray CoupledTrainTrack::car_wheel_loads(int c) const {
   WheelArray P{};
   for (int k = 0; k < 4; ++k)
@@ -223,6 +250,18 @@ CoupledStaticResult CoupledTrainTrack::static_equilibrium(const CoupledStaticOpt
   }
   std::vector<std::array<double, 2>> loads_prev(static_cast<std::size_t>(nw), {0.0, 0.0});
   std::vector<std::array<track::RailMotion, 2>> rails_prev(static_cast<std::size_t>(nw));
+  bool any_irregular = false;
+  for (int c = 0; c < ncars; ++c) any_irregular = any_irregular || irregular_start(c);
+  // On irregular rails the static state is solved on the vertical irregularity only: with the
+  // lateral one the wheelsets' weak lateral static stiffness puts Newton on the jumps of the
+  // contact point (seen on V2-quick: a wheelset at y = 3.3 mm, stalled). The lateral
+  // irregularity acts from t = 0 (a start transient of the run-in). Restored on every exit.
+  struct LateralOff {
+    ProfileWheelsetContact& k;
+    bool on;
+    ~LateralOff() { if (on) k.set_irregularity_scale(1.0, 1.0); }
+  } lateral_off{contact_, any_irregular};
+  if (any_irregular) contact_.set_irregularity_scale(1.0, 0.0);
   Vec x_train = Vec::Zero(nc_);  // the train's state during the car solves
   const Vec v_train = Vec::Zero(nc_);
   for (int it = 1; it <= opt.max_iterations; ++it) {
@@ -236,7 +275,25 @@ CoupledStaticResult CoupledTrainTrack::static_equilibrium(const CoupledStaticOpt
         // On undeflected rails with every car at its own zero state the connections carry
         // nothing (they are measured from the nominal configuration): the car alone.
         car.external_load(vehicle::Car::kCarBody).clear();
-        r.cars[c] = vehicle::solve_static_equilibrium(car, opt.car);
+        if (!irregular_start(c)) {
+          r.cars[c] = vehicle::solve_static_equilibrium(car, opt.car);
+        } else {
+          // Continuation in the vertical irregularity's size: 0 (the car's own solve), 1/32, …,
+          // 1, each damped Newton from the previous state (a random track has ≈ 1 mm under the
+          // wheels, the static Hertz approach is ≈ 0.1 mm: in 8 steps Newton diverged on
+          // V2-quick). The connections are left to the later sweeps. Bound: as on moved rails.
+          contact_.set_irregularity_scale(0.0, 0.0);
+          vehicle::StaticResult sr = vehicle::solve_static_equilibrium(car, opt.car);
+          vehicle::StaticOptions so = opt.car;
+          so.relative_bound = std::max(so.relative_bound, opt.deflected_rail_bound);
+          const auto alone = [](const Eigen::VectorXd&) {};
+          const int steps = 32;
+          for (int step = 1; step <= steps; ++step) {
+            contact_.set_irregularity_scale(static_cast<double>(step) / steps, 0.0);
+            sr = car_static_from(car, sr.x, so, alone, true);
+          }
+          r.cars[c] = sr;
+        }
       } else {
         // Start from the previous car state heaved (every body) by the mean change of the rails'
         // vertical deflection under this car's wheels, which keeps every wheel in contact.
@@ -288,9 +345,12 @@ CoupledStaticResult CoupledTrainTrack::static_equilibrium(const CoupledStaticOpt
     // The rails did not move in this pass: the cars' solves were on the final rails. With more
     // than one car the neighbours' connections must have settled too (their loads follow the
     // wheel loads).
+    // Connections matter when the cars do not all stand at their own zero states: on moving
+    // rails, or on irregular rails at t = 0. Then the Gauss–Seidel sweeps must have settled.
     const bool loads_settled = dload <= opt.load_tolerance;
+    const bool connections_matter = ncars > 1 && (nt_ > 0 || any_irregular);
     if (ddefl <= opt.deflection_tolerance && (it > 1 || nt_ == 0 || loads_settled) &&
-        (ncars == 1 || nt_ == 0 || loads_settled)) {
+        (!connections_matter || (it > 1 && loads_settled))) {
       r.converged = true;
       break;
     }

@@ -113,7 +113,10 @@ class CoupledTrainTrack {
   // Static equilibrium before t = 0: alternate the cars' static solves on fixed rails (each car
   // with its neighbours' connections live, block Gauss–Seidel from car 1 back) and the track's
   // static solve under all wheels' rail loads until the wheel loads and the rail deflections stop
-  // changing. Throws std::runtime_error when it does not converge.
+  // changing. A car standing on an irregularity at t = 0 (a random track) is first solved on
+  // undisturbed rails and then with the irregularity raised in steps to its full size
+  // (continuation; from the zero state Newton finds no contact). Throws std::runtime_error when
+  // it does not converge.
   CoupledStaticResult static_equilibrium(const CoupledStaticOptions& opt = {});
 
   // Largest stable Δt: min of the cars' (at the static state) and the track's highest mode.
@@ -135,6 +138,8 @@ class CoupledTrainTrack {
   void push_loads();
   // Wheel loads of car c from its last evaluation.
   WheelArray car_wheel_loads(int c) const;
+  // Whether an irregularity lies under any wheel of car c at t = 0.
+  bool irregular_start(int c) const;
 
   Train& train_;
   ProfileWheelsetContact& contact_;

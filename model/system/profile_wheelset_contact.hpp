@@ -52,6 +52,15 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
     return results_[wheelset][side];
   }
   int wheelsets() const { return static_cast<int>(rails_.size()); }
+  const excitation::Irregularity& irregularity() const { return irr_; }
+  // Scales of the vertical and the lateral irregularity seen by the contact (1 = as given, the
+  // default): the static solve raises the vertical one from 0 to 1 and holds the lateral one at
+  // 0 on a track that is irregular under the wheels at t = 0 (coupled_train_track.hpp).
+  void set_irregularity_scale(double vertical, double lateral) {
+    irr_scale_ = vertical;
+    irr_lateral_scale_ = lateral;
+  }
+  double irregularity_scale() const { return irr_scale_; }
   double static_height_offset() const { return z0_; }
   double static_rolling_radius() const { return rolling_radius_; }
 
@@ -66,6 +75,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   const excitation::Irregularity& irr_;
   double rolling_radius_;  // static rolling radius of the centred wheelset (free rolling)
   double z0_ = 0.0;
+  double irr_scale_ = 1.0, irr_lateral_scale_ = 1.0;
   double stiffness_bound_ = 0.0;
   std::array<double, 2> nominal_contact_y_{};
   std::vector<std::array<RailAtWheel, 2>> rails_;
