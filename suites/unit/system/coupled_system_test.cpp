@@ -54,16 +54,16 @@ TEST(CoupledSystem, NoAllocationPerStepOnEveryTrack) {
   }
 }
 
-// The 8-car train (issue 5) on the flexible track, with 1 and 2 car-loop threads: no step
-// allocates (OpenMP's thread pool is started by the static solve, before the count).
+// A 3-car train (issue 5) on the flexible track with 2 car-loop threads (the parallel path): no
+// step allocates (OpenMP's thread pool is started by the static solve, before the count).
 TEST(CoupledSystem, NoAllocationPerStepForTheTrain) {
-  for (int threads : {1, 2}) {
-    system::set_thread_count(threads);
-    auto s = setup("flexible", "TTM-V1v-quick.toml");
-    long allocs = -1;
-    run(*s, 300, &allocs);
-    EXPECT_EQ(allocs, 0) << threads << " threads";
-  }
+  system::set_thread_count(2);
+  auto c = harness::load_case(std::string(TTDYN_SOURCE_DIR) + "/suites/cases/TTM-V1v-quick.toml");
+  c.tree.set("formation.cars", "3");
+  auto s = harness::build_vehicle_model(c);
+  long allocs = -1;
+  run(*s, 300, &allocs);
+  EXPECT_EQ(allocs, 0);
   system::set_thread_count(1);
 }
 

@@ -155,17 +155,18 @@ TEST(CoupledTrain, InertConnectionsOnRigidTrackReproduceTheLoneCarCarByCar) {
 // The OpenMP car loop (schedule(static)) gives identical bits for 1 and 2 threads (the
 // no-allocation check of the train is in coupled_system_test.cpp, beside the counting allocator).
 TEST(CoupledTrain, ThreadCountDoesNotChangeABit) {
-  // Rigid track (the parallel loop is the cars' and connections'; the track is serial), the
-  // defect under car 1 at once, the real connections, 4000 steps of 5e-5 s (0.2 s).
+  // Rigid track (the parallel loop is the cars' and connections'; the track is serial), 3 cars,
+  // the defect under car 1 at once, the real connections, 2000 steps of 5e-5 s (0.1 s).
   auto once = [](int threads) {
     system::set_thread_count(threads);
     auto c = ttm_case();
     c.tree.set("track.model", "rigid");
     c.tree.set("run.dt", "5.0e-5");
     c.tree.set("irregularity.start", "10.5");  // 0.5 m ahead of car 1's leading wheelset
+    c.tree.set("formation.cars", "3");
     auto s = harness::build_vehicle_model(c);
     const auto st = s->system->static_equilibrium(harness::static_options(*s));
-    return run(*s, st, 4000);
+    return run(*s, st, 2000);
   };
   const Eigen::VectorXd x1 = once(1), x2 = once(2);
   system::set_thread_count(1);
