@@ -10,27 +10,15 @@
 
 #include "tools/harness/golden/check_case.hpp"
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/io/json_text.hpp"
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
 namespace {
 
-// Machine-readable forms of the results (--json / --csv).
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", int(c));
-        else out += c;
-    }
-  }
-  return out + "\"";
-}
+// Machine-readable forms of the results (--json / --csv). Strings are escaped by the shared
+// helper; numbers keep the golden CSV's %.10e form, so JSON and CSV agree digit for digit.
+using ttdyn::harness::json_string;
 
 // JSON has no NaN/Inf: they become null.
 std::string json_number(double v) {
