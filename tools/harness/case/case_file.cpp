@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/io/identifier.hpp"
 
 namespace ttdyn::harness {
 namespace fs = std::filesystem;
@@ -50,6 +51,7 @@ std::vector<std::string> variant_names(const ParamTree& raw) {
     const std::string rest = key.substr(9);
     const std::string name = rest.substr(0, rest.find('.'));
     const long line = raw.entries().at(key).line;
+    require_safe_identifier(name, "variant name", raw.where(key));
     bool found = false;
     for (auto& [l, n] : seen)
       if (n == name) {
@@ -71,7 +73,7 @@ void apply_variant(const ParamTree& raw, const std::string& path, const std::str
   if (std::find(declared.begin(), declared.end(), name) == declared.end()) {
     std::string list;
     for (const auto& n : declared) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(fmt::format("{}: no variant '{}' (declared: {})", path, name,
+    throw InputError(fmt::format("{}: no variant '{}' (declared: {})", path, printable(name),
                                  list.empty() ? "none" : list));
   }
   const std::string p = "variants." + name;
@@ -163,6 +165,10 @@ LoadedCase load_case(const std::string& spec, const std::vector<Override>& overr
 
   // The identity fields every runner shares.
   c.base_id = c.tree.text_or("case.id", fs::path(path).stem().string());
+  // The id names the golden folder and the check's output folder and reaches figure scripts.
+  require_safe_identifier(c.base_id, "case id",
+                          c.tree.has("case.id") ? c.tree.where("case.id")
+                                                : path + ": case.id (taken from the file name)");
   c.id = c.variant.empty() ? c.base_id : c.base_id + "@" + c.variant;
   c.kind = c.tree.text("case.kind");
   c.description = c.tree.text_or("case.description", "");

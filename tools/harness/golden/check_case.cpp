@@ -9,6 +9,7 @@
 
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/channel_csv.hpp"
+#include "tools/harness/io/contained_path.hpp"
 #include "tools/harness/run/run_case.hpp"
 
 namespace ttdyn::harness::golden {
@@ -131,7 +132,8 @@ CaseCheck check_case(const std::string& case_path, const CaseCheckOptions& opt) 
                                                o.key, o.value));
   if (!opt.write_artifacts) return out;
 
-  const std::string dir = (fs::path(opt.out_dir) / "check" / c.id).string();
+  // Removed and rewritten below: it must be a child of <out>/check/, whatever the id says.
+  const std::string dir = contained_path((fs::path(opt.out_dir) / "check").string(), c.id, "case id");
   fs::remove_all(dir);  // artifacts of an earlier check must not be mistaken for this one's
   std::vector<std::string> drawn;
   for (const auto& r : out.comparison.checks) {

@@ -13,6 +13,8 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/atomic_file.hpp"
 #include "tools/harness/io/channel_csv.hpp"
+#include "tools/harness/io/contained_path.hpp"
+#include "tools/harness/io/identifier.hpp"
 
 namespace ttdyn::harness::golden {
 namespace fs = std::filesystem;
@@ -72,7 +74,7 @@ MetricTolerance default_metric_tolerance(const std::string& name, double golden_
 }
 
 std::string golden_dir(const std::string& golden_root, const std::string& case_id) {
-  return (fs::path(golden_root) / case_id).string();
+  return contained_path(golden_root, case_id, "case id");
 }
 
 bool Comparison::passed() const { return failures() == 0; }
@@ -98,6 +100,11 @@ GoldenFolder read_golden(const std::string& dir) {
     throw InputError(fmt::format("{}: expected one row of metrics, found {}", metrics,
                                  g.metrics.rows()));
   if (g.series.channels.empty()) throw InputError(series + ": no columns");
+  // Channel names from these files name overlay and diff files and reach figure scripts.
+  for (const auto& ch : g.series.channels) require_safe_channel_name(ch.name, series + ":1");
+  for (const auto& ch : g.metrics.channels) require_safe_channel_name(ch.name, metrics + ":1");
+  for (const auto& c : g.manifest.channels) require_safe_channel_name(c.channel, manifest);
+  for (const auto& m : g.manifest.metrics) require_safe_channel_name(m.name, manifest);
   if (g.manifest.info.series_rows > 0 &&
       static_cast<std::size_t>(g.manifest.info.series_rows) != g.series.rows())
     throw InputError(fmt::format("{}: golden.series_rows = {} but {} has {} rows", manifest,

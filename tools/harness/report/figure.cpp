@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "tools/harness/io/text_quoting.hpp"
+
 // gnuplot-iostream pulls in Boost.Iostreams; its own headers are not warning-clean.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-parameter"
@@ -40,23 +42,6 @@ std::string find_gnuplot() {
   return ::access("/usr/bin/gnuplot", X_OK) == 0 ? "/usr/bin/gnuplot" : "";
 }
 
-// Single-quoted for /bin/sh and for gnuplot (both take '...' literally; a ' inside is refused).
-std::string sh_quote(const std::string& s) {
-  if (s.find('\'') != std::string::npos)
-    throw std::runtime_error("write_figure: path contains a single quote: " + s);
-  return "'" + s + "'";
-}
-
-// Text inside a gnuplot double-quoted string.
-std::string gp_text(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
 std::string script(const Figure& fig) {
   std::string s;
   s += fmt::format("# {} — written by ttdyn (tools/harness/report/figure.cpp).\n", fig.name);
@@ -64,22 +49,24 @@ std::string script(const Figure& fig) {
                    fig.name);
   s += fmt::format("# Data: {}.dat, one block per series (index 0, 1, ...), columns x y.\n",
                    fig.name);
-  s += fmt::format("set title \"{}\" noenhanced\n", gp_text(fig.title));
-  s += fmt::format("set xlabel \"{}\" noenhanced\n", gp_text(fig.xlabel));
-  s += fmt::format("set ylabel \"{}\" noenhanced\n", gp_text(fig.ylabel));
+  // Every string from a case or golden file goes through gnuplot_quoted: single-quoted, so
+  // gnuplot runs no `backquote` and expands no @macro in it.
+  s += fmt::format("set title {} noenhanced\n", gnuplot_quoted(fig.title));
+  s += fmt::format("set xlabel {} noenhanced\n", gnuplot_quoted(fig.xlabel));
+  s += fmt::format("set ylabel {} noenhanced\n", gnuplot_quoted(fig.ylabel));
   s += "set grid\nset key outside bottom center horizontal noenhanced\n";
   if (fig.logx) s += "set logscale x\n";
   if (fig.logy) s += "set logscale y\n";
   std::string plot = "plot ";
   for (std::size_t i = 0; i < fig.series.size(); ++i) {
     if (i) plot += ", \\\n     ";
-    plot += fmt::format("\"{}.dat\" index {} using 1:2 with {} title \"{}\"", fig.name, i,
-                        fig.series[i].style, gp_text(fig.series[i].title));
+    plot += fmt::format("{} index {} using 1:2 with {} title {}", gnuplot_quoted(fig.name + ".dat"),
+                        i, fig.series[i].style, gnuplot_quoted(fig.series[i].title));
   }
-  s += fmt::format("set terminal pngcairo size 1000,600 noenhanced\nset output \"{}.png\"\n{}\n",
-                   fig.name, plot);
-  s += fmt::format("set terminal svg size 1000,600 dynamic noenhanced\nset output \"{}.svg\"\n"
-                   "replot\nset output\n", fig.name);
+  s += fmt::format("set terminal pngcairo size 1000,600 noenhanced\nset output {}\n{}\n",
+                   gnuplot_quoted(fig.name + ".png"), plot);
+  s += fmt::format("set terminal svg size 1000,600 dynamic noenhanced\nset output {}\n"
+                   "replot\nset output\n", gnuplot_quoted(fig.name + ".svg"));
   return s;
 }
 
@@ -88,7 +75,7 @@ std::string data(const Figure& fig) {
   for (std::size_t i = 0; i < fig.series.size(); ++i) {
     const auto& ser = fig.series[i];
     if (i) s += "\n\n";  // two blank lines separate gnuplot index blocks
-    s += fmt::format("# series {}: {}\n", i, ser.title);
+    s += fmt::format("# series {}: {}\n", i, single_line(ser.title));
     for (std::size_t k = 0; k < ser.x.size(); ++k)
       s += fmt::format("{:.10e} {:.10e}\n", ser.x[k], ser.y[k]);
   }
@@ -145,9 +132,9 @@ FigureFiles write_figure(const Figure& fig, const std::string& dir) {
     ~IgnoreSigpipe() { std::signal(SIGPIPE, previous); }
   } ignore_sigpipe;
   {
-    Gnuplot gp(sh_quote(gnuplot) + " 2>" + sh_quote(log.string()) + " >&2");
-    gp << "cd " << sh_quote(folder.string()) << "\n"
-       << "load " << sh_quote(fig.name + ".gp") << "\n"
+    Gnuplot gp(shell_quoted(gnuplot) + " 2>" + shell_quoted(log.string()) + " >&2");
+    gp << "cd " << gnuplot_quoted(folder.string()) << "\n"
+       << "load " << gnuplot_quoted(fig.name + ".gp") << "\n"
        << "print \"" << marker << "\"\n"
        << "exit\n";
   }  // the destructor flushes and waits for gnuplot (pclose)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "tools/harness/io/atomic_file.hpp"
+#include "tools/harness/io/text_quoting.hpp"
 
 namespace ttdyn::harness::report {
 namespace fs = std::filesystem;
@@ -54,23 +55,8 @@ std::size_t Report::failures() const {
       std::count_if(checks.begin(), checks.end(), [](const CheckRow& c) { return !c.pass; }));
 }
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string report_html(const Report& r, const std::string& out_dir) {
-  const auto e = html_escape;
+  const auto e = [](const std::string& s) { return html_escaped(s); };
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   h += fmt::format("<title>{}</title>\n{}</head>\n<body>\n<h1>{}</h1>\n", e(r.title), style,
                    e(r.title));

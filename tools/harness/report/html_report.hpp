@@ -53,8 +53,6 @@ struct Report {
   std::size_t failures() const;
 };
 
-std::string html_escape(const std::string& s);
-
 // The page as text; figure paths are made relative to out_dir.
 std::string report_html(const Report& r, const std::string& out_dir);
 // Writes <out_dir>/index.html atomically and returns its path.

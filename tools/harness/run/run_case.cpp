@@ -11,32 +11,65 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/atomic_file.hpp"
 #include "tools/harness/io/channel_csv.hpp"
+#include "tools/harness/io/text_quoting.hpp"
 #include "tools/harness/run/case_kinds.hpp"
 #include "tools/harness/run/post_processing.hpp"
 
 namespace ttdyn::harness {
 
+namespace {
+
+// First line of a shell command's standard output ("" when it fails).
+std::string command_line_output(const std::string& cmd) {
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  if (!p) return {};
+  std::array<char, 64> buf{};
+  std::string out;
+  while (fgets(buf.data(), static_cast<int>(buf.size()), p.get())) out += buf.data();
+  if (const auto nl = out.find_first_of("\r\n"); nl != std::string::npos) out.resize(nl);
+  return out;
+}
+
+}  // namespace
+
 std::string git_revision() {
   static const std::string rev = [] {
-    const std::string cmd = "git -C '" + source_dir() + "' rev-parse --short=12 HEAD 2>/dev/null";
-    std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-    if (!p) return std::string("unknown");
-    std::array<char, 64> buf{};
-    std::string out;
-    while (fgets(buf.data(), static_cast<int>(buf.size()), p.get())) out += buf.data();
-    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-    return out.empty() ? std::string("unknown") : out;
+    const std::string git = "git -C " + shell_quoted(source_dir());
+    const std::string head = command_line_output(git + " rev-parse --short=12 HEAD 2>/dev/null");
+    if (head.empty()) return std::string("unknown");
+    // Outputs made from a working tree with uncommitted changes to tracked files say so, the way
+    // `git describe --dirty` does: the revision alone would not reproduce them.
+    const std::string changed =
+        command_line_output(git + " status --porcelain --untracked-files=no 2>/dev/null");
+    return changed.empty() ? head : head + "-dirty";
   }();
   return rev;
 }
 
 namespace {
 
-// '*' matches any run of characters (including dots); everything else literally.
+// '*' matches any run of characters (including dots); everything else literally. Iterative with
+// one backtrack point (the last '*'), so a pattern from a case file costs O(|p|·|s|) at worst,
+// never the exponential time of the recursive form.
 bool glob_match(const char* p, const char* s) {
-  if (*p == '\0') return *s == '\0';
-  if (*p == '*') return glob_match(p + 1, s) || (*s != '\0' && glob_match(p, s + 1));
-  return *s == *p && glob_match(p + 1, s + 1);
+  const char* star = nullptr;  // position after the last '*' seen in p
+  const char* resume = nullptr;  // where in s that '*' would next extend to
+  while (*s) {
+    if (*p == '*') {
+      star = ++p;
+      resume = s;
+    } else if (*p == *s) {
+      ++p;
+      ++s;
+    } else if (star) {
+      p = star;
+      s = ++resume;
+    } else {
+      return false;
+    }
+  }
+  while (*p == '*') ++p;
+  return *p == '\0';
 }
 
 // output.channels (optional): the channels of series.csv to keep, as glob patterns; the abscissa

@@ -21,7 +21,8 @@ void validate_case(const LoadedCase& c);
 // Writes series.csv, metrics.csv and run.toml into dir (created), each atomically.
 void write_run_folder(const RunOutput& run, const std::string& dir);
 
-// Git revision of the source tree ("unknown" when git is unavailable), read once.
+// The source tree's commit (12 hex digits), with "-dirty" appended when tracked files have
+// uncommitted changes; "unknown" outside a git checkout. Read once per process.
 std::string git_revision();
 
 }  // namespace ttdyn::harness
