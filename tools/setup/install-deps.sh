@@ -16,6 +16,10 @@ PACKAGES=(
   libfmt-dev               # formatting
   libbenchmark-dev         # micro-benchmarks (never in the CI gate)
 )
+# `--fuzz`: also what the fuzz preset needs (tools/fuzz-campaign.sh).
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang libclang-rt-dev)  # clang++ with libFuzzer and the ASan/UBSan runtimes
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -66,7 +66,7 @@ TEST(Figure, WritesTheFourFilesAndIsRebuildableFromThem) {
   // .dat holds both series as two index blocks of 201 rows.
   const std::string dat = slurp(files.dat);
   EXPECT_THAT(dat, HasSubstr("# series 1: new"));
-  EXPECT_THAT(slurp(files.gp), HasSubstr("\"overlay.body_z.dat\" index 1"));
+  EXPECT_THAT(slurp(files.gp), HasSubstr("'overlay.body_z.dat' index 1"));  // single-quoted: no substitution
   // Rebuild from the kept script alone, as the header promises.
   fs::remove(files.png);
   const std::string cmd = "cd '" + dir.string() + "' && gnuplot overlay.body_z.gp 2>/dev/null";
