@@ -25,7 +25,8 @@ inline double coupler_force(double dx, const CouplerParameters& p) {
 
 // Inter-vehicle damper, paper Eq. (9) with the damping kept beyond the end stop (DESIGN §5, §14):
 //   F = F_damp(ΔV) + sign(ΔX)·K_CD·max(|ΔX| − X_0CD, 0)
-// ΔX is the elongation from the element's length in the nominal (possibly curved) configuration,
+// ΔX is the elongation from the element's free length on straight, level track (on a curve the
+// damper really strokes by its geometric length change, ≈ ±50 mm on R = 600 m, toward the stop),
 // ΔV its rate. F > 0 is tension.
 inline double intercar_damper_force(double dX, double dV, const InterCarDamperParameters& p) {
   const double stop = std::max(std::abs(dX) - p.stop_clearance, 0.0);

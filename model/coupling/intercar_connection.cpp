@@ -11,28 +11,16 @@ using Mat3 = Eigen::Matrix3d;
 
 namespace {
 
-// Right-handed rotations in the x forward, y right, z down axes of DESIGN §3: Rx(φ > 0) tips the
-// y axis down (left rail high), Rz(ψ > 0) turns x toward +y (a right-hand curve).
-Mat3 rot_x(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Mat3 R;
-  R << 1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c;
-  return R;
-}
-Mat3 rot_z(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Mat3 R;
-  R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  return R;
-}
-
 // Position of a body point relative to its track frame's origin: CG at height h above rail
-// (z down: −h), offset rho, small rotations as in the car (u_P = u + θ × ρ, DESIGN §4).
-Vec3 point(double h, const Vec3& rho, const CarBodyMotion& m) {
-  return Vec3(0.0, 0.0, -h) + rho + m.u + m.theta.cross(rho);
+// (z down: −h) shifted by the body's chord reference c, offset rho, small rotations as in the car
+// (u_P = u + θ × ρ).
+Vec3 point(double h, const Vec3& c, const Vec3& rho, const CarBodyMotion& m) {
+  return Vec3(0.0, 0.0, -h) + rho + (c + m.u + m.theta.cross(rho));
 }
 Vec3 nominal_point(double h, const Vec3& rho) { return Vec3(0.0, 0.0, -h) + rho; }
-Vec3 point_velocity(const Vec3& rho, const CarBodyMotion& m) { return m.du + m.dtheta.cross(rho); }
+Vec3 point_velocity(const Vec3& dc, const Vec3& rho, const CarBodyMotion& m) {
+  return dc + m.du + m.dtheta.cross(rho);
+}
 
 // Angle of direction d (body frame) from the body's axis e (unit, along ±x rotated by the body's
 // yaw and pitch), in the horizontal and vertical planes of the body.
@@ -46,14 +34,26 @@ void element_angles(const Vec3& d, const CarBodyMotion& m, double axis_sign, dou
 
 }  // namespace
 
-ConnectionFrame connection_frame(const track::RelativeFrame& rel, double cant_front) {
+ConnectionFrame connection_frame(const vehicle::TrackFramePose& pose, double s_front, double s_rear,
+                                 double speed, const vehicle::ChordOffset& front_reference,
+                                 const vehicle::ChordOffset& rear_reference) {
   ConnectionFrame f;
-  const Mat3 front_cant_t = rot_x(cant_front).transpose();
-  f.R = front_cant_t * rot_z(rel.yaw) * rot_x(cant_front + rel.roll);
-  // relative() gives the origin in the front frame's level (uncanted) axes; rail-top level is
-  // common to both frames.
-  f.origin = front_cant_t * Vec3(rel.dx, rel.dy, 0.0);
+  f.separation = s_rear - s_front;
+  f.R = pose.R;
+  f.origin = pose.offset + Vec3(f.separation, 0.0, 0.0);
+  f.dR_dt = speed * pose.dR_ds;
+  f.dorigin_dt = speed * pose.doffset_ds;
+  f.rotation = pose.rotation();
+  f.front_reference = front_reference.offset;
+  f.front_reference_rate = speed * front_reference.d_ds;
+  f.rear_reference = rear_reference.offset;
+  f.rear_reference_rate = speed * rear_reference.d_ds;
   return f;
+}
+
+ConnectionFrame connection_frame(const track::Alignment& line, double s_front, double s_rear) {
+  const auto pose = vehicle::track_frame_pose(line, s_front, line.at(s_front), s_rear, line.at(s_rear));
+  return connection_frame(pose, s_front, s_rear, 0.0, {}, {});
 }
 
 InterCarConnection::InterCarConnection(const InterCarParameters& p, double front_cg_height,
@@ -87,14 +87,24 @@ void InterCarConnection::evaluate(const ConnectionFrame& fr, const CarBodyMotion
   Vec3 f_front = Vec3::Zero(), m_front = Vec3::Zero();
   Vec3 f_rear = Vec3::Zero(), m_rear = Vec3::Zero();
 
+  // Free geometry: the rear point relative to the front one on straight, level track.
+  auto free_gap = [&](const Vec3& rho_a, const Vec3& rho_b) -> Vec3 {
+    return Vec3(fr.separation, 0.0, 0.0) + nominal_point(h_rear_, rho_b) - nominal_point(h_front_, rho_a);
+  };
+  auto rear_point = [&](const Vec3& rho_b) -> Vec3 {
+    return Vec3(fr.origin + R * point(h_rear_, fr.rear_reference, rho_b, rear));
+  };
   auto axial = [&](const Vec3& rho_a, const Vec3& rho_b, AxialElementState& st, auto&& law) {
-    const Vec3 pa = point(h_front_, rho_a, front);
-    const Vec3 pb = fr.origin + R * point(h_rear_, rho_b, rear);
-    const Vec3 va = point_velocity(rho_a, front);
-    const Vec3 vb = R * point_velocity(rho_b, rear);
+    const Vec3 pa = point(h_front_, fr.front_reference, rho_a, front);
+    const Vec3 pb_local = point(h_rear_, fr.rear_reference, rho_b, rear);
+    const Vec3 pb = fr.origin + R * pb_local;
+    const Vec3 va = point_velocity(fr.front_reference_rate, rho_a, front);
+    // The frame rates: the rear frame turns and moves relative to the front one as both advance.
+    const Vec3 vb = fr.dorigin_dt + fr.dR_dt * pb_local +
+                    R * point_velocity(fr.rear_reference_rate, rho_b, rear);
     const AxialGeometry g = axial_geometry(pa, pb, va, vb);
     st.length = g.length;
-    st.nominal = (fr.origin + R * nominal_point(h_rear_, rho_b) - nominal_point(h_front_, rho_a)).norm();
+    st.nominal = free_gap(rho_a, rho_b).norm();
     st.elongation = g.length - st.nominal;
     st.rate = g.rate;
     st.force = law(st.elongation, st.rate);
@@ -116,16 +126,14 @@ void InterCarConnection::evaluate(const ConnectionFrame& fr, const CarBodyMotion
     axial(damper_[j][0], damper_[j][1], out.damper[j],
           [this](double dx, double dv) { return intercar_damper_force(dx, dv, p_.damper); });
 
-  // Diaphragm: deflection of the rear point relative to the front point from the nominal
-  // configuration, and the rear body's rotation relative to the front body's (the frames'
-  // nominal rotation excluded).
+  // Diaphragm: deflection of the rear point relative to the front point from the free geometry
+  // on straight track, and the rear body's rotation relative to the front body's including the
+  // frames' rotation (the 25·κ yaw of a curve is a real deflection).
   {
-    const Vec3 pa = point(h_front_, diaphragm_[0], front);
-    const Vec3 pb = fr.origin + R * point(h_rear_, diaphragm_[1], rear);
-    const Vec3 nominal = fr.origin + R * nominal_point(h_rear_, diaphragm_[1]) -
-                         nominal_point(h_front_, diaphragm_[0]);
-    out.diaphragm_deflection = (pb - pa) - nominal;
-    out.diaphragm_rotation = R * rear.theta - front.theta;
+    const Vec3 pa = point(h_front_, fr.front_reference, diaphragm_[0], front);
+    const Vec3 pb = rear_point(diaphragm_[1]);
+    out.diaphragm_deflection = (pb - pa) - free_gap(diaphragm_[0], diaphragm_[1]);
+    out.diaphragm_rotation = fr.rotation + R * rear.theta - front.theta;
     out.diaphragm = diaphragm_load(out.diaphragm_deflection, out.diaphragm_rotation, p_.diaphragm);
     const Vec3 arm_a = diaphragm_[0] + front.theta.cross(diaphragm_[0]);
     const Vec3 arm_b = R * (diaphragm_[1] + rear.theta.cross(diaphragm_[1]));

@@ -3,15 +3,19 @@
 // coupler (axial, Eq. (8) corrected), the left and right inter-vehicle dampers (axial, Eq. (9)
 // corrected) and the vestibule diaphragm (linear 6-DOF spring).
 //
-// Frames (DESIGN §4): each car body's coordinates are relative to the track frame at its own
-// position s. The two bodies sit 25 m apart, so on a curve their frames differ by a yaw of
-// 25·κ (42 mrad on R = 600 m), a lateral offset of ≈ 25²κ/2 and the cant difference. All
-// attachment points are therefore carried into ONE frame, the front body's track frame, with the
-// alignment's relative frame between the two track positions, using the exact rotation
-// R_AB = Rx(φ_A)ᵀ·Rz(ψ_B − ψ_A)·Rx(φ_B) (frames: heading about z, then cant about the new x; the
-// origin is the track centre line at rail-top level, the roll axis of DESIGN §4). Every element's
-// deflection is measured from its length / position in the nominal configuration at the same two
-// track positions (bodies at rest in their frames), so a curve alone loads nothing.
+// Frames: each car body's coordinates are relative to the track frame at its own position s,
+// measured from its chord reference (it rests on the chord between its bogies,
+// model/vehicle/track_frame_pose.hpp). The two bodies sit 25 m apart, so on a curve their frames
+// differ by a yaw of 25·κ (42 mrad on R = 600 m), an offset and the cant difference. All
+// attachment points are carried into ONE frame, the front body's track frame, with the exact pose
+// of the rear frame in it (R_AB = Rx(φ_A)ᵀ·Rz(ψ_B − ψ_A)·Rx(φ_B) and the origin), and every
+// element's deflection is measured from its free geometry on straight, level track, where the
+// two frames differ by a translation along x only. So a curve does load the connection: the
+// diaphragm in yaw by 25·κ, the inter-car dampers' end stops by the ≈ ±50 mm their length changes
+// on R = 600 m (a real stroke: the stop sits at a fixed stroke from the straight-track length),
+// the coupler by the pivots' geometric length change beyond its slack. Only each body's
+// symmetric chord offset is a choice of coordinates and is kept out (through the references).
+// The element rates include the frame rates (v·dR/ds, v·dO/ds, the references' rates).
 //
 // Attachment points (DESIGN §5 and the crh380a-intercar set): coupler pivots `pivot_inset`
 // inside each body end at `pivot_height`; dampers at the body ends (x = ±body_length/2),
@@ -26,6 +30,7 @@
 #include "model/coupling/diaphragm.hpp"
 #include "model/coupling/intercar_parameters.hpp"
 #include "model/track/alignment.hpp"
+#include "model/vehicle/track_frame_pose.hpp"
 
 namespace ttdyn::coupling {
 
@@ -35,17 +40,29 @@ struct CarBodyMotion {
   Eigen::Vector3d du = Eigen::Vector3d::Zero(), dtheta = Eigen::Vector3d::Zero();
 };
 
-// The rear body's track frame seen from the front body's track frame.
+// The rear body's track frame seen from the front body's track frame, with its time rates and
+// the two bodies' chord references (each in its own frame).
 struct ConnectionFrame {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // rear-frame vector → front-frame vector
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // rear frame's origin in the front frame
+  double separation = 0.0;  // s_rear − s_front (< 0): the origin on straight track is (separation, 0, 0)
+  Eigen::Matrix3d dR_dt = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d dorigin_dt = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();  // small rotation vector of R
+  Eigen::Vector3d front_reference = Eigen::Vector3d::Zero(), front_reference_rate = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rear_reference = Eigen::Vector3d::Zero(), rear_reference_rate = Eigen::Vector3d::Zero();
 };
-// rel = line.relative(s_front, s_rear); cant_front = φ_se at s_front.
-ConnectionFrame connection_frame(const track::RelativeFrame& rel, double cant_front);
+// From the exact pose of the frames at s_front and s_rear (speed: the common speed along the
+// line; references: the bodies' chord offsets, zero for bodies on their track points).
+ConnectionFrame connection_frame(const vehicle::TrackFramePose& pose, double s_front, double s_rear,
+                                 double speed, const vehicle::ChordOffset& front_reference,
+                                 const vehicle::ChordOffset& rear_reference);
+// Convenience for tests and tools: bodies at rest on their track points.
+ConnectionFrame connection_frame(const track::Alignment& line, double s_front, double s_rear);
 
 struct AxialElementState {
   double length = 0.0;      // current, m
-  double nominal = 0.0;     // in the nominal configuration at the same track positions, m
+  double nominal = 0.0;     // free length: on straight, level track with both bodies at rest, m
   double elongation = 0.0;  // ΔX = length − nominal, m (> 0 apart)
   double rate = 0.0;        // ΔV, m/s
   double force = 0.0;       // N, > 0 tension
@@ -61,7 +78,7 @@ struct ConnectionLoads {
   BodyLoad front, rear;
   AxialElementState coupler;
   std::array<AxialElementState, 2> damper{};  // [0] left (y < 0), [1] right
-  Eigen::Vector3d diaphragm_deflection = Eigen::Vector3d::Zero();  // front frame, m
+  Eigen::Vector3d diaphragm_deflection = Eigen::Vector3d::Zero();  // front frame, m, from straight
   Eigen::Vector3d diaphragm_rotation = Eigen::Vector3d::Zero();    // rad
   DiaphragmLoad diaphragm;  // on the front body, front frame
 };

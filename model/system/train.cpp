@@ -49,12 +49,22 @@ void Train::update_connections(double t, Eigen::Ref<const Vec> x, Eigen::Ref<con
   // (1) Each connection reads two car bodies and writes only its own buffer.
   // Parallel over connections (OpenMP, schedule(static)): no shared writes, so the result does
   // not depend on the thread count (issue 5).
+  // The car bodies' frames and chord references first (each car writes only its own cache).
   const int nc = connections();
+  if (nc > 0) {
+#pragma omp parallel for schedule(static) if (nc > 1)
+    for (int k = 0; k < cars(); ++k) cars_[k]->update_frames(t);
+  }
 #pragma omp parallel for schedule(static) if (nc > 1)
   for (int k = 0; k < nc; ++k) {
+    const Car& front = *cars_[k];
+    const Car& rear = *cars_[k + 1];
     const double s_front = car_centre(k, t), s_rear = car_centre(k + 1, t);
-    const coupling::ConnectionFrame fr =
-        coupling::connection_frame(line_.relative(s_front, s_rear), line_.at(s_front).cant_angle);
+    const vehicle::TrackFramePose pose = vehicle::track_frame_pose(
+        line_, s_front, front.frame(Car::kCarBody), s_rear, rear.frame(Car::kCarBody));
+    const coupling::ConnectionFrame fr = coupling::connection_frame(
+        pose, s_front, s_rear, front.running().speed, front.chord_reference(Car::kCarBody),
+        rear.chord_reference(Car::kCarBody));
     connections_[k].evaluate(fr, body_motion(k, x, v), body_motion(k + 1, x, v), loads_[k]);
   }
   // (2) Each car body's external load from the connection ahead, then the one behind.

@@ -78,7 +78,11 @@ void Car::build() {
     rod.k = Vec3(p_.traction_rod_stiffness, 0.0, 0.0);
     springs_.push_back(rod);
 
-    bars_.push_back({bn + ".anti_roll_bar", kCarBody, B, p_.anti_roll_stiffness});
+    AntiRollBar bar;
+    bar.name = bn + ".anti_roll_bar";
+    bar.at = {kCarBody, B, Vec3::Zero(), Vec3::Zero()};
+    bar.stiffness = p_.anti_roll_stiffness;
+    bars_.push_back(bar);
 
     // Primary suspension: the v1 stiffness totals (coil + rotary-arm node) lumped at the axle
     // box, on the wheelset's centre line height; bearings carry no moment about the axle.
@@ -106,6 +110,18 @@ void Car::build() {
         dampers_.push_back(vd);
       }
     }
+  }
+  // Connected pairs, parent first: every element joins one of them.
+  for (auto& row : pair_index_) row.fill(-1);
+  const std::array<std::array<int, 2>, kPairs> pairs = {{{kCarBody, bogie(0)},
+                                                         {kCarBody, bogie(1)},
+                                                         {bogie(0), wheelset(0)},
+                                                         {bogie(0), wheelset(1)},
+                                                         {bogie(1), wheelset(2)},
+                                                         {bogie(1), wheelset(3)}}};
+  for (int k = 0; k < kPairs; ++k) {
+    pair_bodies_[k] = pairs[k];
+    pair_index_[pairs[k][0]][pairs[k][1]] = k;
   }
   // Maxwell internal states.
   for (std::size_t k = 0; k < dampers_.size(); ++k) {
@@ -158,31 +174,58 @@ Car::StepLimit Car::step_limit(double t, const Vec& x, const Vec& v) {
   return s;
 }
 
+void Car::update_frames(double t) {
+  if (t == frames_time_) return;
+  frames_time_ = t;
+  for (int i = 0; i < kBodies; ++i) frame_[i] = line_.at(body_track_position(i, t));
+  for (int k = 0; k < kPairs; ++k) {
+    const int a = pair_bodies_[k][0], b = pair_bodies_[k][1];
+    pairs_[k].pose = track_frame_pose(line_, body_track_position(a, t), frame_[a],
+                                      body_track_position(b, t), frame_[b]);
+    pairs_[k].speed = run_.speed;
+  }
+  // Chord references: wheelsets have none; each bogie rests on its wheelsets' chord, the car
+  // body on the chord between the bogies' references.
+  for (int i = 0; i < kBodies; ++i) chord_[i] = ChordOffset{};
+  for (int kb = 0; kb < 2; ++kb) {
+    const int B = bogie(kb), wf = wheelset(2 * kb), wr = wheelset(2 * kb + 1);
+    chord_[B] = chord_offset(frame_[B], frame_pair(B, wf).pose, chord_[wf], frame_[wf].curvature,
+                             frame_pair(B, wr).pose, chord_[wr], frame_[wr].curvature);
+  }
+  const int b1 = bogie(0), b2 = bogie(1);
+  chord_[kCarBody] =
+      chord_offset(frame_[kCarBody], frame_pair(kCarBody, b1).pose, chord_[b1], frame_[b1].curvature,
+                   frame_pair(kCarBody, b2).pose, chord_[b2], frame_[b2].curvature);
+}
+
 void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
                         Eigen::Ref<Vec> a) {
   const double speed = run_.speed, v2 = speed * speed, g = p_.gravity;
+  update_frames(t);
   for (int i = 0; i < kBodies; ++i) {
-    frame_[i] = line_.at(body_track_position(i, t));
     BodyKinematics& k = kin_[i];
     const int o = dof(i, 0);
     k.u = Vec3(x[o], x[o + 1], x[o + 2]);
     k.theta = Vec3(x[o + 3], bodies_[i].spins ? 0.0 : x[o + 4], x[o + 5]);
     k.du = Vec3(v[o], v[o + 1], v[o + 2]);
     k.dtheta = Vec3(v[o + 3], bodies_[i].spins ? 0.0 : v[o + 4], v[o + 5]);
-    k.heading = frame_[i].heading;
-    k.cant = frame_[i].cant_angle;
+    k.cg_height = bodies_[i].cg_height;
+    k.reference = chord_[i].offset;
+    k.dreference = speed * chord_[i].d_ds;
     loads_[i] = external_[i];
   }
   std::size_t out = 0;
   for (const auto& s : springs_) {
-    const Deflection d = deflection(s.at, kin_[s.at.body_a], kin_[s.at.body_b]);
+    const Deflection d = deflection(s.at, frame_pair(s.at.body_a, s.at.body_b),
+                                    kin_[s.at.body_a], kin_[s.at.body_b]);
     const Vec3 f = s.force(d);
     apply_force(s.at, d, f, kin_[s.at.body_a], kin_[s.at.body_b], loads_[s.at.body_a],
                 loads_[s.at.body_b], bodies_[s.at.body_a].spins, bodies_[s.at.body_b].spins);
     element_out_[out++].value = f;
   }
   for (const auto& dm : dampers_) {
-    const Deflection d = deflection(dm.at, kin_[dm.at.body_a], kin_[dm.at.body_b]);
+    const Deflection d = deflection(dm.at, frame_pair(dm.at.body_a, dm.at.body_b),
+                                    kin_[dm.at.body_a], kin_[dm.at.body_b]);
     double dde = 0.0;
     const double e = dm.maxwell() ? x[dm.state] : 0.0, de = dm.maxwell() ? v[dm.state] : 0.0;
     Vec3 f = Vec3::Zero();
@@ -193,7 +236,8 @@ void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec>
     element_out_[out++].value = f;
   }
   for (const auto& st : stops_) {
-    const Deflection d = deflection(st.at, kin_[st.at.body_a], kin_[st.at.body_b]);
+    const Deflection d = deflection(st.at, frame_pair(st.at.body_a, st.at.body_b),
+                                    kin_[st.at.body_a], kin_[st.at.body_b]);
     Vec3 f = Vec3::Zero();
     f[st.axis] = st.force(d);
     apply_force(st.at, d, f, kin_[st.at.body_a], kin_[st.at.body_b], loads_[st.at.body_a],
@@ -201,9 +245,11 @@ void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec>
     element_out_[out++].value = f;
   }
   for (const auto& b : bars_) {
-    const double m = b.moment(kin_[b.body_a], kin_[b.body_b]);
-    loads_[b.body_a].moment[0] += m;
-    loads_[b.body_b].moment[0] -= m;
+    const Deflection d = deflection(b.at, frame_pair(b.at.body_a, b.at.body_b),
+                                    kin_[b.at.body_a], kin_[b.at.body_b]);
+    const double m = b.moment(d);
+    loads_[b.at.body_a].moment[0] += m;
+    loads_[b.at.body_b].moment -= d.R.transpose() * Vec3(m, 0.0, 0.0);
     element_out_[out++].value = Vec3(m, 0.0, 0.0);
   }
   // Wheel–rail contact.
@@ -240,9 +286,12 @@ void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec>
     const double cant_acc = v2 * f.d2cant_ds2;  // φ̈_se at constant speed
     const BodyLoad& L = loads_[i];
     const int o = dof(i, 0);
-    a[o + kX] = L.force[0] / M;
-    a[o + kY] = (L.force[1] + M * (g * sc - v2 * f.curvature * cc) - M * b.cg_height * cant_acc) / M;
-    a[o + kZ] = (L.force[2] + M * (g * cc + v2 * f.curvature * sc)) / M;
+    // The chord reference's own acceleration v²·c'' (zero for wheelsets and in a circle).
+    const Vec3& ref_acc = chord_[i].d2_ds2;
+    a[o + kX] = L.force[0] / M - v2 * ref_acc[0];
+    a[o + kY] = (L.force[1] + M * (g * sc - v2 * f.curvature * cc) - M * b.cg_height * cant_acc) / M -
+                v2 * ref_acc[1];
+    a[o + kZ] = (L.force[2] + M * (g * cc + v2 * f.curvature * sc)) / M - v2 * ref_acc[2];
     double mx = L.moment[0] - b.inertia.Ix * cant_acc;
     const double my = L.moment[1];
     double mz = L.moment[2] - b.inertia.Iz * v2 * f.dcurvature_ds;

@@ -3,9 +3,11 @@
 // wheelsets, 6 DOF each = 42 DOF, plus one internal state per Maxwell damper. Equations of motion
 // (paper Eqs. (1)–(3), erratum §14: the wheelset roll equation uses the contact roll moment
 // M_wrx) are Newton–Euler for small rotations about each CG, each body in the track frame at its
-// own position s = s0 + v·t + s_offset, with the frame loads of curves (DESIGN §4):
+// own position s = s0 + v·t + s_offset, measured from the body's chord reference c(s) (a car
+// body rests on the chord between its bogies, a bogie on the chord between its wheelsets:
+// track_frame_pose.hpp), with the frame loads of curves:
 //   lateral  M·(g·sin φ_se − v²κ·cos φ_se) − M·h_cg·φ̈_se,   vertical M·(g·cos φ_se + v²κ·sin φ_se),
-//   roll     −I_x·φ̈_se,   yaw −I_z·v²·dκ/ds,
+//   roll     −I_x·φ̈_se,   yaw −I_z·v²·dκ/ds,   and −M·v²·c'' (the reference's own acceleration),
 // and for the wheelsets the gyroscopic terms of the spin ω_y = −v/r0 + β̇ (axisymmetric wheelset,
 // I_x = I_z, axle frame rotating with roll and yaw):
 //   I_x·φ̈ = M_x + I_y·ω_y·(ψ̇ + v·κ),   I_z·ψ̈ = M_z − I_y·ω_y·(φ̇ + v·dφ_se/ds).
@@ -26,6 +28,7 @@
 #include "model/track/alignment.hpp"
 #include "model/vehicle/force_element.hpp"
 #include "model/vehicle/rigid_body.hpp"
+#include "model/vehicle/track_frame_pose.hpp"
 #include "model/vehicle/vehicle_parameters.hpp"
 #include "model/vehicle/wheelset_contact.hpp"
 
@@ -73,6 +76,18 @@ class Car {
     return run_.s0 + run_.speed * t + bodies_[body].s_offset;
   }
   double weight() const { return p_.total_mass() * p_.gravity; }
+
+  // The track frames of the bodies at time t: each body's frame state, the exact pose of each
+  // connected pair's frames (car body–bogie, bogie–wheelset) and the chord references. Called by
+  // accelerations(); public so that a train can read the car body's reference before it.
+  // Allocation-free; repeated calls at the same t reuse the last result.
+  void update_frames(double t);
+  const ChordOffset& chord_reference(int body) const { return chord_[body]; }
+  const track::AlignmentState& frame(int body) const { return frame_[body]; }
+  // Pose of body_b's frame in body_a's for a connected pair (last update_frames()).
+  const FramePair& frame_pair(int body_a, int body_b) const {
+    return pairs_[pair_index_[body_a][body_b]];
+  }
 
   // Linear ramp only: applies the frames' cant-rate jumps crossed between t0 and t1 as velocity
   // changes of every body (roll rate −v·Δφ'_se, lateral rate −h_cg·v·Δφ'_se: the bodies keep their
@@ -138,6 +153,13 @@ class Car {
   std::array<BodyLoad, kBodies> loads_{};
   std::array<BodyLoad, kBodies> external_{};
   std::array<track::AlignmentState, kBodies> frame_{};
+  // The six connected pairs (car body–bogie k, bogie k–its wheelsets) and their frame poses.
+  static constexpr int kPairs = 6;
+  std::array<std::array<int, 2>, kPairs> pair_bodies_{};
+  std::array<std::array<int, kBodies>, kBodies> pair_index_{};
+  std::array<FramePair, kPairs> pairs_{};
+  std::array<ChordOffset, kBodies> chord_{};
+  double frames_time_ = std::numeric_limits<double>::quiet_NaN();
   std::array<WheelsetContactForces, 4> contact_out_{};
   std::vector<ElementForce> element_out_;
 };

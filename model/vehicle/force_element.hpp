@@ -1,13 +1,21 @@
 #pragma once
-// Force elements joining point ρ_A on body A to point ρ_B on body B (DESIGN §4). Both bodies'
-// coordinates are relative to their own track frames, so B's point motion is rotated into A's frame
-// by the relative frame rotation (cant difference about x, heading difference about z); the
-// deflection is zero in the nominal (curved) configuration, so the frames' lateral offset
-// (≈ l²κ/2) never appears as a spring deflection. The element force f_A (A's frame) acts on A at
-// its rotated attachment point ρ_A + θ_A × ρ_A and −f_A on B at ρ_B + θ_B × ρ_B: with a static
-// preload this keeps the geometric-stiffness moments (DESIGN §4).
+// Force elements joining point ρ_A on body A to point ρ_B on body B (paper §2.1, Eqs. (1)–(7)).
+// Each body's coordinates are relative to its own track frame (measured from its chord
+// reference, track_frame_pose.hpp), so the two ends of an element live in different frames. B's
+// point is carried into A's frame with the exact pose of B's frame in A's (rotation R_AB and
+// origin), and the deflection is measured from the element's free geometry on straight, level
+// track, where the two frames differ by the translation (s_B − s_A)·e_x only:
+//   Δ = [O_AB + R_AB·q_B] − q_A − [(s_B − s_A)·e_x + n_B + ρ_B − n_A − ρ_A],
+// q = n + c + ρ + u + θ × ρ (n = (0, 0, −h_cg), c the chord offset). So the frames' relative yaw
+// (±l·κ), their cant difference (track twist) and the chord's yaw in a transition load the
+// elements; only the symmetric chord offset is a choice of coordinates and stays out. The rate
+// Δ̇ includes the frame rates v·(dO_AB/ds + dR_AB/ds·q_B) (first order: the damper strokes of
+// transitions). The force f_A (A's frame) acts on A at its rotated attachment point ρ_A + θ_A × ρ_A
+// and −R_ABᵀ·f_A on B at ρ_B + θ_B × ρ_B: with a static preload this keeps the geometric-stiffness
+// moments.
 #include "model/vehicle/force_laws.hpp"
 #include "model/vehicle/rigid_body.hpp"
+#include "model/vehicle/track_frame_pose.hpp"
 
 namespace ttdyn::vehicle {
 
@@ -16,12 +24,24 @@ struct Attachment {
   Vec3 rho_a = Vec3::Zero(), rho_b = Vec3::Zero();
 };
 
-// Relative deflection of B's point with respect to A's point, in A's frame, and its rate.
-struct Deflection {
-  Vec3 delta = Vec3::Zero(), rate = Vec3::Zero();
-  Vec3 frame_rotation = Vec3::Zero();  // rotation vector of B's frame relative to A's frame
+// The pose of B's track frame in A's at one instant, with the common speed along the line.
+struct FramePair {
+  TrackFramePose pose;
+  double speed = 0.0;  // m/s
 };
 
+// Relative deflection of B's point with respect to A's point, in A's frame, and its rate; the
+// relative rotation of B with respect to A (small angles, A's frame) and its rate.
+struct Deflection {
+  Vec3 delta = Vec3::Zero(), rate = Vec3::Zero();
+  Vec3 rotation = Vec3::Zero(), rotation_rate = Vec3::Zero();
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // B-frame vector → A-frame vector
+};
+
+// Both bodies in frames at different track positions.
+Deflection deflection(const Attachment& at, const FramePair& frames, const BodyKinematics& a,
+                      const BodyKinematics& b);
+// Both bodies in one frame (same track position, or tangent track).
 Deflection deflection(const Attachment& at, const BodyKinematics& a, const BodyKinematics& b);
 
 // Applies f_A (A's frame) to A and the reaction to B at the rotated attachment points.
@@ -73,14 +93,12 @@ struct BumpStop {
 };
 
 // Torsional spring on the relative roll of B with respect to A (anti-roll bar): moment on A about
-// x is k·(φ_B − φ_A), and its reaction on B. The frames' cant difference is nominal (no moment).
+// x is k·Δφ, and its reaction on B. Δφ includes the frames' cant difference (track twist).
 struct AntiRollBar {
   std::string name;
-  int body_a = 0, body_b = 0;
+  Attachment at;  // the bodies; the attachment points are unused
   double stiffness = 0.0;  // N·m/rad
-  double moment(const BodyKinematics& a, const BodyKinematics& b) const {
-    return stiffness * (b.theta[0] - a.theta[0]);
-  }
+  double moment(const Deflection& d) const { return stiffness * d.rotation[0]; }
 };
 
 }  // namespace ttdyn::vehicle

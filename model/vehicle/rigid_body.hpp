@@ -38,7 +38,11 @@ struct RigidBody {
 struct BodyKinematics {
   Vec3 u = Vec3::Zero(), theta = Vec3::Zero();    // θ without the spin for wheelsets
   Vec3 du = Vec3::Zero(), dtheta = Vec3::Zero();
-  double heading = 0.0, cant = 0.0;               // orientation of the body's track frame
+  // Where the coordinates are measured from in the body's track frame: the CG's nominal height
+  // above rail (z = −cg_height) shifted by the body's chord offset (track_frame_pose.hpp), and
+  // the offset's time rate (v times its derivative along the line).
+  double cg_height = 0.0;
+  Vec3 reference = Vec3::Zero(), dreference = Vec3::Zero();
 };
 
 // Generalised load on a body about its CG, in its own track frame.

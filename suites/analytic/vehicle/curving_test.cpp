@@ -22,6 +22,7 @@ struct CurveResult {
   std::array<double, 4> PL{}, PR{};  // mean wheel loads over the window, N
   double body_y = 0.0;               // mean car-body lateral displacement, m
   std::array<double, 4> ws_y{};      // mean wheelset lateral displacement, m
+  std::array<double, 4> Fy{};        // mean lateral contact force on the wheelset, N
 };
 
 track::Alignment line(track::RampShape ramp = track::RampShape::half_cosine) {
@@ -59,6 +60,7 @@ CurveResult run(double v, track::RampShape ramp = track::RampShape::half_cosine,
       r.PL[k] += car.contact(k).wheel[kLeft].P;
       r.PR[k] += car.contact(k).wheel[kRight].P;
       r.ws_y[k] += z.x()[Car::dof(Car::wheelset(k), kY)];
+      r.Fy[k] += car.contact(k).force[1];
     }
     r.body_y += z.x()[Car::dof(Car::kCarBody, kY)];
   }
@@ -66,6 +68,7 @@ CurveResult run(double v, track::RampShape ramp = track::RampShape::half_cosine,
     r.PL[k] /= count;
     r.PR[k] /= count;
     r.ws_y[k] /= count;
+    r.Fy[k] /= count;
   }
   r.body_y /= count;
   return r;
@@ -82,25 +85,34 @@ TEST(QuasiStaticCurving, NoLoadTransferAndNoBodyOffsetAtTheBalanceSpeed) {
   const double P0 = p.static_wheel_load();
   const double vb = reference::balance_speed(9000.0, 0.125);
   const CurveResult r = run(vb);
+  const double b0 = p.contact_half_distance();
+  const double gyro = p.wheelset.Iy * (vb / p.wheel_radius) * vb / 9000.0;
   for (int k = 0; k < 4; ++k) {
-    std::printf("v_b: ws%d P_L = %.1f N, P_R = %.1f N, y = %.3f mm\n", k + 1, r.PL[k], r.PR[k],
-                1e3 * r.ws_y[k]);
-    // What remains at v_b (≈ 0.6 % of P0, outer = left wheel heavier) is physical: the
-    // wheelset's gyroscopic roll moment I_wy·(v/r0)·v·κ ≈ 234 N·m (ΔP ≈ 310 N) plus the shift of
-    // the contact points under the steering offset, 2·P0·y ≈ 92 N·m.
-    EXPECT_LT(std::abs(r.PL[k] - r.PR[k]), 0.01 * P0) << "wheelset " << k + 1;
-    // That remainder pins the sign of the gyroscopic term: the wheelset's roll balance
-    // b0·(P_L − P_R) = I_wy·(v/r0)·v·κ − 2·P0·y (outer wheel heavier; a flipped sign would give
-    // the inner one ≈ 190 N more). 15 %: primary-suspension roll moments and creep are left out.
-    const double b0 = p.contact_half_distance();
-    const double gyro = p.wheelset.Iy * (vb / p.wheel_radius) * vb / 9000.0;
-    const double expected = (gyro - 2.0 * P0 * r.ws_y[k]) / b0;
-    EXPECT_NEAR(r.PL[k] - r.PR[k], expected, 0.15 * expected) << "wheelset " << k + 1;
+    std::printf("v_b: ws%d P_L = %.1f N, P_R = %.1f N, y = %.3f mm, F_y = %.1f N\n", k + 1, r.PL[k],
+                r.PR[k], 1e3 * r.ws_y[k], r.Fy[k]);
+    // The wheelset's roll balance pins the signs: b0·(P_L − P_R) = I_wy·(v/r0)·v·κ − 2·P0·y
+    // + r0·F_y — the gyroscopic roll moment (≈ 234 N·m, outer wheel heavier; a flipped sign
+    // would give the inner one more), the shift of the contact points under the steering offset
+    // y, and the lateral contact force F_y acting r0 below the CG. F_y is the curving force that
+    // the primary yaw stiffness demands (the wheelsets are turned by ±a/R against the bogie:
+    // ≈ ±2.3 kN on R = 9000 m, leading wheelset pushed out, trailing in), so P_L − P_R alternates
+    // by ≈ ±1.3 kN between the wheelsets of a bogie. 15 %: primary-suspension roll moments and
+    // creep spin are left out.
+    const double expected = (gyro - 2.0 * P0 * r.ws_y[k] + p.wheel_radius * r.Fy[k]) / b0;
+    EXPECT_NEAR(r.PL[k] - r.PR[k], expected, 0.15 * std::abs(expected)) << "wheelset " << k + 1;
+  }
+  // Per bogie (the curving forces' ±r0·F_y cancel): the remainder is the gyroscopic moment and
+  // the contact shift, 2·P0·y/b0 with the wheelsets ≈ 2.4 mm out to steer against the primary
+  // yaw stiffness (≈ 1.1 % of P0 together): 1.5 % of P0 bounds it. (Corrected: the bound was 1 %
+  // per wheelset while the curve's relative yaw did not load the primary suspension.)
+  for (int kb = 0; kb < 2; ++kb) {
+    const double mean = 0.5 * ((r.PL[2 * kb] - r.PR[2 * kb]) + (r.PL[2 * kb + 1] - r.PR[2 * kb + 1]));
+    EXPECT_LT(std::abs(mean), 0.015 * P0) << "bogie " << kb + 1;
   }
   std::printf("v_b: car body y = %.3f mm\n", 1e3 * r.body_y);
-  // "Near zero": the car body follows the wheelsets' steering offset y = −b0·r0/(λR) ≈ −0.7 mm
-  // (rolling-radius difference for pure rolling), far below the ≈ 15 mm it moves at 250 km/h.
-  EXPECT_LT(std::abs(r.body_y), 1.5e-3);
+  // "Near zero": the car body follows the wheelsets' steering offset (≈ −2.4 mm: rolling-radius
+  // difference against the primary yaw stiffness), far below the ≈ 17 mm it moves at 250 km/h.
+  EXPECT_LT(std::abs(r.body_y), 3e-3);
 }
 
 TEST(QuasiStaticCurving, LowRailCarriesMoreBelowAndHighRailAboveTheBalanceSpeed) {

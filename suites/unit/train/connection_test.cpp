@@ -18,7 +18,7 @@ constexpr double kH = 1.52;  // crh380a car-body CG height above rail, m
 // Frame of the rear car 25 m behind on tangent track.
 ConnectionFrame tangent_frame() {
   const track::Alignment line;
-  return connection_frame(line.relative(100.0, 75.0), 0.0);
+  return connection_frame(line, 100.0, 75.0);
 }
 
 // Total force and moment about the front frame's origin of both bodies' loads (the rear one
@@ -129,7 +129,7 @@ TEST(InterCarConnection, BalanceHoldsForGeneralMotionOnACantedCurve) {
   const InterCarConnection c(p, kH, kH);
   const track::Alignment line({{track::SegmentKind::circle, 2000.0, 600.0, 0.1}});
   const double sf = 1000.0, sr = 975.0;
-  const auto fr = connection_frame(line.relative(sf, sr), line.at(sf).cant_angle);
+  const auto fr = connection_frame(line, sf, sr);
   CarBodyMotion a, b;
   a.u = Vec3(0.003, -0.004, 0.002);
   a.theta = Vec3(0.002, -0.001, 0.0015);

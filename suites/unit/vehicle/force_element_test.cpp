@@ -3,6 +3,7 @@
 // the frame rotation between bodies at different track positions.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "model/vehicle/force_element.hpp"
@@ -127,29 +128,28 @@ TEST(ForceElement, PreloadAtTheRotatedPointGivesTheGeometricStiffness) {
 }
 
 TEST(ForceElement, BodiesInRotatedFramesSeeTheRelativeFrameRotation) {
-  // B's frame yawed by r relative to A's (a bogie 8.75 m ahead on R = 600 m: r = 14.6 mrad).
-  // A displacement of B along its own x appears in A's frame with a lateral part r·x.
+  // B's frame yawed by r relative to A's (a bogie 8.75 m ahead on R = 600 m: r = 14.6 mrad),
+  // origins coinciding. A displacement of B along its own x appears in A's frame turned by r.
   const double r = 8.75 / 600.0;
-  Attachment at{0, 1, Vec3(8.75, 0.0, 0.0), Vec3::Zero()};
+  FramePair fp;
+  fp.pose.R << std::cos(r), -std::sin(r), 0.0, std::sin(r), std::cos(r), 0.0, 0.0, 0.0, 1.0;
+  Attachment at{0, 1, Vec3(0.0, 1.35, 0.0), Vec3(0.0, 1.35, 0.0)};
   BodyKinematics a, b;
-  b.heading = r;
   b.u = Vec3(0.01, 0.0, 0.0);
-  const Deflection d = deflection(at, a, b);
-  EXPECT_NEAR(d.delta[0], 0.01, 1e-15);
-  EXPECT_NEAR(d.delta[1], r * 0.01, 1e-15);
-  // Zero motion gives zero deflection in the nominal curved configuration (no 64 mm offset).
-  BodyKinematics b0;
-  b0.heading = r;
-  b0.cant = 0.002;
-  EXPECT_EQ(deflection(at, a, b0).delta.norm(), 0.0);
-  // The reaction on B is −f rotated into B's frame: its lateral part is −(f_y − r·f_x).
+  const Deflection d = deflection(at, fp, a, b);
+  // The frame yaw alone moves B's point at lateral arm 1.35 m by (−1.35·sin r, 1.35·(cos r − 1))
+  // (zero deflection is the straight-track geometry, so the yaw is a real deflection).
+  EXPECT_NEAR(d.delta[0], 0.01 * std::cos(r) - 1.35 * std::sin(r), 1e-15);
+  EXPECT_NEAR(d.delta[1], 0.01 * std::sin(r) + 1.35 * (std::cos(r) - 1.0), 1e-15);
+  EXPECT_NEAR(d.rotation[2], std::sin(r), 1e-15);
+  // The reaction on B is −f turned into B's frame: −Rᵀ·f.
   SpringDamper s;
   s.at = at;
   s.k = Vec3(1e6, 1e6, 1e6);
   BodyLoad la, lb;
   apply_force(at, d, s.force(d), a, b, la, lb, false, false);
-  EXPECT_NEAR(lb.force[0], -(la.force[0] + r * la.force[1]), 1e-9);
-  EXPECT_NEAR(lb.force[1], -(la.force[1] - r * la.force[0]), 1e-9);
+  EXPECT_NEAR(lb.force[0], -(std::cos(r) * la.force[0] + std::sin(r) * la.force[1]), 1e-9);
+  EXPECT_NEAR(lb.force[1], -(-std::sin(r) * la.force[0] + std::cos(r) * la.force[1]), 1e-9);
 }
 
 TEST(BilinearDamperElement, MaxwellStateFollowsTheFirstOrderLaw) {
