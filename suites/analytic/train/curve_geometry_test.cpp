@@ -17,6 +17,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Geometry>
+
 #include "model/coupling/draft_gear.hpp"
 #include "model/coupling/intercar_connection.hpp"
 #include "model/integrator/zhai_explicit.hpp"
@@ -75,7 +77,15 @@ double car_body_chord_offset(double R, double l, double a) {
   return R * (1.0 - std::cos(l / R)) + R * (1.0 - std::cos(a / R)) * std::cos(l / R);
 }
 
-TEST(InterCarCurveGeometry, AtRestOnTheCantedCurveTheElementsAreUndeflected) {
+// Level-plane position of a body point on a right-hand circle of radius R (centre at y = R):
+// the body's track point at arc angle α, its canted frame Rz(α)·Rx(φ), the point p in it.
+Eigen::Vector3d on_circle(double R, double alpha, double phi, const Eigen::Vector3d& p) {
+  const Eigen::Matrix3d F = (Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  return Eigen::Vector3d(R * std::sin(alpha), R * (1.0 - std::cos(alpha)), 0.0) + F * p;
+}
+
+TEST(InterCarCurveGeometry, SettledOnTheCantedCurveTheElementsStrokeByTheChordGeometry) {
   // A 3-car train on R = 600 m with 100 mm cant at the balance speed v_b = sqrt(g·R·tan φ_se),
   // run for 2 s from the nominal state to its settled quasi-static curving state: every car sits
   // in the same state relative to its own frame (measured from its chord), so the inter-car
@@ -97,30 +107,52 @@ TEST(InterCarCurveGeometry, AtRestOnTheCantedCurveTheElementsAreUndeflected) {
   z.initialize(train, 0.0, Eigen::VectorXd::Zero(train.size()), Eigen::VectorXd::Zero(train.size()));
   const double delta = car_body_chord_offset(R, f.car.half_bogie_distance, f.car.half_wheelbase);
   const auto ic = system::ttest::crh380a_intercar();
-  const double H = ic.damper.height, x_end = -0.5 * ic.car_body_length;
-  const double y_left = -ic.damper.lateral_offset * std::cos(phi) + H * std::sin(phi) + delta;
-  const double y_right = ic.damper.lateral_offset * std::cos(phi) + H * std::sin(phi) + delta;
   const double straight = ic.car_centre_spacing - ic.car_body_length;
-  const double dl_left = closed_form_length(R, y_left, x_end, ic.car_centre_spacing) - straight;
-  const double dl_right = closed_form_length(R, y_right, x_end, ic.car_centre_spacing) - straight;
-  double worst = 0.0;
+  const double H = ic.damper.height, hc = f.car.carbody_cg_height;
+  // The chord reference is horizontal in the level plane: (0, δ, 0) turned into the canted frame.
+  const Eigen::Vector3d chord(0.0, delta * std::cos(phi), -delta * std::sin(phi));
+  // A car body's damper point in its canted frame from the body's state (small rotations).
+  auto point = [&](const Eigen::VectorXd& x, int car, const Eigen::Vector3d& rho) {
+    const Eigen::Index o = train.offset(car) + vehicle::Car::dof(vehicle::Car::kCarBody, 0);
+    const Eigen::Vector3d u = x.segment<3>(o), th = x.segment<3>(o + 3);
+    return Eigen::Vector3d(Eigen::Vector3d(0.0, 0.0, -hc) + chord + rho + u + th.cross(rho));
+  };
+  double worst = 0.0, worst_coupler = 0.0;
   for (int i = 0; i < 20000; ++i) {
     z.step(train);
     if (i < 10000) continue;  // the second second: settled
     for (int k = 0; k < train.connections(); ++k) {
       const auto& L = train.connection_loads(k);
-      worst = std::max({worst, std::abs(L.damper[0].elongation - dl_left),
-                        std::abs(L.damper[1].elongation - dl_right)});
+      const double a_front = (train.car_centre(k, z.time()) - 1000.0) / R;
+      const double a_rear = (train.car_centre(k + 1, z.time()) - 1000.0) / R;
+      for (int j = 0; j < 2; ++j) {
+        const double y = (j == 0 ? -1.0 : 1.0) * ic.damper.lateral_offset;
+        const Eigen::Vector3d rho_f(-0.5 * ic.car_body_length, y, hc - H);
+        const Eigen::Vector3d rho_r(0.5 * ic.car_body_length, y, hc - H);
+        const double len = (on_circle(R, a_front, phi, point(z.x(), k, rho_f)) -
+                            on_circle(R, a_rear, phi, point(z.x(), k + 1, rho_r))).norm();
+        worst = std::max(worst, std::abs(L.damper[j].elongation - (len - straight)));
+      }
+      const double xc = 0.5 * ic.car_body_length - ic.coupler.pivot_inset;
+      const Eigen::Vector3d cf(-xc, 0.0, hc - ic.coupler.pivot_height);
+      const Eigen::Vector3d cr(xc, 0.0, hc - ic.coupler.pivot_height);
+      const double lc = (on_circle(R, a_front, phi, point(z.x(), k, cf)) -
+                         on_circle(R, a_rear, phi, point(z.x(), k + 1, cr))).norm();
+      worst_coupler = std::max(worst_coupler, std::abs(L.coupler.elongation - (lc - 1.7)));
     }
   }
-  EXPECT_LE(worst, 1e-3);
-  std::printf("closed-form damper elongations %.2f / %.2f mm\n", 1e3 * dl_left, 1e3 * dl_right);
+  // 1e−6 m: the closed form uses the same small-rotation point motion; what is left is the
+  // heading integral's quadrature and the O(θ²) of the small rotations.
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_LE(worst_coupler, 1e-6);
+  std::printf("max |ΔX − closed form| %.2e m (dampers), %.2e m (coupler)\n", worst, worst_coupler);
   for (int k = 0; k < train.connections(); ++k) {
     const auto& L = train.connection_loads(k);
-    // The antisymmetric part is still 2·1.2·sin θ·cos φ ≈ 50 mm.
-    EXPECT_NEAR(0.5 * (L.damper[0].elongation - L.damper[1].elongation), 0.050, 1e-3) << k;
-    // On their chords the bodies' coupler pivots are inside the 1 mm slack: exactly no force.
-    EXPECT_EQ(L.coupler.force, 0.0);
+    // The antisymmetric part is 2·1.2·sin θ·cos φ ≈ 50 mm, plus the bodies' small yaw.
+    EXPECT_NEAR(0.5 * (L.damper[0].elongation - L.damper[1].elongation), 0.050, 2e-3) << k;
+    std::printf("connection %d: dampers ΔX %.2f / %.2f mm, coupler ΔX %.3f mm, F %.0f N\n", k,
+                1e3 * L.damper[0].elongation, 1e3 * L.damper[1].elongation,
+                1e3 * L.coupler.elongation, L.coupler.force);
   }
   // The train did move off the nominal state (quasi-static curving is not the zero state).
   EXPECT_GT(z.x().cwiseAbs().maxCoeff(), 1e-5);
