@@ -1,6 +1,9 @@
-// Inter-car elements on a circular curve (DESIGN §5): on R = 600 m the inter-car dampers at
-// ±1.2 m change length by ≈ ±50 mm purely geometrically, which is why ΔX is measured from the
-// curved reference; at rest that ΔX is ≈ 0.
+// Inter-car elements on a circular curve: on R = 600 m the inter-car dampers at ±1.2 m change
+// length by ≈ ±50 mm purely geometrically. Every element's deflection is measured from its free
+// geometry on straight track, so that change is a real stroke (toward the dampers' 80 mm stops);
+// only each car body's chord offset (it rests on the chord between its bogies) is a choice of
+// coordinates. (Corrected: these tests first encoded a zero-deflection reference in the nominal
+// curved configuration, which drops the curve's loads on the connection.)
 //
 // Closed form (plane geometry, no cant): two car bodies whose centres are 25 m apart along a
 // circle of radius R, each straight along its tangent. By symmetry about the bisecting radius
@@ -13,6 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include <Eigen/Geometry>
 
 #include "model/coupling/draft_gear.hpp"
 #include "model/coupling/intercar_connection.hpp"
@@ -37,7 +42,7 @@ TEST(InterCarCurveGeometry, DamperLengthChangeOnR600IsAboutFiftyMillimetres) {
   const double R = 600.0;
   const track::Alignment line({{track::SegmentKind::circle, 2000.0, R, 0.0}});
   const double sf = 1000.0, sr = sf - p.car_centre_spacing;
-  const auto fr = connection_frame(line.relative(sf, sr), line.at(sf).cant_angle);
+  const auto fr = connection_frame(line, sf, sr);  // bodies on their track points
   ConnectionLoads L;
   c.evaluate(fr, {}, {}, L);
   const double straight = p.car_centre_spacing - p.car_body_length;  // 0.5 m
@@ -53,28 +58,45 @@ TEST(InterCarCurveGeometry, DamperLengthChangeOnR600IsAboutFiftyMillimetres) {
   EXPECT_NEAR(0.5 * (dl_left - dl_right), 0.050, 0.1e-3);
   EXPECT_GT(dl_left, 0.045);    // outer (left) side of a right-hand curve lengthens
   EXPECT_LT(dl_right, -0.045);  // inner side shortens
-  // Measured from the curved reference, nothing is deflected.
-  EXPECT_NEAR(L.damper[0].elongation, 0.0, 1e-12);
-  EXPECT_NEAR(L.damper[1].elongation, 0.0, 1e-12);
-  EXPECT_NEAR(L.coupler.elongation, 0.0, 1e-12);
-  EXPECT_EQ(L.damper[0].force, 0.0);
-  EXPECT_NEAR(L.diaphragm_deflection.norm(), 0.0, 1e-12);
-  // Had ΔX been measured from the straight length, the coupler pivots (3.25 mm farther apart)
-  // would be past the 1 mm slack: a spurious static tension of ≈ 22 kN.
-  EXPECT_GT(coupler_force(L.coupler.length - 1.7, p.coupler), 1e4);
+  // Measured from the free (straight) lengths, the geometric change is the elongation.
+  EXPECT_NEAR(L.damper[0].elongation, dl_left, 1e-9);
+  EXPECT_NEAR(L.damper[1].elongation, dl_right, 1e-9);
+  // The coupler pivots (11.65 m from the centres) are 3.25 mm farther apart than the straight
+  // 1.7 m: past the 1 mm slack with the bodies on their track points.
+  const double coupler_closed = closed_form_length(R, 0.0, -(0.5 * p.car_body_length - 0.6), 25.0);
+  EXPECT_NEAR(L.coupler.elongation, coupler_closed - 1.7, 1e-9);
+  EXPECT_NEAR(L.coupler.force, coupler_force(coupler_closed - 1.7, p.coupler), 1e-3);
+  // The diaphragm is turned by the frames' relative yaw −25/R (rear relative to front).
+  EXPECT_NEAR(L.diaphragm_rotation.z(), -std::sin(25.0 / R), 1e-9);
 }
 
-TEST(InterCarCurveGeometry, AtRestOnTheCantedCurveTheElementsAreUndeflected) {
-  // A 3-car train on R = 600 m with 100 mm cant at the balance speed v_b = sqrt(g·R·tan φ_se)
-  // (DESIGN §4), run for 2 s from the nominal state to its settled quasi-static curving state:
-  // every car sits in the same state relative to its own frame, so the inter-car elements
-  // measured from the curved reference stay undeflected, while their absolute lengths keep the
-  // ±50 mm of geometry. (The car's static Newton solver is only exercised on R = 9000 m; on
+// Car-body chord offset on a circle (exact plane geometry): the bogie frame rests on the chord of
+// its wheelsets, R·(1 − cos(a/R)) inside its track point, and the car body on the chord of the
+// bogies' references: R·(1 − cos(l/R)) + (bogie's)·cos(l/R).
+double car_body_chord_offset(double R, double l, double a) {
+  return R * (1.0 - std::cos(l / R)) + R * (1.0 - std::cos(a / R)) * std::cos(l / R);
+}
+
+// Level-plane position of a body point on a right-hand circle of radius R (centre at y = R):
+// the body's track point at arc angle α, its canted frame Rz(α)·Rx(φ), the point p in it.
+Eigen::Vector3d on_circle(double R, double alpha, double phi, const Eigen::Vector3d& p) {
+  const Eigen::Matrix3d F = (Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  return Eigen::Vector3d(R * std::sin(alpha), R * (1.0 - std::cos(alpha)), 0.0) + F * p;
+}
+
+TEST(InterCarCurveGeometry, SettledOnTheCantedCurveTheElementsStrokeByTheChordGeometry) {
+  // A 3-car train on R = 600 m with 100 mm cant at the balance speed v_b = sqrt(g·R·tan φ_se),
+  // run for 2 s from the nominal state to its settled quasi-static curving state: every car sits
+  // in the same state relative to its own frame (measured from its chord), so the inter-car
+  // elements' elongations are the closed-form geometry of two car bodies on their chords: a
+  // damper point at lateral offset y (right) and height H, on a body whose chord is δ inside its
+  // track point, lies at y·cos φ + H·sin φ + δ from the centre line in the level plane, and the
+  // mirror-image formula above gives its length. (The car's static Newton solver is only exercised on R = 9000 m; on
   // R = 600 m with the linearised conical contact it does not converge from the zero state, so
-  // the settled run stands in for it here.) "≈ 0" is bounded by physics, not round-off: a common
+  // the settled run stands in for it here.) The bound is physics, not round-off: a common
   // outward shift y of both bodies in their own frames (quasi-static curving, ≈ 7 mm here) moves
-  // their ends apart by ≈ 2·sin θ·y ≈ 0.042·y, a few tenths of a mm — so the bound is 1 mm, 2 %
-  // of the 50 mm that a straight reference would show.
+  // their ends apart by ≈ 2·sin θ·y ≈ 0.042·y, a few tenths of a mm — so 1 mm.
   system::ttest::Formation f(3);
   const double R = 600.0, h = 0.1;
   const track::Alignment line({{track::SegmentKind::circle, 3000.0, R, h}});
@@ -83,30 +105,58 @@ TEST(InterCarCurveGeometry, AtRestOnTheCantedCurveTheElementsAreUndeflected) {
   system::Train train(f.cars(), line, f.pointers, system::ttest::crh380a_intercar(), {vb, 1000.0});
   integrator::ZhaiExplicit z(train.size(), 1e-4);
   z.initialize(train, 0.0, Eigen::VectorXd::Zero(train.size()), Eigen::VectorXd::Zero(train.size()));
-  double worst = 0.0;
+  const double delta = car_body_chord_offset(R, f.car.half_bogie_distance, f.car.half_wheelbase);
+  const auto ic = system::ttest::crh380a_intercar();
+  const double straight = ic.car_centre_spacing - ic.car_body_length;
+  const double H = ic.damper.height, hc = f.car.carbody_cg_height;
+  // The chord reference is horizontal in the level plane: (0, δ, 0) turned into the canted frame.
+  const Eigen::Vector3d chord(0.0, delta * std::cos(phi), -delta * std::sin(phi));
+  // A car body's damper point in its canted frame from the body's state (small rotations).
+  auto point = [&](const Eigen::VectorXd& x, int car, const Eigen::Vector3d& rho) {
+    const Eigen::Index o = train.offset(car) + vehicle::Car::dof(vehicle::Car::kCarBody, 0);
+    const Eigen::Vector3d u = x.segment<3>(o), th = x.segment<3>(o + 3);
+    return Eigen::Vector3d(Eigen::Vector3d(0.0, 0.0, -hc) + chord + rho + u + th.cross(rho));
+  };
+  double worst = 0.0, worst_coupler = 0.0;
   for (int i = 0; i < 20000; ++i) {
     z.step(train);
+    if (i < 10000) continue;  // the second second: settled
     for (int k = 0; k < train.connections(); ++k) {
       const auto& L = train.connection_loads(k);
-      worst = std::max({worst, std::abs(L.damper[0].elongation), std::abs(L.damper[1].elongation),
-                        std::abs(L.coupler.elongation)});
+      const double a_front = (train.car_centre(k, z.time()) - 1000.0) / R;
+      const double a_rear = (train.car_centre(k + 1, z.time()) - 1000.0) / R;
+      for (int j = 0; j < 2; ++j) {
+        const double y = (j == 0 ? -1.0 : 1.0) * ic.damper.lateral_offset;
+        const Eigen::Vector3d rho_f(-0.5 * ic.car_body_length, y, hc - H);
+        const Eigen::Vector3d rho_r(0.5 * ic.car_body_length, y, hc - H);
+        const double len = (on_circle(R, a_front, phi, point(z.x(), k, rho_f)) -
+                            on_circle(R, a_rear, phi, point(z.x(), k + 1, rho_r))).norm();
+        worst = std::max(worst, std::abs(L.damper[j].elongation - (len - straight)));
+      }
+      const double xc = 0.5 * ic.car_body_length - ic.coupler.pivot_inset;
+      const Eigen::Vector3d cf(-xc, 0.0, hc - ic.coupler.pivot_height);
+      const Eigen::Vector3d cr(xc, 0.0, hc - ic.coupler.pivot_height);
+      const double lc = (on_circle(R, a_front, phi, point(z.x(), k, cf)) -
+                         on_circle(R, a_rear, phi, point(z.x(), k + 1, cr))).norm();
+      worst_coupler = std::max(worst_coupler, std::abs(L.coupler.elongation - (lc - 1.7)));
     }
   }
-  EXPECT_LE(worst, 1e-3);
+  // 1e−6 m: the closed form uses the same small-rotation point motion; what is left is the
+  // heading integral's quadrature and the O(θ²) of the small rotations.
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_LE(worst_coupler, 1e-6);
+  std::printf("max |ΔX − closed form| %.2e m (dampers), %.2e m (coupler)\n", worst, worst_coupler);
   for (int k = 0; k < train.connections(); ++k) {
     const auto& L = train.connection_loads(k);
-    // With the cant the bodies lean inward, so both damper points (3.4 m above rail) sit
-    // ≈ 0.23 m nearer the curve's centre and both lengths shrink by ≈ 10 mm; the antisymmetric
-    // part is still 2·1.2·sin θ ≈ 50 mm (0.5 mm for the cant's cos φ and the height offsets).
-    EXPECT_NEAR(0.5 * (L.damper[0].nominal - L.damper[1].nominal), 0.050, 0.5e-3) << k;
-    EXPECT_GT(L.damper[0].length - 0.5, 0.04);
-    EXPECT_LT(L.damper[1].length - 0.5, -0.05);
-    // The coupler stays inside its 1 mm slack: exactly no force.
-    EXPECT_EQ(L.coupler.force, 0.0);
+    // The antisymmetric part is 2·1.2·sin θ·cos φ ≈ 50 mm, plus the bodies' small yaw.
+    EXPECT_NEAR(0.5 * (L.damper[0].elongation - L.damper[1].elongation), 0.050, 2e-3) << k;
+    std::printf("connection %d: dampers ΔX %.2f / %.2f mm, coupler ΔX %.3f mm, F %.0f N\n", k,
+                1e3 * L.damper[0].elongation, 1e3 * L.damper[1].elongation,
+                1e3 * L.coupler.elongation, L.coupler.force);
   }
   // The train did move off the nominal state (quasi-static curving is not the zero state).
   EXPECT_GT(z.x().cwiseAbs().maxCoeff(), 1e-5);
-  std::printf("max |dX| over the run: %.3e m; car-body y %.3e m\n", worst,
+  std::printf("max |dX − closed form| over the settled run: %.3e m; car-body y %.3e m\n", worst,
               z.x()[vehicle::Car::dof(vehicle::Car::kCarBody, vehicle::kY)]);
 }
 
