@@ -220,6 +220,28 @@ double WheelRailGeometry::separation_at(const LocalPose& pose, double wheel_s) c
   return refined_separation(make_cache(pose), wheel_s, rail_s, hints);
 }
 
+double WheelRailGeometry::coarse_separation(const PoseCache& c, std::size_t i,
+                                            std::size_t& hint) const {
+  // trace() on the prepared constants (PoseCache): the same point up to round-off.
+  // A point's rail-frame y differs from ry0 + ryy·p_y by at most (|ryx| + |ryz|)·radius
+  // (|sin θ|, |cos θ| ≤ 1): points surely beyond the rail's lateral extent are not over the rail
+  // (separation +inf, as rail_z_linear would return) and skip the trace. The 1e-9 m margin covers
+  // the rounding of the bound.
+  const double rail_y_lo = rail_samples_.samples.front().y - 1e-9;
+  const double rail_y_hi = rail_samples_.samples.back().y + 1e-9;
+  const double lean = std::abs(c.ryx) + std::abs(c.ryz);
+  const CoarseSample& w = coarse_wheel_[i];
+  const double centre_y = c.ry0 + c.ryy * w.axle_y, reach = lean * w.radius;
+  const bool over_rail = centre_y + reach >= rail_y_lo && centre_y - reach <= rail_y_hi;
+  const double u = c.g * w.slope;
+  if (!over_rail || !(w.abs_ty * c.kp > 1e-12) || !(std::abs(u) < 1.0)) return inf;
+  const double v = std::sqrt(1.0 - u * u);
+  const double px = w.radius * (u * c.a - v * c.b), pz = w.radius * (v * c.a + u * c.b);
+  const double rail_y = c.ry0 + c.ryx * px + c.ryy * w.axle_y + c.ryz * pz;
+  const double rail_z = c.rz0 + c.rzx * px + c.rzy * w.axle_y + c.rzz * pz;
+  return rail_z_linear(rail_y, hint) - rail_z;
+}
+
 void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& out) const {
   const PoseCache c = make_cache(pose);
   const auto& ws = wheel_samples_.samples;
@@ -244,29 +266,8 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
   };
   std::size_t hint = 0;
   double prev2 = inf, prev1 = inf;
-  // A point's rail-frame y differs from ry0 + ryy·p_y by at most (|ryx| + |ryz|)·radius
-  // (|sin θ|, |cos θ| ≤ 1): points surely beyond the rail's lateral extent are not over the rail
-  // (separation +inf, as rail_z_linear would return) and skip the trace. The 1e-9 m margin covers
-  // the rounding of the bound.
-  const double rail_y_lo = rail_samples_.samples.front().y - 1e-9;
-  const double rail_y_hi = rail_samples_.samples.back().y + 1e-9;
-  const double lean = std::abs(c.ryx) + std::abs(c.ryz);
   for (std::size_t i = 0; i <= ws.size(); ++i) {
-    double cur = inf;
-    if (i < ws.size()) {
-      // trace() on the prepared constants (PoseCache): the same point up to round-off.
-      const CoarseSample& w = coarse_wheel_[i];
-      const double centre_y = c.ry0 + c.ryy * w.axle_y, reach = lean * w.radius;
-      const bool over_rail = centre_y + reach >= rail_y_lo && centre_y - reach <= rail_y_hi;
-      const double u = c.g * w.slope;
-      if (over_rail && w.abs_ty * c.kp > 1e-12 && std::abs(u) < 1.0) {
-        const double v = std::sqrt(1.0 - u * u);
-        const double px = w.radius * (u * c.a - v * c.b), pz = w.radius * (v * c.a + u * c.b);
-        const double rail_y = c.ry0 + c.ryx * px + c.ryy * w.axle_y + c.ryz * pz;
-        const double rail_z = c.rz0 + c.rzx * px + c.rzy * w.axle_y + c.rzz * pz;
-        cur = rail_z_linear(rail_y, hint) - rail_z;
-      }
-    }
+    const double cur = i < ws.size() ? coarse_separation(c, i, hint) : inf;
     if (i >= 1 && std::isfinite(prev1) && prev1 < prev2 && prev1 <= cur) offer(prev1, i - 1);
     prev2 = prev1;
     prev1 = cur;
@@ -277,7 +278,7 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
 
   // Refinement on the splines: successive parabolic interpolation with a shrinking bracket.
   const double h0 = wheel_.length() / static_cast<double>(ws.size() - 1);
-  std::array<ContactCandidate, ContactGeometry::max_candidates> refined{};
+  std::array<ContactPoint, ContactGeometry::max_candidates> refined{};
   std::size_t n_ref = 0;
   Hints hints;
   for (std::size_t k = 0; k < n_best; ++k) {
@@ -338,52 +339,95 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
     for (std::size_t j = 0; j < n_ref; ++j) {
       if (std::abs(refined[j].wheel_s - s0) < 1e-7) {
         duplicate = true;
-        if (f0 < refined[j].separation) refined[j].separation = f0, refined[j].wheel_s = s0,
-                                                       refined[j].rail_s = rs;
+        if (f0 < refined[j].separation) refined[j].separation = f0, refined[j].wheel_s = s0;
       }
     }
     if (duplicate) continue;
-    refined[n_ref++] = {f0, s0, 0.0, rs, 0.0, 0.0};
+    refined[n_ref].separation = f0;
+    refined[n_ref].wheel_s = s0;
+    ++n_ref;
   }
   if (n_ref == 0) return;
   for (std::size_t k = 1; k < n_ref; ++k)  // insertion sort of at most 4 entries, deepest first
     for (std::size_t j = k; j > 0 && refined[j].separation < refined[j - 1].separation; --j)
       std::swap(refined[j], refined[j - 1]);
-  for (std::size_t k = 0; k < n_ref; ++k) {
-    auto& cand = refined[k];
-    const ProfileSample w = wheel_.at(cand.wheel_s, hints.wheel);
-    const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
-    cand.wheel_profile_y = w.y;
-    cand.rail_profile_y = t.rail_y;
-    cand.track_y = t.py;
-  }
+  out.found = true;
+  for (std::size_t k = 0; k < n_ref; ++k)
+    out.candidates[k] = describe(c, refined[k].wheel_s, refined[k].separation, hints);
+  out.candidate_count = n_ref;
+  static_cast<ContactPoint&>(out) = out.candidates[0];
+  share_merged_penetration(c, out);
+}
 
-  const ContactCandidate& best_c = refined[0];
-  const ProfileSample w = wheel_.at(best_c.wheel_s, hints.wheel);
+ContactPoint WheelRailGeometry::describe(const PoseCache& c, double wheel_s, double separation,
+                                         Hints& hints) const {
+  const ProfileSample w = wheel_.at(wheel_s, hints.wheel);
   const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
   const ProfileSample r = rail_at_y(t.rail_y, hints);
-  out.found = true;
-  out.separation = best_c.separation;
-  out.contact_angle_rail = -std::atan2(r.tz, r.ty);
+  ContactPoint p;
+  p.separation = separation;
+  p.contact_angle_rail = -std::atan2(r.tz, r.ty);
   // A rail rolled by φ_r turns its surface tangent by +φ_r, so the normal's lean toward the track
   // centre (δ) decreases by φ_r.
-  out.contact_angle = out.contact_angle_rail - c.rail_roll;
-  out.wheel_angle = -std::atan2(w.tz, w.ty);
-  out.rolling_radius = c.r0 + w.z;
-  out.wheel_profile_y = w.y;
-  out.rail_profile_y = r.y;
-  out.wheel_s = best_c.wheel_s;
-  out.rail_s = r.s;
-  out.x = t.px;
-  out.y = t.py;
-  out.z = t.pz;
+  p.contact_angle = p.contact_angle_rail - c.rail_roll;
+  p.wheel_angle = -std::atan2(w.tz, w.ty);
+  p.rolling_radius = c.r0 + w.z;
+  p.wheel_profile_y = w.y;
+  p.rail_profile_y = r.y;
+  p.wheel_s = wheel_s;
+  p.rail_s = r.s;
+  p.x = t.px;
+  p.y = t.py;
+  p.z = t.pz;
   // Wheel: material above the curve, so a convex (toward the rail) run has dγ/ds < 0.
   // Rail: material below, so its convex crown has dγ/ds > 0.
-  out.wheel_curvature_transverse = -w.curvature;
-  out.rail_curvature_transverse = r.curvature;
-  out.wheel_curvature_rolling = std::cos(out.wheel_angle) / out.rolling_radius;
-  out.candidates = refined;
-  out.candidate_count = n_ref;
+  p.wheel_curvature_transverse = -w.curvature;
+  p.rail_curvature_transverse = r.curvature;
+  p.wheel_curvature_rolling = std::cos(p.wheel_angle) / p.rolling_radius;
+  return p;
+}
+
+// Merged minima. Two penetrating minima i, j whose separating maximum of Δz also penetrates
+// (col Δz_c < 0) lie in one interpenetration region: a depth c = −Δz_c of it is common to both and
+// would be counted twice if each took its full depth d. As the shallower one merges into the
+// deeper one (a fold of Δz: its prominence e = d − c → 0) its patch must vanish continuously, and
+// as the col rises through Δz = 0 the two become separate patches with full depths. Splitting c
+// in proportion to the OTHER minimum's prominence,
+//   share_i = c·e_j/(e_i + e_j),   share_j = c·e_i/(e_i + e_j),
+// does both and is symmetric in i and j (no jump when they swap depth order): e_j → 0 gives
+// share_j → c (its effective depth d_j − c → 0) and share_i → 0; c → 0 gives full depths. The col
+// is the largest coarse Δz between the two (the coarse values bound it to ~0.4 µm: see the coarse
+// pass), and the search stops at the first sample that does not penetrate (separate patches).
+void WheelRailGeometry::share_merged_penetration(const PoseCache& c, ContactGeometry& out) const {
+  std::array<std::size_t, ContactGeometry::max_candidates> order{};
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < out.candidate_count; ++k)
+    if (out.candidates[k].separation < 0.0) order[n++] = k;
+  if (n < 2) return;
+  for (std::size_t k = 1; k < n; ++k)  // along the wheel arc
+    for (std::size_t j = k; j > 0 && out.candidates[order[j]].wheel_s <
+                                         out.candidates[order[j - 1]].wheel_s; --j)
+      std::swap(order[j], order[j - 1]);
+  const double h = wheel_.length() / static_cast<double>(wheel_samples_.samples.size() - 1);
+  std::size_t hint = 0;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    ContactPoint& a = out.candidates[order[k]];
+    ContactPoint& b = out.candidates[order[k + 1]];
+    double col = std::max(a.separation, b.separation);
+    const auto first = static_cast<std::size_t>(std::ceil(a.wheel_s / h));
+    for (std::size_t i = first; col < 0.0 && i < wheel_samples_.samples.size() &&
+                                wheel_samples_.samples[i].s < b.wheel_s;
+         ++i)
+      col = std::max(col, coarse_separation(c, i, hint));
+    if (!(col < 0.0)) continue;
+    const double shared = -col;
+    const double ea = std::max(-a.separation - shared, 0.0);
+    const double eb = std::max(-b.separation - shared, 0.0);
+    const double sum = ea + eb;
+    a.shared_penetration += sum > 0.0 ? shared * eb / sum : 0.5 * shared;
+    b.shared_penetration += sum > 0.0 ? shared * ea / sum : 0.5 * shared;
+  }
+  out.shared_penetration = out.candidates[0].shared_penetration;
 }
 
 }  // namespace ttdyn::contact

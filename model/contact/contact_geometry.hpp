@@ -22,9 +22,10 @@
 // distance (along the rail's own z) to the rail profile is evaluated. A coarse pass over the uniformly
 // sampled wheel finds the local minima (candidates); each one within 1 mm of the deepest is refined
 // on the cubic splines (two parabolic steps, then Newton on the central-difference slope, to
-// ~1e−11 m in arc length). The contact is the deepest candidate — one point per wheel, as in the
-// paper; a simultaneous second (tread + flange) contact is reported as a candidate but carries no
-// force. Separation Δz > 0 is a gap (no force); Δz < 0 a penetration.
+// ~1e−11 m in arc length). Every candidate is reported with its full contact geometry: each
+// penetrating one is a contact patch of its own (multi-point contact: tread and flange carry load
+// together during flanging; WheelRailPair gives each its Hertz and creep forces). Separation
+// Δz > 0 is a gap (no force); Δz < 0 a penetration.
 // The coarse pass runs on per-sample constants prepared at construction (trace line in closed form
 // with one square root, the pose folded into one affine map to the rail frame, rail segment slopes);
 // it only brackets the minima, which the refinement then finds on the splines with the exact trace
@@ -51,18 +52,8 @@ struct RailPose {
   double roll = 0.0;        // [rad] about the torsion centre, track-frame sign
 };
 
-// One local minimum of the vertical distance (refined).
-struct ContactCandidate {
-  double separation = 0.0;       // Δz [m], negative = penetration
-  double wheel_s = 0.0;          // arc length on the wheel profile [m]
-  double wheel_profile_y = 0.0;  // y of the point in the wheel profile frame [m]
-  double rail_s = 0.0;
-  double rail_profile_y = 0.0;   // y of the rail point in the rail profile frame (after inclination)
-  double track_y = 0.0;          // lateral position in the SIDE-LOCAL track frame [m] (> 0)
-};
-
-struct ContactGeometry {
-  bool found = false;             // false when no wheel point lies over the rail profile
+// One refined local minimum of the vertical distance: a contact point and its geometry.
+struct ContactPoint {
   double separation = 0.0;        // Δz [m] (rail-frame vertical), negative = penetration
   // Contact angle δ [rad], the angle of the common normal from the vertical, positive when the normal
   // on the wheel leans toward the track centre (tread ≈ +0.02…0.05, flange ≈ +1.2, both sides).
@@ -78,9 +69,18 @@ struct ContactGeometry {
   double wheel_curvature_rolling = 0.0;     // cos(wheel_angle) / rolling_radius
   double wheel_curvature_transverse = 0.0;  // profile curvature of the wheel
   double rail_curvature_transverse = 0.0;   // profile curvature of the rail (rail straight along x)
-  // The refined local minima within 1 mm of the deepest, deepest first (the first is the contact).
+  // Shared penetration [m, ≥ 0]: when this minimum and a neighbouring one lie in ONE connected
+  // interpenetration region (the highest point of Δz between them also penetrates), the part of the
+  // penetration both share (see contact_geometry.cpp, "Merged minima"); 0 for a separate patch.
+  double shared_penetration = 0.0;
+};
+
+// The contact of the deepest minimum (the base), and every refined local minimum within 1 mm of
+// it, deepest first (candidates[0] is the base). Each penetrating one is a contact patch.
+struct ContactGeometry : ContactPoint {
+  bool found = false;             // false when no wheel point lies over the rail profile
   static constexpr std::size_t max_candidates = 4;
-  std::array<ContactCandidate, max_candidates> candidates{};
+  std::array<ContactPoint, max_candidates> candidates{};
   std::size_t candidate_count = 0;
 };
 
@@ -153,6 +153,9 @@ class WheelRailGeometry {
   double rail_z_linear(double y, std::size_t& hint) const;
   ProfileSample rail_at_y(double y, Hints& hints) const;
   double refined_separation(const PoseCache& c, double s, double& rail_s, Hints& hints) const;
+  double coarse_separation(const PoseCache& c, std::size_t i, std::size_t& hint) const;
+  ContactPoint describe(const PoseCache& c, double wheel_s, double separation, Hints& hints) const;
+  void share_merged_penetration(const PoseCache& c, ContactGeometry& out) const;
 
   Profile wheel_, rail_;
   Mounting mounting_;

@@ -15,6 +15,21 @@
 // R_F = R_F(0, k², 1), R_D = R_D(0, k², 1), 1/E* = (1 − ν₁²)/E₁ + (1 − ν₂²)/E₂. Since a, b ∝ N^{1/3} and
 // δ ∝ N^{2/3}, the contact constant G = δ / N^{2/3} depends on the curvatures only, and
 // N = (δ_n / G)^{3/2} for δ_n > 0 (paper Eq. (21)).
+//
+// Conformal clamp (ContactMaterial::min_curvature_ratio, data: reference/data/params/contact-*.toml).
+// A hollow wheel over a rail crown of nearly its own radius gives B → 0 (B ≤ 0: conformal, no
+// Hertz ellipse at all); the contact model raises B to ratio·A so that a solution exists, and counts
+// every patch where it does (run.toml [diagnostics]). What the ratio means, from the relation above
+// solved for k (Johnson eqs. 3.63–3.65; reference/analytic/hertz_elliptic.hpp gives the same):
+//   B/A = 0.0274 ↔ k = 0.100 (b/a = 10, the end of Kalker's creep table, kalker.hpp: beyond it the
+//                  creep coefficients are already held at the table's last node);
+//   B/A = 0.01   ↔ k = 0.055 (b/a = 18.2); at a 65 kN wheel load on an r0 = 0.46 m wheel the lateral
+//                  semi-axis is then ≈ 43 mm, wider than a rail head's running band: Hertz's
+//                  half-space premise (semi-axes small against the radii and the surfaces' extent,
+//                  Johnson §4.1) no longer holds.
+// So a clamped patch is outside Hertz theory whatever the ratio; 0.01 is a floor that keeps the
+// ellipse finite (not a physical bound), and the count in the diagnostics says how often a run
+// relied on it.
 namespace ttdyn::contact {
 
 // E* for two bodies of the same material: E / (2(1 − ν²)).

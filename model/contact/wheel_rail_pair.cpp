@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -55,12 +56,59 @@ void WheelRailPair::evaluate(const WheelOnRailKinematics& k, WheelRailContactRes
   geometry_.evaluate_local(pose, g);
   if (!g.found) return;
   out.contact_point = {g.x, m * g.y, g.z};
-  if (!(g.separation < 0.0)) return;  // a gap: no force (unilateral contact)
+  std::array<double, 3> weighted_point{};
+  double max_angle = -1.0;
+  for (std::size_t c = 0; c < g.candidate_count; ++c) {
+    const ContactPoint& point = g.candidates[c];
+    if (!(point.separation + point.shared_penetration < 0.0)) continue;  // a gap: no force
+    ContactPatch& patch = out.patches[out.patch_count];
+    evaluate_patch(k, pose, point, patch);
+    if (!(patch.normal_force > 0.0)) continue;
+    ++out.patch_count;
+    if (patch.hertz_clamped) {
+      out.min_curvature_ratio = out.clamped_patches == 0
+                                    ? patch.curvature_ratio
+                                    : std::min(out.min_curvature_ratio, patch.curvature_ratio);
+      ++out.clamped_patches;
+    }
+    out.normal_force += patch.normal_force;
+    for (int i = 0; i < 3; ++i) {
+      out.force_on_wheelset[i] += patch.force_on_wheelset[i];
+      out.moment_on_wheelset[i] += patch.moment_on_wheelset[i];
+      out.force_on_rail[i] += patch.force_on_rail[i];
+      weighted_point[i] += patch.normal_force * patch.contact_point[i];
+    }
+    out.rail_torsion_moment += patch.rail_torsion_moment;
+    out.Q += patch.Q;
+    out.P += patch.P;
+    // t2 lies in the contact plane toward the field side: its real track-y component is m·cos δ.
+    out.creep_y += m * patch.creep.fy * std::cos(point.contact_angle);
+    out.spin_moment += patch.creep.mz;
+    if (point.contact_angle > max_angle) {
+      max_angle = point.contact_angle;
+      out.flange_force = patch.normal_force;
+    }
+  }
+  out.in_contact = out.patch_count > 0;
+  if (!out.in_contact) return;
+  for (int i = 0; i < 3; ++i) out.contact_point[i] = weighted_point[i] / out.normal_force;
+  // One patch is the flange only when it leans beyond 45° (its normal force then has a larger
+  // lateral than vertical part): the tread's slopes stay far below, the flange flank far above.
+  constexpr double flange_lean = 0.25 * std::numbers::pi;
+  if (out.patch_count == 1 && !(max_angle > flange_lean)) out.flange_force = 0.0;
+}
 
+void WheelRailPair::evaluate_patch(const WheelOnRailKinematics& k, const LocalPose& pose,
+                                   const ContactPoint& g, ContactPatch& out) const {
+  const double m = geometry_.side() == Side::right ? 1.0 : -1.0;
+  out = ContactPatch{};
+  out.point = g;
+  out.contact_point = {g.x, m * g.y, g.z};
   // Normal contact (DESIGN §7.2): approach along the normal from the vertical penetration.
-  out.normal_approach = -g.separation * std::cos(g.contact_angle_rail);
+  out.normal_approach = -(g.separation + g.shared_penetration) * std::cos(g.contact_angle_rail);
   const double A = 0.5 * g.wheel_curvature_rolling;
   double B = 0.5 * (g.wheel_curvature_transverse + g.rail_curvature_transverse);
+  out.curvature_ratio = B / A;
   if (B < material_.min_curvature_ratio * A) {
     B = material_.min_curvature_ratio * A;
     out.hertz_clamped = true;
@@ -70,7 +118,7 @@ void WheelRailPair::evaluate(const WheelOnRailKinematics& k, WheelRailContactRes
   if (material_.normal_model == NormalModel::zhai_conical) G = zhai_G_conical(g.rolling_radius);
   if (material_.normal_model == NormalModel::zhai_worn) G = zhai_G_worn(g.rolling_radius);
   out.normal_force = hertz_normal_force(out.normal_approach, G);
-  out.in_contact = out.normal_force > 0.0;
+  if (!(out.normal_force > 0.0)) return;
   out.hertz = hertz_contact(shape, out.normal_force);
   out.hertz.G = G;
 

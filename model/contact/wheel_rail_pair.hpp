@@ -21,7 +21,14 @@
 // contact_geometry.hpp for the left wheel: lateral positive toward the field side on both sides.
 // The contact frame is (t1 = x, t2 lateral in the contact plane toward the field side, t3 normal
 // into the rail), right-handed in the side-local frame; forces in it act ON THE WHEEL.
-// Normal approach δ_n = −Δz·cos δ_rail (DESIGN §7.2), δ_rail the contact angle in the rail's frame.
+// Multi-point contact: every penetrating local minimum of the wheel–rail distance (tread and flange
+// are separate minima) is a patch with its own curvatures, contact angle, Hertz normal force and
+// creep forces; the wheelset and the rail take the sum (action = reaction), the rail's torsion
+// moment with each patch's own lever arm about the torsion centre.
+// Normal approach of a patch δ_n = (−Δz − shared)·cos δ_rail (paper Eq. (21) with the approach
+// along the normal), δ_rail the contact angle in the rail's frame; `shared` is 0 for separate
+// patches and splits the common depth of two minima in one interpenetration region
+// (contact_geometry.cpp, "Merged minima").
 #include <array>
 
 #include "model/contact/contact_geometry.hpp"
@@ -41,7 +48,8 @@ struct ContactMaterial {
   // Creepages divide by max(v, min_creep_speed) [m/s], so a standing wheel does not divide by zero.
   double min_creep_speed = 0.1;
   // A conformal contact (B ≤ 0 from a concave wheel over a flatter rail) is not Hertzian; B is raised
-  // to min_curvature_ratio·A and the result flags it.
+  // to min_curvature_ratio·A and the result counts it (clamped_patches). Why 0.01: see hertz.hpp
+  // ("Conformal clamp").
   double min_curvature_ratio = 0.01;
   void validate() const;  // throws std::invalid_argument naming the field
 };
@@ -58,13 +66,15 @@ struct WheelOnRailKinematics {
   double irregularity_y_dot = 0, irregularity_z_dot = 0;   // [m/s]
 };
 
-struct WheelRailContactResult {
-  ContactGeometry geometry;     // side-local
-  bool in_contact = false;
-  bool hertz_clamped = false;   // B was raised (conformal contact)
+// One contact patch: a penetrating local minimum of the wheel–rail distance with its own Hertz
+// normal force, creep forces and their resolution.
+struct ContactPatch {
+  ContactPoint point;           // side-local geometry of this minimum
+  bool hertz_clamped = false;   // B was raised to min_curvature_ratio·A (conformal contact)
+  double curvature_ratio = 0;   // B/A before the clamp
   double normal_approach = 0;   // δ_n [m]
   double normal_force = 0;      // N ≥ 0 [N]
-  HertzContact hertz;           // a (rolling), b, approach, p_max, G — zero without contact
+  HertzContact hertz;           // a (rolling), b, approach, p_max, G
   Creepages creepages;          // side-local contact frame
   CreepForces creep;            // side-local contact frame, on the wheel
   // Real track frame:
@@ -75,6 +85,33 @@ struct WheelRailContactResult {
   double rail_torsion_moment = 0;              // [N·m] about +x at the rail's torsion centre
   double Q = 0;  // lateral force of the wheel on the rail, + toward that rail's field side (§3)
   double P = 0;  // vertical force of the wheel on the rail, + down
+};
+
+// The wheel's contact: its patches (the loaded minima, deepest first) and their sums.
+struct WheelRailContactResult {
+  static constexpr std::size_t max_patches = ContactGeometry::max_candidates;
+  ContactGeometry geometry;     // side-local; all minima, deepest first
+  std::array<ContactPatch, max_patches> patches{};
+  std::size_t patch_count = 0;  // patches carrying a normal force
+  bool in_contact = false;      // patch_count > 0
+  std::size_t clamped_patches = 0;  // patches whose B was raised (conformal contact)
+  double min_curvature_ratio = 0;   // smallest B/A before the clamp over the clamped patches
+  double normal_force = 0;      // Σ N [N]
+  // Normal force of the flange patch [N]: with two or more patches the one with the largest
+  // contact angle; a single patch only when it leans more than 45° (then it carries the wheel
+  // more laterally than vertically, which only the flange can), else 0.
+  double flange_force = 0;
+  // Real track frame, sums over the patches:
+  // Contact point: the normal-force weighted mean of the patches' points (the deepest minimum's
+  // point without contact), continuous as a patch comes or goes.
+  std::array<double, 3> contact_point{};       // [m]
+  std::array<double, 3> force_on_wheelset{};   // [N]
+  std::array<double, 3> moment_on_wheelset{};  // [N·m] about the axle centre
+  std::array<double, 3> force_on_rail{};       // = −force_on_wheelset
+  double rail_torsion_moment = 0;              // [N·m], each patch with its own lever arm
+  double Q = 0, P = 0;                         // as in ContactPatch
+  double creep_y = 0;   // Σ lateral creep force on the wheel, track y (real frame) [N]
+  double spin_moment = 0;  // Σ spin creep moments about each patch's normal [N·m]
 };
 
 class WheelRailPair {
@@ -90,6 +127,9 @@ class WheelRailPair {
   Side side() const { return geometry_.side(); }
 
  private:
+  void evaluate_patch(const WheelOnRailKinematics& k, const LocalPose& pose, const ContactPoint& g,
+                      ContactPatch& out) const;
+
   WheelRailGeometry geometry_;
   ContactMaterial material_;
   double e_star_;

@@ -14,7 +14,7 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
     : left_(left), right_(right), line_(line), irr_(irregularity),
       rolling_radius_(left.geometry().mounting().nominal_radius),
       rails_(static_cast<std::size_t>(wheelsets)), loads_(static_cast<std::size_t>(wheelsets)),
-      results_(static_cast<std::size_t>(wheelsets)) {
+      results_(static_cast<std::size_t>(wheelsets)), clamp_(static_cast<std::size_t>(wheelsets)) {
   if (wheelsets < 1) throw std::invalid_argument("profile contact: at least one wheelset");
   if (!(static_wheel_load > 0.0)) throw std::invalid_argument("profile contact: P0 must be > 0");
 
@@ -53,6 +53,23 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
   const double k = (load(z0_ + dz) - load(z0_ - dz)) / (2.0 * dz) / 2.0;
   stiffness_bound_ = 2.0 * k;
   irr_scale_ = irr_lateral_scale_ = 1.0;
+}
+
+ConformalClampStats ProfileWheelsetContact::conformal_clamps() const {
+  ConformalClampStats all;
+  for (const ConformalClampStats& c : clamp_) {
+    if (c.patches == 0) continue;
+    if (all.patches == 0 || c.min_curvature_ratio < all.min_curvature_ratio) {
+      all.min_curvature_ratio = c.min_curvature_ratio;
+      all.worst_time = c.worst_time;
+    }
+    all.patches += c.patches;
+  }
+  return all;
+}
+
+void ProfileWheelsetContact::reset_conformal_clamps() {
+  for (ConformalClampStats& c : clamp_) c = ConformalClampStats{};
 }
 
 void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, double z,
@@ -98,7 +115,7 @@ void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, do
   }
 }
 
-void ProfileWheelsetContact::evaluate(double /*t*/, const vehicle::WheelsetMotion& m,
+void ProfileWheelsetContact::evaluate(double t, const vehicle::WheelsetMotion& m,
                                       vehicle::WheelsetContactForces& out) {
   const auto w = static_cast<std::size_t>(m.index);
   auto& res = results_.at(w);
@@ -116,12 +133,20 @@ void ProfileWheelsetContact::evaluate(double /*t*/, const vehicle::WheelsetMotio
     wc.P = r.P;
     wc.Q = r.Q;
     wc.creep_x = r.force_on_wheelset[0];
-    // The contact frame's t2 lies in the contact plane toward the field side (mirrored for the left
-    // wheel): its track-y component is ±cos δ.
-    wc.creep_y = (side == 0 ? -1.0 : 1.0) * r.creep.fy * std::cos(r.geometry.contact_angle);
-    wc.spin_moment = r.creep.mz;
+    wc.creep_y = r.creep_y;
+    wc.spin_moment = r.spin_moment;
     wc.contact_y = r.contact_point[1] - nominal_contact_y_[side];
     wc.separation = r.geometry.separation;  // Δz: > 0 gap (lifted), ≤ 0 penetration
+    wc.patches = static_cast<int>(r.patch_count);
+    wc.flange_force = r.flange_force;
+    if (r.clamped_patches > 0) {
+      ConformalClampStats& c = clamp_[w];
+      if (c.patches == 0 || r.min_curvature_ratio < c.min_curvature_ratio) {
+        c.min_curvature_ratio = r.min_curvature_ratio;
+        c.worst_time = t;
+      }
+      c.patches += static_cast<long>(r.clamped_patches);
+    }
     auto& L = loads_[w][side];
     L.force = r.force_on_rail;
     L.torsion_moment = r.rail_torsion_moment;

@@ -34,6 +34,15 @@ struct RailLoad {
   double x = 0.0;                 // contact point's longitudinal offset from the axle, m
 };
 
+// Where the conformal-contact clamp of the Hertz curvatures acted (ContactMaterial::
+// min_curvature_ratio): patch evaluations counted over every evaluate() call since the last reset,
+// the smallest B/A met and the time t of evaluate() at which it was met.
+struct ConformalClampStats {
+  long patches = 0;
+  double min_curvature_ratio = 0.0;  // B/A before the clamp (meaningful when patches > 0)
+  double worst_time = 0.0;           // [s]
+};
+
 class ProfileWheelsetContact final : public vehicle::WheelsetContact {
  public:
   // wheelsets: how many wheelsets this contact serves (WheelsetMotion::index 0..n−1).
@@ -63,6 +72,10 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   double irregularity_scale() const { return irr_scale_; }
   double static_height_offset() const { return z0_; }
   double static_rolling_radius() const { return rolling_radius_; }
+  // Conformal clamps since construction or the last reset, over all wheelsets (kept per wheelset,
+  // so that the cars' parallel evaluations do not share a counter).
+  ConformalClampStats conformal_clamps() const;
+  void reset_conformal_clamps();
 
  private:
   void evaluate_sides(const vehicle::WheelsetMotion& m, double z, double roll_rate_frame,
@@ -81,6 +94,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   std::vector<std::array<RailAtWheel, 2>> rails_;
   std::vector<std::array<RailLoad, 2>> loads_;
   std::vector<std::array<contact::WheelRailContactResult, 2>> results_;
+  std::vector<ConformalClampStats> clamp_;
 };
 
 }  // namespace ttdyn::system

@@ -32,6 +32,8 @@ CarChannels::CarChannels(const Car& car, std::string prefix, double floor_height
       specs_.push_back({w + "Mz", "N*m"});
       specs_.push_back({w + "contact_y", "m"});
       specs_.push_back({w + "separation", "m"});
+      specs_.push_back({w + "patches", "1"});    // loaded contact patches (multi-point contact)
+      specs_.push_back({w + "flange_N", "N"});   // normal force on the flange patch
     }
   // Elements: three axes for the springs (air spring, primary), one for the single-axis ones.
   for (const auto& s : car.springs()) {
@@ -70,6 +72,8 @@ void CarChannels::values(const Car& car, Eigen::Ref<const Eigen::VectorXd> x,
       out[i++] = w.spin_moment;
       out[i++] = w.contact_y;
       out[i++] = w.separation;
+      out[i++] = w.patches;
+      out[i++] = w.flange_force;
     }
   const auto& ef = car.element_forces();
   std::size_t e = 0;

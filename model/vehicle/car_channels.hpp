@@ -1,8 +1,8 @@
 #pragma once
 // Output channels of one car (DESIGN §3 naming; issue 4): every body's displacements (from the
 // static state), velocities and accelerations; the car-body acceleration at the floor above each
-// bogie centre; every wheel's P, Q, creep forces, contact position and separation; every
-// suspension element's force. The names and units are fixed when the car is built, the values are
+// bogie centre; every wheel's P, Q, creep forces, contact position, separation, number of contact
+// patches and flange normal force; every suspension element's force. The names and units are fixed when the car is built, the values are
 // written into a caller's buffer without allocating (call after the integrator step, so that the
 // car's diagnostics belong to the current state).
 #include <Eigen/Core>

@@ -36,6 +36,8 @@ struct WheelContact {
   double contact_y = 0.0;    // lateral position of the contact point relative to the nominal one
                              // on the wheel tread, m (track y)
   double separation = 0.0;   // > 0 when the wheel has lifted off (gap, m); ≤ 0 in contact
+  int patches = 0;           // contact patches carrying load (tread, flange: multi-point contact)
+  double flange_force = 0.0; // normal force on the flange patch, N (0 without flange contact)
 };
 
 struct WheelsetContactForces {

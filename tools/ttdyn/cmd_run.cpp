@@ -47,6 +47,8 @@ const bool registered = ttdyn::cli::register_command(
                                    i.case_id, i.steps, i.dt, i.simulated_s, i.wall_s, dir);
           for (const auto& m : run.metrics.channels)
             std::cout << fmt::format("  {} = {:.6e} {}\n", m.name, m.values.at(0), m.unit);
+          for (const auto& [key, value] : i.diagnostics)
+            std::cout << fmt::format("  diagnostic {} = {}\n", key, value);
         }
         return ttdyn::cli::exit_ok;
       };

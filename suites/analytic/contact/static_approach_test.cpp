@@ -45,6 +45,7 @@ TEST(StaticApproach, VehicleWheelAtItsStaticLoad) {
     (r.normal_force < P_static ? lo : hi) = 0.5 * (lo + hi);
   }
   ASSERT_TRUE(r.in_contact);
+  ASSERT_EQ(r.patch_count, 1u);  // a single tread patch 1.5 mm off centre
   EXPECT_NEAR(r.normal_force, P_static, 1e-6 * P_static);
   const auto& g = r.geometry;
   const double A = 0.5 * g.wheel_curvature_rolling;
@@ -54,11 +55,11 @@ TEST(StaticApproach, VehicleWheelAtItsStaticLoad) {
   const auto ref = reference::hertz_elliptic(std::min(A, B), std::max(A, B), P_static, e_star);
   // The approach along the normal equals Hertz's δ at the static load (≤ 1e-6 relative, the
   // reference's own solve), and the vertical penetration is δ / cos δ_rail.
-  EXPECT_NEAR(r.normal_approach / ref.approach, 1.0, 1e-6);
+  EXPECT_NEAR(r.patches[0].normal_approach / ref.approach, 1.0, 1e-6);
   EXPECT_NEAR(-g.separation * std::cos(g.contact_angle_rail) / ref.approach, 1.0, 1e-6);
   // Semi-axes and peak pressure of the ellipse likewise.
-  EXPECT_NEAR(std::max(r.hertz.a, r.hertz.b) / ref.major, 1.0, 1e-6);
-  EXPECT_NEAR(r.hertz.max_pressure / ref.max_pressure, 1.0, 1e-6);
+  EXPECT_NEAR(std::max(r.patches[0].hertz.a, r.patches[0].hertz.b) / ref.major, 1.0, 1e-6);
+  EXPECT_NEAR(r.patches[0].hertz.max_pressure / ref.max_pressure, 1.0, 1e-6);
   // A plausible tread contact: ~0.1 mm approach, ~1 GPa.
   EXPECT_GT(ref.approach, 3e-5);
   EXPECT_LT(ref.approach, 2e-4);

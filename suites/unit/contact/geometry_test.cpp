@@ -27,7 +27,7 @@ TEST(ContactGeometry, BenchmarkSanityAnchorCentred) {
     EXPECT_NEAR(g->separation, 0.0, 1e-12);  // equilibrium: both wheels just touch
     // The second candidate near 742 mm is within ~10 µm of touching (here 8 µm, bound 12 µm).
     ASSERT_GE(g->candidate_count, 2u);
-    EXPECT_NEAR(g->candidates[1].track_y, 0.742, 1e-3);
+    EXPECT_NEAR(g->candidates[1].y, 0.742, 1e-3);
     EXPECT_GT(g->candidates[1].separation, 0.0);
     EXPECT_LT(g->candidates[1].separation, 12e-6);
   }

@@ -41,23 +41,23 @@ TEST(WheelRailPair, NormalForceFromTheApproach) {
   ASSERT_TRUE(r.in_contact);
   const auto& g = r.geometry;
   EXPECT_NEAR(g.separation, -60e-6, 1e-9);  // pressed 60 µm down from touching
-  EXPECT_NEAR(r.normal_approach, 60e-6 * std::cos(g.contact_angle_rail), 1e-9);
-  EXPECT_NEAR(r.normal_force, std::pow(r.normal_approach / r.hertz.G, 1.5), 1e-9 * r.normal_force);
+  EXPECT_NEAR(r.patches[0].normal_approach, 60e-6 * std::cos(g.contact_angle_rail), 1e-9);
+  EXPECT_NEAR(r.normal_force, std::pow(r.patches[0].normal_approach / r.patches[0].hertz.G, 1.5), 1e-9 * r.normal_force);
   // A tread contact of this depth carries tens of kN (≈ a static wheel load).
   EXPECT_GT(r.normal_force, 2e4);
   EXPECT_LT(r.normal_force, 2e5);
   // Free rolling on this wheel, no lateral motion: only the spin of the coned tread remains. The
   // axle's angular velocity −Ω·axle projected on the normal t3 gives φ = −(Ω/v)·sin(δ + φ_ws) and
   // δ + φ_ws is the wheel profile's own slope angle: φ = −sin(δ_w)/r exactly (rounding: 1e-9 1/m).
-  EXPECT_NEAR(r.creepages.longitudinal, 0.0, 1e-12);
-  EXPECT_NEAR(r.creepages.lateral, 0.0, 1e-6);
-  EXPECT_NEAR(r.creepages.spin, -std::sin(g.wheel_angle) / g.rolling_radius, 1e-9);
-  EXPECT_LT(r.creepages.spin, 0.0);  // right wheel on a tread sloping down outward
+  EXPECT_NEAR(r.patches[0].creepages.longitudinal, 0.0, 1e-12);
+  EXPECT_NEAR(r.patches[0].creepages.lateral, 0.0, 1e-6);
+  EXPECT_NEAR(r.patches[0].creepages.spin, -std::sin(g.wheel_angle) / g.rolling_radius, 1e-9);
+  EXPECT_LT(r.patches[0].creepages.spin, 0.0);  // right wheel on a tread sloping down outward
   // Resolution (force of the wheel on the rail; Fy on the wheel along t2 = (cos δ, −sin δ)):
   // P = N cos δ + Fy sin δ, Q = N sin δ − Fy cos δ. Rounding only: 1e-9 relative.
   const double cd = std::cos(g.contact_angle), sd = std::sin(g.contact_angle);
-  EXPECT_NEAR(r.P, r.normal_force * cd + r.creep.fy * sd, 1e-9 * r.normal_force);
-  EXPECT_NEAR(r.Q, r.normal_force * sd - r.creep.fy * cd, 1e-9 * r.normal_force);
+  EXPECT_NEAR(r.P, r.normal_force * cd + r.patches[0].creep.fy * sd, 1e-9 * r.normal_force);
+  EXPECT_NEAR(r.Q, r.normal_force * sd - r.patches[0].creep.fy * cd, 1e-9 * r.normal_force);
   for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(r.force_on_rail[i], -r.force_on_wheelset[i]);
 }
 
@@ -134,11 +134,11 @@ TEST(WheelRailPair, RailMotionIsRelativeMotion) {
     EXPECT_NEAR(ra.force_on_wheelset[i], rb.force_on_wheelset[i], 1e-6 * ra.normal_force) << i;
     EXPECT_DOUBLE_EQ(ra.force_on_wheelset[i], rc.force_on_wheelset[i]) << i;
   }
-  EXPECT_NEAR(ra.creepages.lateral, rb.creepages.lateral, 1e-12);
+  EXPECT_NEAR(ra.patches[0].creepages.lateral, rb.patches[0].creepages.lateral, 1e-12);
   // Wheel minus rail material velocity (0, −0.05, +0.02) m/s on t2 = (0, cos δ, −sin δ), over v;
   // the free-rolling base adds < 1e-6 (previous test) → bound 2e-6.
   const double cd = std::cos(ra.geometry.contact_angle), sd = std::sin(ra.geometry.contact_angle);
-  EXPECT_NEAR(ra.creepages.lateral, (-0.05 * cd - 0.02 * sd) / 80.0, 2e-6);
+  EXPECT_NEAR(ra.patches[0].creepages.lateral, (-0.05 * cd - 0.02 * sd) / 80.0, 2e-6);
 }
 
 TEST(WheelRailPair, YawGivesLateralCreepage) {
@@ -150,8 +150,8 @@ TEST(WheelRailPair, YawGivesLateralCreepage) {
   ASSERT_TRUE(r.in_contact);
   // ξy ≈ −ψ·cos δ (the rolling velocity turned by ψ); the contact's yaw-induced shift and the
   // Ω·r/v ≈ 1 factor change it by < 1 %.
-  EXPECT_NEAR(r.creepages.lateral, -2e-3 * std::cos(r.geometry.contact_angle), 2e-5);
-  EXPECT_GT(r.creep.fy, 0.0);  // creep force on the wheel opposes the lateral slip
+  EXPECT_NEAR(r.patches[0].creepages.lateral, -2e-3 * std::cos(r.geometry.contact_angle), 2e-5);
+  EXPECT_GT(r.patches[0].creep.fy, 0.0);  // creep force on the wheel opposes the lateral slip
 }
 
 TEST(WheelRailPair, CurveRotationGivesDifferentialLongitudinalCreepage) {
@@ -167,9 +167,9 @@ TEST(WheelRailPair, CurveRotationGivesDifferentialLongitudinalCreepage) {
   WheelRailContactResult r0, l0;
   p.right.evaluate(straight, r0);
   p.left.evaluate(straight, l0);
-  EXPECT_NEAR(r.creepages.longitudinal - r0.creepages.longitudinal, -r.contact_point[1] / 2000.0,
+  EXPECT_NEAR(r.patches[0].creepages.longitudinal - r0.patches[0].creepages.longitudinal, -r.contact_point[1] / 2000.0,
               1e-7);
-  EXPECT_NEAR(l.creepages.longitudinal - l0.creepages.longitudinal, -l.contact_point[1] / 2000.0,
+  EXPECT_NEAR(l.patches[0].creepages.longitudinal - l0.patches[0].creepages.longitudinal, -l.contact_point[1] / 2000.0,
               1e-7);
 }
 
@@ -195,8 +195,8 @@ TEST(WheelRailPair, ZhaiOptionsUseTheEmpiricalConstant) {
   Pairs p;
   WheelRailContactResult r;
   pair.evaluate(running(p), r);
-  EXPECT_DOUBLE_EQ(r.hertz.G, zhai_G_worn(r.geometry.rolling_radius));
-  EXPECT_NEAR(r.normal_force, std::pow(r.normal_approach / r.hertz.G, 1.5), 1e-9 * r.normal_force);
+  EXPECT_DOUBLE_EQ(r.patches[0].hertz.G, zhai_G_worn(r.geometry.rolling_radius));
+  EXPECT_NEAR(r.normal_force, std::pow(r.patches[0].normal_approach / r.patches[0].hertz.G, 1.5), 1e-9 * r.normal_force);
 }
 
 }  // namespace

@@ -104,6 +104,11 @@ void write_run_folder(const RunOutput& run, const std::string& dir) {
   write_channel_csv(dir + "/series.csv", run.series);
   write_channel_csv(dir + "/metrics.csv", run.metrics);
   const auto& i = run.info;
+  std::string diagnostics;
+  if (!i.diagnostics.empty()) {
+    diagnostics = "\n[diagnostics]\n";
+    for (const auto& [key, value] : i.diagnostics) diagnostics += key + " = " + value + "\n";
+  }
   write_file_atomically(
       dir + "/run.toml",
       fmt::format("# Provenance of this run (written by ttdyn run)\n"
@@ -112,7 +117,8 @@ void write_run_folder(const RunOutput& run, const std::string& dir) {
                   "build_type = \"{}\"\ndt = {:.10e}\nsteps = {}\nsimulated_s = {:.10e}\n"
                   "wall_s = {:.6f}\n",
                   i.case_id, i.case_path, i.case_hash, i.params_hash, i.git_revision, i.compiler,
-                  i.build_type, i.dt, i.steps, i.simulated_s, i.wall_s));
+                  i.build_type, i.dt, i.steps, i.simulated_s, i.wall_s) +
+          diagnostics);
 }
 
 }  // namespace ttdyn::harness

@@ -3,8 +3,11 @@
 //   series.csv   time histories, first column t[s] (decimated to the case's output rate)
 //   metrics.csv  scalar results: one header row of name[unit] fields, one row of values
 //   run.toml     provenance: case hash, resolved-parameter hash, git revision, compiler, build type,
-//                dt, steps, wall time
+//                dt, steps, wall time; a [diagnostics] table of what the model had to do that a
+//                reader should know (e.g. how often the conformal-contact clamp acted)
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "model/system/channel_table.hpp"
 
@@ -20,6 +23,8 @@ struct RunInfo {
   double setup_s = 0.0;  // model building, static equilibrium, tables (filled by the runner)
   double loop_s = 0.0;   // the time loop alone (filled by the runner)
   long dofs = 0;         // degrees of freedom of the integrated system (filled by the runner)
+  // run.toml [diagnostics]: key and its value as TOML text (a number, or a quoted string).
+  std::vector<std::pair<std::string, std::string>> diagnostics;
 };
 
 struct RunOutput {

@@ -227,6 +227,22 @@ void validate_vehicle_case(const LoadedCase& c) {
   check_step(*s, c, st.x);
 }
 
+namespace {
+
+// run.toml [diagnostics]: how often the conformal-contact clamp of the Hertz curvatures acted
+// (patch evaluations, each wheel's each patch at each evaluation of the equations), the smallest
+// B/A met before the clamp and when; 0 and no ratio when it never acted.
+void add_conformal_clamp_diagnostics(const system::ProfileWheelsetContact& contact, RunInfo& info) {
+  const auto c = contact.conformal_clamps();
+  info.diagnostics.emplace_back("conformal_clamp_patches", std::to_string(c.patches));
+  if (c.patches == 0) return;
+  info.diagnostics.emplace_back("conformal_clamp_min_curvature_ratio",
+                                fmt::format("{:.6e}", c.min_curvature_ratio));
+  info.diagnostics.emplace_back("conformal_clamp_worst_time", fmt::format("{:.6e}", c.worst_time));
+}
+
+}  // namespace
+
 RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   const auto t_setup = std::chrono::steady_clock::now();
   auto s = build_vehicle_model(c);
@@ -275,6 +291,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   std::vector<double> row(rec.table().channels.size());
 
   integrator::ZhaiExplicit integ(sys.size(), s->dt);
+  s->wheel_rail->reset_conformal_clamps();  // count the run's evaluations, not the static solve's
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
   auto record = [&] {
     // The car's diagnostics (contact, elements) belong to the recorded state: the integrator's
@@ -328,6 +345,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   out.info.dofs = static_cast<long>(sys.size());
   out.info.setup_s = std::chrono::duration<double>(t_loop - t_setup).count();
   out.info.loop_s = std::chrono::duration<double>(t_end - t_loop).count();
+  add_conformal_clamp_diagnostics(*s->wheel_rail, out.info);
   double load_sum = 0.0, weight = 0.0;
   for (const auto& car : st.cars) {
     load_sum += car.wheel_load_sum;
