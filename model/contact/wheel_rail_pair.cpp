@@ -92,10 +92,11 @@ void WheelRailPair::evaluate(const WheelOnRailKinematics& k, WheelRailContactRes
   out.in_contact = out.patch_count > 0;
   if (!out.in_contact) return;
   for (int i = 0; i < 3; ++i) out.contact_point[i] = weighted_point[i] / out.normal_force;
-  // One patch is the flange only when it leans beyond 45° (its normal force then has a larger
-  // lateral than vertical part): the tread's slopes stay far below, the flange flank far above.
+  // The flange patch leans beyond 45° (its normal force has a larger lateral than vertical part):
+  // on S1002/UIC60 the tread patches stay below ≈ 0.35 rad, the flange flank is at ≈ 1.2 rad (the
+  // root between is crossed by one sliding patch). Two tread patches carry no flange force.
   constexpr double flange_lean = 0.25 * std::numbers::pi;
-  if (out.patch_count == 1 && !(max_angle > flange_lean)) out.flange_force = 0.0;
+  if (!(max_angle > flange_lean)) out.flange_force = 0.0;
 }
 
 void WheelRailPair::evaluate_patch(const WheelOnRailKinematics& k, const LocalPose& pose,

@@ -97,9 +97,9 @@ struct WheelRailContactResult {
   std::size_t clamped_patches = 0;  // patches whose B was raised (conformal contact)
   double min_curvature_ratio = 0;   // smallest B/A before the clamp over the clamped patches
   double normal_force = 0;      // Σ N [N]
-  // Normal force of the flange patch [N]: with two or more patches the one with the largest
-  // contact angle; a single patch only when it leans more than 45° (then it carries the wheel
-  // more laterally than vertically, which only the flange can), else 0.
+  // Normal force of the flange patch [N]: the patch with the largest contact angle, when that
+  // angle exceeds 45° (it then carries the wheel more laterally than vertically, which only the
+  // flange can); else 0.
   double flange_force = 0;
   // Real track frame, sums over the patches:
   // Contact point: the normal-force weighted mean of the patches' points (the deepest minimum's

@@ -14,7 +14,8 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
     : left_(left), right_(right), line_(line), irr_(irregularity),
       rolling_radius_(left.geometry().mounting().nominal_radius),
       rails_(static_cast<std::size_t>(wheelsets)), loads_(static_cast<std::size_t>(wheelsets)),
-      results_(static_cast<std::size_t>(wheelsets)), clamp_(static_cast<std::size_t>(wheelsets)) {
+      results_(static_cast<std::size_t>(wheelsets)), clamp_(static_cast<std::size_t>(wheelsets)),
+      multi_patch_(static_cast<std::size_t>(wheelsets), 0) {
   if (wheelsets < 1) throw std::invalid_argument("profile contact: at least one wheelset");
   if (!(static_wheel_load > 0.0)) throw std::invalid_argument("profile contact: P0 must be > 0");
 
@@ -68,8 +69,15 @@ ConformalClampStats ProfileWheelsetContact::conformal_clamps() const {
   return all;
 }
 
+long ProfileWheelsetContact::multi_patch_evaluations() const {
+  long n = 0;
+  for (long k : multi_patch_) n += k;
+  return n;
+}
+
 void ProfileWheelsetContact::reset_conformal_clamps() {
   for (ConformalClampStats& c : clamp_) c = ConformalClampStats{};
+  for (long& k : multi_patch_) k = 0;
 }
 
 void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, double z,
@@ -139,6 +147,7 @@ void ProfileWheelsetContact::evaluate(double t, const vehicle::WheelsetMotion& m
     wc.separation = r.geometry.separation;  // Δz: > 0 gap (lifted), ≤ 0 penetration
     wc.patches = static_cast<int>(r.patch_count);
     wc.flange_force = r.flange_force;
+    if (r.patch_count >= 2) ++multi_patch_[w];
     if (r.clamped_patches > 0) {
       ConformalClampStats& c = clamp_[w];
       if (c.patches == 0 || r.min_curvature_ratio < c.min_curvature_ratio) {

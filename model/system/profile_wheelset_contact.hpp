@@ -75,7 +75,10 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   // Conformal clamps since construction or the last reset, over all wheelsets (kept per wheelset,
   // so that the cars' parallel evaluations do not share a counter).
   ConformalClampStats conformal_clamps() const;
-  void reset_conformal_clamps();
+  // Wheel evaluations (each wheel at each evaluate() call) with two or more loaded patches since
+  // construction or the last reset (multi-point contact, for the run's diagnostics).
+  long multi_patch_evaluations() const;
+  void reset_conformal_clamps();  // resets the multi-patch count too
 
  private:
   void evaluate_sides(const vehicle::WheelsetMotion& m, double z, double roll_rate_frame,
@@ -95,6 +98,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   std::vector<std::array<RailLoad, 2>> loads_;
   std::vector<std::array<contact::WheelRailContactResult, 2>> results_;
   std::vector<ConformalClampStats> clamp_;
+  std::vector<long> multi_patch_;  // per wheelset, as clamp_
 };
 
 }  // namespace ttdyn::system

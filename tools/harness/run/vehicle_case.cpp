@@ -229,10 +229,13 @@ void validate_vehicle_case(const LoadedCase& c) {
 
 namespace {
 
-// run.toml [diagnostics]: how often the conformal-contact clamp of the Hertz curvatures acted
+// run.toml [diagnostics]: how many wheel evaluations had two or more contact patches, and how
+// often the conformal-contact clamp of the Hertz curvatures acted
 // (patch evaluations, each wheel's each patch at each evaluation of the equations), the smallest
 // B/A met before the clamp and when; 0 and no ratio when it never acted.
-void add_conformal_clamp_diagnostics(const system::ProfileWheelsetContact& contact, RunInfo& info) {
+void add_contact_diagnostics(const system::ProfileWheelsetContact& contact, RunInfo& info) {
+  info.diagnostics.emplace_back("multi_patch_wheel_evaluations",
+                                std::to_string(contact.multi_patch_evaluations()));
   const auto c = contact.conformal_clamps();
   info.diagnostics.emplace_back("conformal_clamp_patches", std::to_string(c.patches));
   if (c.patches == 0) return;
@@ -345,7 +348,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   out.info.dofs = static_cast<long>(sys.size());
   out.info.setup_s = std::chrono::duration<double>(t_loop - t_setup).count();
   out.info.loop_s = std::chrono::duration<double>(t_end - t_loop).count();
-  add_conformal_clamp_diagnostics(*s->wheel_rail, out.info);
+  add_contact_diagnostics(*s->wheel_rail, out.info);
   double load_sum = 0.0, weight = 0.0;
   for (const auto& car : st.cars) {
     load_sum += car.wheel_load_sum;
