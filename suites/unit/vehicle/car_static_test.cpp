@@ -220,9 +220,9 @@ TEST(CarChannels, NamesFollowDesign3AndValuesMatchTheCar) {
   track::Alignment line;
   Car car(p, line, contact, {80.0, 0.0, 0});
   const CarChannels ch(car, "car1", 1.2);
-  // 7 bodies × 6 DOF × (x, v, a) + 2 floors × 3 + 8 wheels × 7 + elements (air springs 3 axes,
+  // 7 bodies × 6 DOF × (x, v, a) + 2 floors × 3 + 8 wheels × 9 (incl. patches, flange_N) + elements (air springs 3 axes,
   // traction rods 1, primary springs 3; 14 dampers, 2 stops, 2 bars).
-  EXPECT_EQ(ch.size(), 7u * 6 * 3 + 6 + 8 * 7 + (4 * 3 + 2 + 8 * 3) + 14 + 2 + 2);
+  EXPECT_EQ(ch.size(), 7u * 6 * 3 + 6 + 8 * 9 + (4 * 3 + 2 + 8 * 3) + 14 + 2 + 2);
   auto find = [&](const std::string& n) {
     for (std::size_t i = 0; i < ch.size(); ++i)
       if (ch.specs()[i].name == n) return static_cast<long>(i);
@@ -232,6 +232,8 @@ TEST(CarChannels, NamesFollowDesign3AndValuesMatchTheCar) {
   EXPECT_EQ(ch.specs()[find("car1.body.az")].unit, "m/s2");
   ASSERT_GE(find("car1.ws1.L.P"), 0);
   ASSERT_GE(find("car1.ws4.R.Q"), 0);
+  ASSERT_GE(find("car1.ws1.L.patches"), 0);
+  EXPECT_EQ(ch.specs()[find("car1.ws3.R.flange_N")].unit, "N");
   ASSERT_GE(find("car1.ws2.spin"), 0);
   ASSERT_GE(find("car1.bogie1.yaw_damper.L.F"), 0);
   ASSERT_GE(find("car1.bogie2.air_spring.R.Fz"), 0);
