@@ -53,3 +53,4 @@ ttdyn_cli_test(contact_anchor EXIT 0 MATCH "\n0,0,0,[0-9.]+,-753\\.2[0-9]*,0\\.0
                COMMAND contact --wheel reference/data/profiles/MBench_S1002_v3.prw
                        --rail reference/data/profiles/MBench_UIC60_v3.prr --y -1:1:1 --csv)
 include(${CLI_DIR}/hostile_strings.cmake)
+include(${CLI_DIR}/bad_input_matrix.cmake)

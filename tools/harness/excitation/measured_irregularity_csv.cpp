@@ -1,5 +1,6 @@
 #include "tools/harness/excitation/measured_irregularity_csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -45,6 +46,28 @@ std::string place(const std::string& path, long line, const std::string& column)
   return fmt::format("{}:{}: {}", path, line, column);
 }
 
+// A step in s this many times the file's median step is a dropout of the recording, not a sample:
+// track recording cars sample at a constant spacing (typically 0.25 m), and the Hermite
+// interpolation across a gap would invent track where none was measured. Ten median steps allow an
+// uneven spacing (or a few lost samples) and still catch a missing stretch.
+constexpr double kGapFactor = 10.0;
+
+void require_no_gaps(const std::string& path, const std::vector<double>& s,
+                     const std::vector<long>& lines, const std::string& s_header) {
+  if (s.size() < 3) return;
+  std::vector<double> steps(s.size() - 1);
+  for (std::size_t i = 1; i < s.size(); ++i) steps[i - 1] = s[i] - s[i - 1];
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (steps[i] > kGapFactor * median)
+      throw InputError(fmt::format(
+          "{}: gap of {} m after s = {} m ({} × the median step {} m): the recording is missing "
+          "there; split the file or fill the gap",
+          place(path, lines[i + 1], s_header), steps[i], s[i], steps[i] / median, median));
+}
+
 }  // namespace
 
 excitation::MeasuredIrregularityData read_measured_irregularity_csv(const std::string& path) {
@@ -55,6 +78,7 @@ excitation::MeasuredIrregularityData read_measured_irregularity_csv(const std::s
   std::vector<int> target;
   std::vector<double> factor;
   std::vector<std::string> header;
+  std::vector<long> row_lines;  // file line of each data row
   long header_line = 0;
   try {
     io::LineReader in(path);
@@ -100,6 +124,7 @@ excitation::MeasuredIrregularityData read_measured_irregularity_csv(const std::s
             throw InputError(fmt::format("{}: missing column", place(path, line_no, kRequired[i])));
         continue;
       }
+      row_lines.push_back(line_no);
       if (fields.size() != header.size())
         throw InputError(fmt::format("{}:{}: expected {} fields (as the header on line {}), found {}",
                                      path, line_no, header.size(), header_line, fields.size()));
@@ -127,6 +152,10 @@ excitation::MeasuredIrregularityData read_measured_irregularity_csv(const std::s
   if (header.empty()) throw InputError(fmt::format("{}: empty file (no header line)", path));
   if (d.s.size() < 2)
     throw InputError(fmt::format("{}: need at least 2 data rows, found {}", path, d.s.size()));
+  std::string s_header = "s[m]";
+  for (std::size_t c = 0; c < header.size(); ++c)
+    if (target[c] == 0) s_header = header[c];
+  require_no_gaps(path, d.s, row_lines, s_header);
   d.validate();  // cannot fail after the checks above; keeps the model's invariant explicit
   return d;
 }

@@ -103,20 +103,26 @@ GoldenFolder read_golden(const std::string& dir) {
   // Channel names from these files name overlay and diff files and reach figure scripts.
   for (const auto& ch : g.series.channels) require_safe_channel_name(ch.name, series + ":1");
   for (const auto& ch : g.metrics.channels) require_safe_channel_name(ch.name, metrics + ":1");
-  for (const auto& c : g.manifest.channels) require_safe_channel_name(c.channel, manifest);
-  for (const auto& m : g.manifest.metrics) require_safe_channel_name(m.name, manifest);
-  if (g.manifest.info.series_rows > 0 &&
-      static_cast<std::size_t>(g.manifest.info.series_rows) != g.series.rows())
-    throw InputError(fmt::format("{}: golden.series_rows = {} but {} has {} rows", manifest,
-                                 g.manifest.info.series_rows, series, g.series.rows()));
-  for (const auto& c : g.manifest.channels)
-    if (!g.series.has(c.channel))
-      throw InputError(fmt::format("{}: channel '{}' is in the manifest but not in {}", manifest,
-                                   c.channel, series));
-  for (const auto& m : g.manifest.metrics)
-    if (!g.metrics.has(m.name))
-      throw InputError(fmt::format("{}: metric '{}' is in the manifest but not in {}", manifest,
-                                   m.name, metrics));
+  const GoldenManifest& gm = g.manifest;
+  for (std::size_t k = 0; k < gm.channels.size(); ++k)
+    require_safe_channel_name(gm.channels[k].channel, gm.place(fmt::format("channel[{}].name", k)));
+  for (std::size_t k = 0; k < gm.metrics.size(); ++k)
+    require_safe_channel_name(gm.metrics[k].name, gm.place(fmt::format("metric[{}].name", k)));
+  // A truncated series.csv (rows lost at the end) is caught here: the manifest counts the rows.
+  if (gm.info.series_rows > 0 && static_cast<std::size_t>(gm.info.series_rows) != g.series.rows())
+    throw InputError(fmt::format("{}: {} rows, but {} has {} (truncated or replaced?)",
+                                 gm.place("golden.series_rows"), gm.info.series_rows, series,
+                                 g.series.rows()));
+  for (std::size_t k = 0; k < gm.channels.size(); ++k)
+    if (!g.series.has(gm.channels[k].channel))
+      throw InputError(fmt::format("{}: channel '{}' is in the manifest but not in {}",
+                                   gm.place(fmt::format("channel[{}].name", k)),
+                                   gm.channels[k].channel, series));
+  for (std::size_t k = 0; k < gm.metrics.size(); ++k)
+    if (!g.metrics.has(gm.metrics[k].name))
+      throw InputError(fmt::format("{}: metric '{}' is in the manifest but not in {}",
+                                   gm.place(fmt::format("metric[{}].name", k)), gm.metrics[k].name,
+                                   metrics));
   return g;
 }
 

@@ -106,6 +106,11 @@ std::vector<ChannelTolerance> GoldenManifest::channel_tolerances(const std::stri
   return out;
 }
 
+std::string GoldenManifest::place(const std::string& key) const {
+  const auto it = key_lines.find(key);
+  return where(file, it == key_lines.end() ? 0 : it->second, key);
+}
+
 const MetricTolerance* GoldenManifest::metric_tolerance(const std::string& name) const {
   for (const auto& m : metrics)
     if (m.name == name) return &m;
@@ -118,7 +123,8 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
     std::istringstream in(body);
     root = toml::parse(in, file);
   } catch (const toml::syntax_error& e) {
-    throw InputError(file + ": TOML syntax error: " + e.what());
+    throw InputError(where(file, static_cast<long>(e.location().line()), "") +
+                     ": TOML syntax error: " + e.what());
   } catch (const std::exception& e) {
     throw InputError(file + ": " + e.what());
   }
@@ -130,6 +136,9 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
              "build_type", "date", "dt", "series_rows", "series_rate", "series_decimation"});
 
   GoldenManifest m;
+  m.file = file;
+  auto line_of = [](const toml::value& v) { return static_cast<long>(v.location().line()); };
+  for (const auto& [k, v] : g->as_table()) m.key_lines["golden." + k] = line_of(v);
   auto& i = m.info;
   i.case_id = text(file, *g, "golden.", "case", true);
   i.case_path = text(file, *g, "golden.", "case_path", false);
@@ -151,6 +160,7 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
     only_keys(file, c, p, {"name", "norm", "tolerance", "significant", "bands"});
     ChannelTolerance t;
     t.channel = text(file, c, p, "name", true);
+    m.key_lines[p + "name"] = line_of(*lookup(c, "name"));
     const std::string norm = text(file, c, p, "norm", true);
     const auto parsed = parse_norm(norm);
     if (!parsed) bad(file, *lookup(c, "norm"), p + "norm", "unknown norm '" + norm + "' (expected " +
@@ -186,6 +196,7 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
     only_keys(file, c, p, {"name", "abs", "rel"});
     MetricTolerance t;
     t.name = text(file, c, p, "name", true);
+    m.key_lines[p + "name"] = line_of(*lookup(c, "name"));
     t.abs = non_negative(file, c, p, "abs", false, 0.0);
     t.rel = non_negative(file, c, p, "rel", false, 0.0);
     if (!lookup(c, "abs") && !lookup(c, "rel"))

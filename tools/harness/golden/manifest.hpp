@@ -27,6 +27,7 @@
 //   name = "body.z.amplitude"
 //   abs = 1.0e-12                # metric units
 //   rel = 1.0e-6
+#include <map>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,12 @@ struct GoldenManifest {
   GoldenInfo info;
   std::vector<ChannelTolerance> channels;
   std::vector<MetricTolerance> metrics;
+  // Where each read key stood, for the checks made after reading (a channel the series lacks):
+  // "channel[k].name", "metric[k].name", "golden.<key>" → line in `file`.
+  std::string file;
+  std::map<std::string, long> key_lines;
+  // "file:line: key" of a read key ("file: key" when it was not in the file).
+  std::string place(const std::string& key) const;
   // Tolerances of one channel / metric (empty when the manifest does not gate it).
   std::vector<ChannelTolerance> channel_tolerances(const std::string& name) const;
   const MetricTolerance* metric_tolerance(const std::string& name) const;

@@ -88,6 +88,19 @@ std::string value_text(const toml::value& v) {
   return s.str();
 }
 
+// "file:line: TOML syntax error: …" — toml11 puts the line only inside its multi-line excerpt, so
+// the line is taken from the error's location to give the one format every input message uses.
+std::string syntax_message(const std::string& file, const toml::syntax_error& e) {
+  const long line = static_cast<long>(e.location().line());
+  return fmt::format("{}:{}: TOML syntax error: {}", file, line, e.what());
+}
+
+// "a.b.c" → "a.b" ("" for a top-level key).
+std::string parent_of(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? std::string() : key.substr(0, dot);
+}
+
 }  // namespace
 
 ParamTree ParamTree::from_file(const std::string& path, const std::string& prefix) {
@@ -95,12 +108,13 @@ ParamTree ParamTree::from_file(const std::string& path, const std::string& prefi
   try {
     root = toml::parse(path);
   } catch (const toml::syntax_error& e) {
-    throw InputError(fmt::format("{}: TOML syntax error: {}", path, e.what()));
+    throw InputError(syntax_message(path, e));
   } catch (const std::runtime_error& e) {
     throw InputError(fmt::format("{}: cannot read: {}", path, e.what()));
   }
   ParamTree t;
   build(root, path, prefix, t.entries_);
+  t.origin_ = path;
   return t;
 }
 
@@ -111,14 +125,16 @@ ParamTree ParamTree::from_string(const std::string& text, const std::string& nam
   try {
     root = toml::parse(in, name);
   } catch (const toml::syntax_error& e) {
-    throw InputError(fmt::format("{}: TOML syntax error: {}", name, e.what()));
+    throw InputError(syntax_message(name, e));
   }
   ParamTree t;
   build(root, name, prefix, t.entries_);
+  t.origin_ = name;
   return t;
 }
 
 void ParamTree::merge(const ParamTree& other, bool override_existing) {
+  if (origin_.empty()) origin_ = other.origin_;
   for (const auto& [k, e] : other.entries_) {
     const bool exists = entries_.count(k) != 0;
     if (override_existing && !exists)
@@ -141,6 +157,7 @@ void ParamTree::insert(const std::string& key, const ParamEntry& entry) {
   if (has(key))
     throw InputError(fmt::format("{}: duplicate key (already set at {})",
                                  harness::where(entry.file, entry.line, key), where(key)));
+  if (origin_.empty() && !entry.file.empty() && entry.file.front() != '-') origin_ = entry.file;
   entries_[key] = entry;
 }
 
@@ -162,9 +179,27 @@ std::size_t ParamTree::count_elements(const std::string& prefix) const {
 
 const ParamEntry& ParamTree::at(const std::string& key) const {
   auto it = entries_.find(key);
-  if (it == entries_.end()) throw InputError(fmt::format("missing key '{}'", key));
+  if (it == entries_.end()) throw InputError(missing_key_message(key));
   it->second.used = true;
   return it->second;
+}
+
+std::string ParamTree::missing_key_message(const std::string& key) const {
+  // Name the file (and the table's first line) where the key belongs: the deepest enclosing table
+  // that has keys, e.g. the parameter set that fills a slot; else the tree's own (case) file.
+  for (std::string table = parent_of(key); !table.empty(); table = parent_of(table)) {
+    const auto keys = keys_under(table);
+    if (keys.empty()) continue;
+    const ParamEntry* first = &entries_.at(keys.front());
+    for (const auto& k : keys)
+      if (entries_.at(k).file == first->file && entries_.at(k).line < first->line)
+        first = &entries_.at(k);
+    return fmt::format("{}: missing key (required; the [{}] table from line {} does not have it)",
+                       harness::where(first->file, 0, key), table, first->line);
+  }
+  const std::string table = parent_of(key);
+  return fmt::format("{}: missing key (required; add {})", harness::where(origin_, 0, key),
+                     table.empty() ? "it" : "a [" + table + "] table with it");
 }
 
 std::string ParamTree::where(const std::string& key) const {

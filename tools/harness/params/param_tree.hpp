@@ -89,10 +89,12 @@ class ParamTree {
 
  private:
   const ParamEntry& at(const std::string& key) const;
+  std::string missing_key_message(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   void check_range(const std::string& key, double v, const Range& r) const;
 
   std::map<std::string, ParamEntry> entries_;
+  std::string origin_;  // the first file read into the tree (the case file): named for missing keys
 };
 
 // Parses "key=value" (the --set / --scale argument syntax).

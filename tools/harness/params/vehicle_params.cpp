@@ -84,6 +84,16 @@ vehicle::VehicleParameters load_vehicle_parameters(const ParamTree& t, const std
   if (total.size() != v.bump_stop.force.size())
     throw InputError(t.where(bs + "force") + ": " + bs +
                      "force: needs as many entries as total_deflection");
+  // A bump stop stiffens as it closes: the table's deflections and forces both increase strictly
+  // (a falling force would be a negative stiffness, a repeated deflection a jump).
+  for (std::size_t i = 1; i < total.size(); ++i) {
+    if (!(total[i] > total[i - 1]))
+      throw InputError(t.where(bs + "total_deflection") + ": entry " + std::to_string(i + 1) +
+                       " does not increase (the table must increase strictly)");
+    if (!(v.bump_stop.force[i] > v.bump_stop.force[i - 1]))
+      throw InputError(t.where(bs + "force") + ": entry " + std::to_string(i + 1) +
+                       " does not increase (the force must increase strictly with the deflection)");
+  }
   for (double d : total) {
     if (!(d > v.bump_stop.clearance))
       throw InputError(t.where(bs + "total_deflection") + ": " + bs +

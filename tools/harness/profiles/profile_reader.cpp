@@ -14,6 +14,10 @@
 namespace ttdyn::harness {
 namespace {
 
+// A point every 0.01 mm over a 200 mm wide profile; the shipped profiles have ≈ 500. The bound keeps
+// the self-intersection check's worst case (quadratic) to a fraction of a second on any input.
+constexpr std::size_t kMaxProfilePoints = 20000;
+
 struct NumberedPoint {
   contact::ProfilePoint p;
   long line = 0;
@@ -49,10 +53,65 @@ std::vector<std::string> split_ws(const std::string& s) {
   return out;
 }
 
+// Sign of the turn a → b → c: +1 left, −1 right, 0 collinear.
+int orientation(const contact::ProfilePoint& a, const contact::ProfilePoint& b,
+                const contact::ProfilePoint& c) {
+  const double cross = (b.y - a.y) * (c.z - a.z) - (b.z - a.z) * (c.y - a.y);
+  return (cross > 0.0) - (cross < 0.0);
+}
+
+bool within_box(const contact::ProfilePoint& a, const contact::ProfilePoint& b,
+                const contact::ProfilePoint& p) {
+  return std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y) && std::min(a.z, b.z) <= p.z &&
+         p.z <= std::max(a.z, b.z);
+}
+
+// Whether segments pq and rs share a point (crossing, touching or overlapping): the orientation
+// test of computational geometry (Cormen et al., Introduction to Algorithms, §33.1).
+bool segments_meet(const contact::ProfilePoint& p, const contact::ProfilePoint& q,
+                   const contact::ProfilePoint& r, const contact::ProfilePoint& s) {
+  const int o1 = orientation(p, q, r), o2 = orientation(p, q, s);
+  const int o3 = orientation(r, s, p), o4 = orientation(r, s, q);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;  // proper crossing
+  return (o1 == 0 && within_box(p, q, r)) || (o2 == 0 && within_box(p, q, s)) ||
+         (o3 == 0 && within_box(r, s, p)) || (o4 == 0 && within_box(r, s, q));
+}
+
+// A profile is a simple curve: no two non-adjacent segments may meet (a loop would give two
+// surface points at one lateral position, which the contact search cannot order). Sweep over y:
+// only segments whose y ranges overlap are compared, so a real profile costs O(n·k) with k the
+// few segments stacked at one y (the flange's two flanks).
+void require_simple_curve(const std::string& file, const std::vector<NumberedPoint>& pts) {
+  const std::size_t segs = pts.size() - 1;
+  auto y_lo = [&](std::size_t i) { return std::min(pts[i].p.y, pts[i + 1].p.y); };
+  auto y_hi = [&](std::size_t i) { return std::max(pts[i].p.y, pts[i + 1].p.y); };
+  std::vector<std::size_t> order(segs), active;
+  for (std::size_t i = 0; i < segs; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return y_lo(a) < y_lo(b); });
+  for (const std::size_t i : order) {
+    active.erase(std::remove_if(active.begin(), active.end(),
+                                [&](std::size_t j) { return y_hi(j) < y_lo(i); }),
+                 active.end());
+    for (const std::size_t j : active) {
+      if (i + 1 == j || j + 1 == i) continue;  // neighbours share their common point
+      if (segments_meet(pts[i].p, pts[i + 1].p, pts[j].p, pts[j + 1].p)) {
+        const std::size_t a = std::min(i, j), b = std::max(i, j);
+        fail(file, pts[b + 1].line,
+             fmt::format("profile intersects itself: the segment ending here meets the segment "
+                         "from line {} to line {}", pts[a].line, pts[a + 1].line));
+      }
+    }
+    active.push_back(i);
+  }
+}
+
 // The checks every reader applies after its own transformations, naming the offending line.
 void validate(const std::string& file, const std::vector<NumberedPoint>& pts, long last_line) {
   if (pts.size() < 10)
     fail(file, last_line, fmt::format("{} profile points, at least 10 are needed", pts.size()));
+  if (pts.size() > kMaxProfilePoints)
+    fail(file, last_line, fmt::format("{} profile points, at most {} are accepted", pts.size(),
+                                      kMaxProfilePoints));
   for (std::size_t i = 1; i < pts.size(); ++i) {
     const double dy = pts[i].p.y - pts[i - 1].p.y, dz = pts[i].p.z - pts[i - 1].p.z;
     if (!(std::hypot(dy, dz) > 0.0)) fail(file, pts[i].line, "point repeats the previous point");
@@ -63,6 +122,7 @@ void validate(const std::string& file, const std::vector<NumberedPoint>& pts, lo
              "profile is not monotonic along its arc (the point turns back by 90° or more)");
     }
   }
+  require_simple_curve(file, pts);
 }
 
 ProfileFile finish(const std::string& path, std::vector<NumberedPoint> pts, long last_line) {

@@ -14,8 +14,9 @@
 //
 // The result is in the side-local profile frame of model/contact/profile.hpp (y toward the field
 // side, z down, metres). Bad files are refused with InputError "file:line: what": fewer than 10
-// points, a coordinate that is not a finite number, a repeated point, a list that reverses along its
-// arc, an unknown unit. Near-vertical runs are accepted.
+// points (or more than 20000), a coordinate that is not a finite number, a repeated point, a list
+// that reverses along its arc, a curve that crosses or touches itself, an unknown unit.
+// Near-vertical runs are accepted.
 #include <string>
 #include <vector>
 

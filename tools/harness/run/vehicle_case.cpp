@@ -27,6 +27,7 @@
 #include "tools/harness/params/contact_params.hpp"
 #include "tools/harness/params/intercar_params.hpp"
 #include "tools/harness/params/track_params.hpp"
+#include "tools/harness/params/vehicle_case_checks.hpp"
 #include "tools/harness/params/vehicle_params.hpp"
 #include "tools/harness/run/case_kinds.hpp"
 #include "tools/harness/run/progress.hpp"
@@ -68,6 +69,7 @@ track::Alignment load_line(const ParamTree& t) {
 
 std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   const ParamTree& t = c.tree;
+  check_vehicle_case_inputs(t);  // line continuity, speed below the track's critical speed
   auto s = std::make_unique<VehicleSetup>();
   s->vehicle = load_vehicle_parameters(t);
   s->contact = load_contact_parameters(t);
