@@ -184,8 +184,10 @@ ttdyn_bad_input_test(golden_manifest_syntax GOLDEN H0-quarter-car
   MATCH "manifest.toml:[0-9]+: TOML syntax error" COMMAND ${CHECK})
 
 # --- command-line values ------------------------------------------------------------------------
-ttdyn_bad_input_test(cli_negative_distance MATCH "--distance.*-100"
+ttdyn_bad_input_test(cli_negative_distance MATCH "--distance: must be a finite number > 0, got '-100'"
   COMMAND bench ${TAN} --distance -100)
+ttdyn_bad_input_test(cli_zero_time_step MATCH "--dt: must be a finite number > 0, got '0'"
+  COMMAND receptance --dt 0)
 ttdyn_bad_input_test(cli_cars_zero MATCH "--cars.*0"
   COMMAND bench ${TAN} --cars 0)
 ttdyn_bad_input_test(cli_unknown_tier MATCH "--tier.*nightly"

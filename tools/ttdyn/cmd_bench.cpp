@@ -3,6 +3,8 @@
 // real-time factor. --cars repeats the run with formation.cars = each N (a vehicle case; the
 // window must hold the longest train) and adds the loop time per car and its ratio to the first
 // N's (the cost-per-car ratio of DESIGN §13). A benchmark, never a test: nothing here gates.
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,6 +19,18 @@
 #include "tools/ttdyn/command_registry.hpp"
 
 namespace {
+
+// A finite number > 0, with a message naming the value (CLI::PositiveNumber's prints the whole
+// double range).
+const CLI::Validator kPositiveFinite(
+    [](std::string& v) -> std::string {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0.0))
+        return "must be a finite number > 0, got '" + v + "'";
+      return {};
+    },
+    "> 0");
 
 struct Options {
   std::string case_path;
@@ -34,7 +48,7 @@ const bool registered = ttdyn::cli::register_command(
       sub.add_option("--distance", opt->distance,
                      "simulated distance in m (replaces the case's run.distance, or its "
                      "run.duration at the case speed)")
-          ->check(CLI::PositiveNumber);
+          ->check(kPositiveFinite);
       sub.add_option("--cars", opt->cars,
                      "formation sizes to sweep (sets formation.cars), e.g. --cars 1,2,4,8,16")
           ->delimiter(',')

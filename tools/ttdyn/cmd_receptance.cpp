@@ -1,6 +1,7 @@
 // `ttdyn receptance`: point receptance of the flexible track from a time-domain simulation with
 // the Zhai integrator (impulse forcing; model/track/receptance.hpp), DESIGN §10.5.
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,6 +15,18 @@
 #include "tools/ttdyn/command_registry.hpp"
 
 namespace {
+
+// A finite number > 0, with a message naming the value (CLI::PositiveNumber's prints the whole
+// double range).
+const CLI::Validator kPositiveFinite(
+    [](std::string& v) -> std::string {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0.0))
+        return "must be a finite number > 0, got '" + v + "'";
+      return {};
+    },
+    "> 0");
 
 struct Options {
   std::string direction = "vertical", position = "midspan";
@@ -89,15 +102,16 @@ const bool registered = ttdyn::cli::register_command(
       sub.add_option("--position", opt->position, "midspan | on-sleeper")
           ->check(CLI::IsMember({"midspan", "on-sleeper"}))
           ->capture_default_str();
-      sub.add_option("--fmin", opt->fmin, "lowest frequency [Hz]")->capture_default_str();
-      sub.add_option("--fmax", opt->fmax, "highest frequency [Hz]")->capture_default_str();
-      sub.add_option("--df", opt->df, "frequency step [Hz]")->capture_default_str();
+      sub.add_option("--fmin", opt->fmin, "lowest frequency [Hz]")->check(kPositiveFinite)->capture_default_str();
+      sub.add_option("--fmax", opt->fmax, "highest frequency [Hz]")->check(kPositiveFinite)->capture_default_str();
+      sub.add_option("--df", opt->df, "frequency step [Hz]")->check(kPositiveFinite)->capture_default_str();
       sub.add_option("--window-length", opt->window_length, "window length l_r [m]")
+          ->check(kPositiveFinite)
           ->capture_default_str();
       sub.add_option("--modes", opt->modes, "rail modes per family (0: two per sleeper)")
           ->capture_default_str();
-      sub.add_option("--dt", opt->dt, "time step [s]")->capture_default_str();
-      sub.add_option("--duration", opt->duration, "simulated record [s]")->capture_default_str();
+      sub.add_option("--dt", opt->dt, "time step [s]")->check(kPositiveFinite)->capture_default_str();
+      sub.add_option("--duration", opt->duration, "simulated record [s]")->check(kPositiveFinite)->capture_default_str();
       sub.add_option("--ballast-shear", opt->shear, "ballast shear coupling on/off")
           ->capture_default_str();
       sub.add_option("--track", opt->track, "track parameter set (name or .toml path)")
