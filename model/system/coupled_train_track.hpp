@@ -26,61 +26,13 @@
 #include <string>
 #include <vector>
 
+#include "model/system/coupled_placement.hpp"
+#include "model/system/coupled_static.hpp"
 #include "model/system/profile_wheelset_contact.hpp"
 #include "model/system/train.hpp"
 #include "model/track/track_model.hpp"
-#include "model/vehicle/static_equilibrium.hpp"
 
 namespace ttdyn::system {
-
-struct CoupledPlacement {
-  // Window length l_r [m] (0 for the rigid track, which has no window).
-  double window_length = 0.0;
-  // Distance from the window front to the leading wheelset [m] (DESIGN §6 default ≥ 60 m).
-  double front_clearance = 60.0;
-  // Minimum clearances the placement must respect (0 for tests on short windows).
-  double min_front_clearance = 60.0;
-  double min_rear_clearance = 60.0;
-};
-
-struct CoupledStaticOptions {
-  int max_iterations = 30;
-  double load_tolerance = 1e-7;        // relative change of every wheel load between iterations
-  double deflection_tolerance = 1e-10; // m, change of every rail deflection at a wheel
-  vehicle::StaticOptions car{};
-  // Car residual bound on deflected rails (relative to each body's weight). On moved, rolled rails
-  // the profile contact's residual has a floor of ≈ 2e−9 of the body weights (seen on V1v-quick:
-  // Newton stalls at 2.3e−9, i.e. 5e−5 N on a wheelset), above the 1e−9 of the undeflected solve.
-  double deflected_rail_bound = 1e-8;
-  // Stop a car's Newton solve on deflected rails once its residual is within the bound and an
-  // iteration no longer reduces it tenfold (the floor above). Off by default: the VTM goldens were
-  // made with the full 30 iterations per solve; trains switch it on (30 iterations × 8 cars ×
-  // every alternation would cost ≈ 30 s of setup for nothing — the floor is reached in 3–4).
-  bool stop_at_residual_floor = false;
-};
-
-using WheelArray = std::array<std::array<double, 2>, 4>;                 // [wheelset][L/R]
-using RailArray = std::array<std::array<track::RailMotion, 2>, 4>;       // [wheelset][L/R]
-
-struct CoupledStaticResult {
-  Eigen::VectorXd x;  // static state of the coupled system (velocities zero)
-  int iterations = 0;  // car-static / track-static alternations
-  bool converged = false;
-  double last_load_change = 0.0;        // relative, of the last iteration
-  double last_deflection_change = 0.0;  // m
-  std::vector<vehicle::StaticResult> cars;  // each car's last static solve (on the final rails)
-  track::StaticSolveReport track;           // the track's last static solve
-  // Final residuals at the static state of the coupled system, evaluated once more with
-  // everything consistent: the worst car's largest body force residual relative to its weight
-  // share (connections applied).
-  double car_relative_residual = 0.0;
-  // Largest inter-car connection load at the static state (train_static.hpp's measure), N, and
-  // relative to the lightest car's weight (0 for one car).
-  double max_connection_force = 0.0;
-  double max_connection_force_relative = 0.0;
-  std::vector<WheelArray> wheel_loads;  // P [car][wheelset][side], N
-  std::vector<RailArray> rails;         // rail motion at each wheel [car][wheelset][side]
-};
 
 struct CoupledStepLimit {
   double dt_limit = 0.0;         // the smaller of the two limits
@@ -110,13 +62,9 @@ class CoupledTrainTrack {
   // After every accepted integrator step (moving-window events, cant-rate jumps of a linear ramp).
   void after_step(double t0, double t1, Vec& x, Vec& v);
 
-  // Static equilibrium before t = 0: alternate the cars' static solves on fixed rails (each car
-  // with its neighbours' connections live, block Gauss–Seidel from car 1 back) and the track's
-  // static solve under all wheels' rail loads until the wheel loads and the rail deflections stop
-  // changing. A car standing on an irregularity at t = 0 (a random track) is first solved on
-  // undisturbed rails and then with the irregularity raised in steps to its full size
-  // (continuation; from the zero state Newton finds no contact). Throws std::runtime_error when
-  // it does not converge.
+  // Static equilibrium before t = 0, in the named steps of model/system/coupled_static.hpp.
+  // Throws vehicle::StaticNotConverged (a std::runtime_error whose message lists the largest
+  // residuals per body) when it does not converge.
   CoupledStaticResult static_equilibrium(const CoupledStaticOptions& opt = {});
 
   // Largest stable Δt: min of the cars' (at the static state) and the track's highest mode.
@@ -136,10 +84,7 @@ class CoupledTrainTrack {
   void push_rails(const Eigen::Ref<const Vec>& xt, const Eigen::Ref<const Vec>& vt);
   // Rail loads from the contact into the track.
   void push_loads();
-  // Wheel loads of car c from its last evaluation.
-  WheelArray car_wheel_loads(int c) const;
-  // Whether an irregularity lies under any wheel of car c at t = 0.
-  bool irregular_start(int c) const;
+  friend class CoupledStaticSolver;  // the static solution's steps (coupled_static.cpp)
 
   Train& train_;
   ProfileWheelsetContact& contact_;
@@ -147,7 +92,6 @@ class CoupledTrainTrack {
   Eigen::Index nc_ = 0, nt_ = 0;
   std::vector<double> xi_;
   std::vector<std::array<track::RailMotion, 2>> rails_;
-  Vec train_a_;  // scratch for the static solve
 };
 
 }  // namespace ttdyn::system

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+#include <memory>
+#include <string>
+#include <utility>
 
 namespace ttdyn::system {
 
@@ -19,48 +21,67 @@ double max_connection_force(const Train& train) {
   return m;
 }
 
-TrainStaticResult solve_train_static(Train& train, const TrainStaticOptions& opt) {
-  TrainStaticResult res;
-  res.x = Eigen::VectorXd::Zero(train.size());
-  const Eigen::VectorXd v = Eigen::VectorXd::Zero(train.size());
-  double lightest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < train.cars(); ++k) lightest = std::min(lightest, train.car(k).weight());
-  res.cars.resize(train.cars());
-  // Each car alone: its external loads are cleared first (a previous run may have left some).
-  for (int k = 0; k < train.cars(); ++k) {
-    train.car(k).external_load(vehicle::Car::kCarBody).clear();
-    res.cars[k] = vehicle::solve_static_equilibrium(train.car(k), opt.car);
-    res.x.segment(train.offset(k), train.car(k).size()) = res.cars[k].x;
+vehicle::StaticProblem train_static_problem(Train& train, double t) {
+  vehicle::StaticProblem p;
+  const Eigen::Index n = train.size();
+  for (int c = 0; c < train.cars(); ++c)
+    vehicle::add_car(train.car(c), train.offset(c), "car" + std::to_string(c + 1) + " ", c, p);
+  p.reach = 1;  // the connections join neighbours only
+  p.start = Eigen::VectorXd::Zero(n);
+  // Scratch shared by the hook's copies (std::function copies its target).
+  auto scratch = std::make_shared<std::pair<Eigen::VectorXd, Eigen::VectorXd>>(
+      Eigen::VectorXd::Zero(n), Eigen::VectorXd(n));
+  p.residual = [&train, t, scratch](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    auto& [v, a] = *scratch;
+    train.accelerations(t, x, v, a);
+    r = train.inertia().cwiseProduct(a);
+  };
+  return p;
+}
+
+namespace {
+
+// Step 1 without a start state: each car alone (external loads cleared) from its zero state.
+Eigen::VectorXd cars_alone(Train& train, const TrainStaticOptions& opt) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(train.size());
+  for (int c = 0; c < train.cars(); ++c) {
+    vehicle::Car& car = train.car(c);
+    car.external_load(vehicle::Car::kCarBody).clear();
+    vehicle::StaticOptions so;
+    so.newton = opt.newton;
+    so.t = opt.t;
+    x.segment(train.offset(c), car.size()) = vehicle::solve_static_equilibrium(car, so).x;
   }
-  train.update_connections(opt.car.t, res.x, v);
+  return x;
+}
+
+}  // namespace
+
+TrainStaticResult solve_train_static(Train& train, const TrainStaticOptions& opt) {
+  vehicle::StaticProblem p = train_static_problem(train, opt.t);
+  p.start = opt.start.size() == train.size() ? opt.start : cars_alone(train, opt);
+  vehicle::NewtonResult nr = vehicle::solve_static(p, opt.newton);
+  if (!nr.converged)
+    throw vehicle::StaticNotConverged(
+        "static equilibrium of the " + std::to_string(train.cars()) + "-car train", std::move(nr));
+  // The last evaluation was at the solution: connection buffers and contact outputs belong to it.
+  TrainStaticResult res;
+  res.x = nr.x;
+  res.converged = true;
+  res.iterations = nr.iterations;
+  res.bodies = nr.bodies;
+  res.max_relative_residual = nr.max_relative;
+  double lightest = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < train.cars(); ++c) {
+    vehicle::Car& car = train.car(c);
+    const Eigen::Index o = train.offset(c), n = car.size();
+    res.cars.push_back(vehicle::summarize_car(car, nr.x.segment(o, n), nr.r.segment(o, n),
+                                              opt.newton.relative_bound));
+    res.cars.back().iterations = nr.iterations;
+    lightest = std::min(lightest, car.weight());
+  }
   res.max_connection_force = max_connection_force(train);
   res.max_connection_force_relative = res.max_connection_force / lightest;
-  if (res.max_connection_force_relative > opt.connection_bound)
-    throw std::runtime_error(
-        "train static equilibrium: the inter-car connections carry " +
-        std::to_string(res.max_connection_force) + " N at the cars' own static states (bound " +
-        std::to_string(opt.connection_bound) + " of a car's weight); the formation's contact "
-        "preloads do not match its cars");
-  res.converged = true;
-  // Final residual of every car with the settled connection loads.
-  for (int k = 0; k < train.cars(); ++k) {
-    auto& car = train.car(k);
-    const Eigen::Index o = train.offset(k), n = car.size();
-    Eigen::VectorXd a(n);
-    const Eigen::VectorXd xk = res.x.segment(o, n), vk = Eigen::VectorXd::Zero(n);
-    car.accelerations(opt.car.t, xk, vk, a);
-    const Eigen::VectorXd r = car.inertia().cwiseProduct(a);
-    for (int b = 0; b < vehicle::Car::kBodies; ++b) {
-      const double W = car.bodies()[b].inertia.mass * car.parameters().gravity;
-      for (int d = 0; d < 6; ++d) {
-        const int j = vehicle::Car::dof(b, d);
-        // Neutral DOFs of the car solver (car-body x, wheelset spin) are not in the bound.
-        if (j == vehicle::Car::dof(vehicle::Car::kCarBody, vehicle::kX)) continue;
-        if (car.bodies()[b].spins && d == vehicle::kPitch) continue;
-        res.max_relative_residual = std::max(res.max_relative_residual, std::abs(r[j]) / W);
-      }
-    }
-  }
   return res;
 }
 

@@ -54,13 +54,13 @@ TEST(CoupledStatic, FlexibleTrackWheelLoadsAreP0AndSumToTheWeight) {
     }
   // The car's Newton bound 1e-9 per body limits the sum to ~1e-8 of the weight.
   EXPECT_NEAR(sum / weight, 1.0, 1e-8);
-  // The car solve's own bound, and the consistency re-evaluation on the final rails (which the
-  // last car solve used: the rails changed by ≤ 1e-10 m since).
+  // The car solve's own bound on the final rails (the last train solve was on them), and the
+  // track's residual under the final loads: their change since its last solve, ≤ 1e-7 of P0.
   EXPECT_LE(st.r.cars[0].max_relative_residual, st.r.cars[0].bound);
   EXPECT_LE(st.r.car_relative_residual, 1e-6);
   EXPECT_LE(st.r.track.relative_residual, 1e-8);
   EXPECT_GE(st.r.iterations, 2);
-  EXPECT_LE(st.r.last_deflection_change, 1e-10);
+  EXPECT_LE(st.r.last_load_change, 1e-7);
 }
 
 // The rail deflection under the wheels equals what the track alone gives for the same loads:

@@ -59,11 +59,7 @@ AtRest at_rest(const std::string& track_model) {
   c1.tree.set("track.model", track_model);
   c1.tree.set("formation.cars", "1");
   auto vtm = harness::build_vehicle_model(c1);
-  // The lone car's Newton also stops at its residual floor (the full 30 iterations per solve of
-  // the VTM runner change its loads by < 1e-9 and cost a minute here).
-  auto o1 = harness::static_options(*vtm);
-  o1.stop_at_residual_floor = true;
-  const auto st1 = vtm->system->static_equilibrium(o1);
+  const auto st1 = vtm->system->static_equilibrium(harness::static_options(*vtm));
   AtRest r;
   r.connection_relative = st.max_connection_force_relative;
   double sum = 0.0;

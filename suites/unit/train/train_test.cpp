@@ -63,11 +63,12 @@ TEST(Train, AtRestOnLevelTangentTheConnectionsCarryNothingAndWheelLoadsAreSingle
         EXPECT_NEAR(r.cars[k].wheel_loads[w][j], s.wheel_loads[w][j], 1e-9 * s.wheel_loads[w][j]);
 }
 
-TEST(Train, StaticSolverRefusesAFormationWhoseConnectionsWouldBeLoaded) {
+TEST(Train, StaticSolverSettlesAFormationWhoseConnectionsAreLoaded) {
   // The middle car's contact is linearised about a load 30 % above its P0, so at its own static
-  // state it rides ≈ 17 µm higher than its neighbours and the diaphragms would carry ≈ 8 N:
-  // beyond a bound of 1e−6 of a car's weight (0.4 N), the per-car solve is not the train's
-  // static state and the solver must say so.
+  // state it rides ≈ 17 µm higher than its neighbours and the diaphragms take ≈ 8 N: the cars'
+  // own states are not the train's. The train's Newton (the connections in its residual and its
+  // Jacobian) settles them: every body within the bound, the connections loaded, and the wheel
+  // loads still carrying the train's weight (the connection loads are internal: they cancel).
   ttest::Formation f(3);
   auto cp = vehicle::vtest::conical_contact(f.car);
   cp.static_load *= 1.3;
@@ -75,11 +76,17 @@ TEST(Train, StaticSolverRefusesAFormationWhoseConnectionsWouldBeLoaded) {
   f.pointers[1] = &stiff;
   const track::Alignment line;
   Train train(f.cars(), line, f.pointers, ttest::crh380a_intercar(), {kSpeed, 200.0});
-  EXPECT_THROW(solve_train_static(train), std::runtime_error);
-  TrainStaticOptions loose;
-  loose.connection_bound = 1e-3;
-  const auto r = solve_train_static(train, loose);
+  const TrainStaticResult r = solve_train_static(train);
+  ASSERT_TRUE(r.converged);
+  EXPECT_GE(r.iterations, 1);  // the cars' own states were not the train's
   EXPECT_GT(r.max_connection_force, 1.0);
+  for (const auto& b : r.bodies) EXPECT_LE(b.relative, 1e-9) << b.name;
+  double sum = 0.0;
+  for (const auto& car : r.cars)
+    for (const auto& ws : car.wheel_loads) sum += ws[0] + ws[1];
+  const double weight = 3.0 * f.car.total_mass() * f.car.gravity;
+  // Seven bodies per car within 1e-9 of their weights: the sum within 1e-8 of the weight.
+  EXPECT_NEAR(sum / weight, 1.0, 1e-8);
 }
 
 TEST(Train, CarLoopIsOrderIndependentBitForBit) {

@@ -161,9 +161,8 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
 }
 
 system::CoupledStaticOptions static_options(const VehicleSetup& s) {
-  system::CoupledStaticOptions o;
-  o.stop_at_residual_floor = s.cars > 1;  // VTM keeps the solve its goldens were made with
-  return o;
+  (void)s;  // one static solution for every formation
+  return {};
 }
 
 namespace {

@@ -65,8 +65,7 @@ struct VehicleSetup {
 // and benchmarks that drive the model themselves.
 std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c);
 
-// The coupled static options the runner uses for this setup (trains stop each car's Newton at its
-// residual floor; VTM keeps the full solve its goldens were made with).
+// The coupled static options the runner uses for this setup (the same for every formation).
 system::CoupledStaticOptions static_options(const VehicleSetup& s);
 
 // Static equilibrium of the case's train on undisturbed track (DESIGN §7.3).
