@@ -68,7 +68,13 @@ vehicle::StaticResult CoupledStaticSolver::car_alone(int c, const Vec& start, do
   so.newton.relative_bound = bound;
   so.t = opt_.t;
   so.start = start;
-  return vehicle::solve_static_equilibrium(car, so);
+  try {
+    return vehicle::solve_static_equilibrium(car, so);
+  } catch (const vehicle::StaticNotConverged& e) {
+    throw vehicle::StaticNotConverged("coupled static equilibrium, steps 1–2 (each car alone): car " +
+                                          std::to_string(c + 1),
+                                      e.result());
+  }
 }
 
 void CoupledStaticSolver::cars_alone_on_smooth_rails() {
