@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/integrator/stability.hpp"
+#include "model/system/dof_names.hpp"
 #include "model/system/train_static.hpp"
 
 namespace ttdyn::system {
@@ -410,7 +411,12 @@ CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static) {
     const Vec xc = x_static.segment(train_.offset(c), car.size());
     const Vec vc = Vec::Zero(car.size());
     const auto l = car.step_limit(0.0, xc, vc);
-    if (l.dt_limit < lim.car_dt_limit) {
+    if (l.growing_dof >= 0 && l.growth > lim.car_growth) {
+      lim.car_growth = l.growth;
+      lim.car_growth_frequency = l.growth_omega / (2.0 * M_PI);
+      lim.car_growing = "car" + std::to_string(c + 1) + " " + car_dof_name(car, l.growing_dof);
+    }
+    if (!(l.dt_limit >= lim.car_dt_limit)) {  // also takes a NaN limit (reported as such)
       lim.car_dt_limit = l.dt_limit;
       car_governed = cars() == 1 ? l.governed_by : "car" + std::to_string(c + 1) + " " + l.governed_by;
     }
@@ -419,7 +425,7 @@ CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static) {
   lim.track_dt_limit =
       w > 0.0 ? integrator::stability_limit_omega_dt(track_.highest_mode_damping_ratio()) / w
               : std::numeric_limits<double>::infinity();
-  if (lim.car_dt_limit <= lim.track_dt_limit) {
+  if (!(lim.car_dt_limit > lim.track_dt_limit)) {
     lim.dt_limit = lim.car_dt_limit;
     lim.governed_by = "car: " + car_governed;
   } else {
@@ -427,6 +433,37 @@ CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static) {
     lim.governed_by = "track: " + track_.highest_mode_name();
   }
   return lim;
+}
+
+}  // namespace ttdyn::system
+
+namespace ttdyn::system {
+
+std::string describe_step_limit_violation(const CoupledStepLimit& lim) {
+  auto g = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return std::string(b);
+  };
+  const std::string unstable =
+      lim.car_growing.empty()
+          ? std::string()
+          : "the linearised car is itself unstable at its static state: a mode grows at " +
+                g(lim.car_growth) + " 1/s (f = " + g(lim.car_growth_frequency) + " Hz), mostly " +
+                lim.car_growing;
+  if (lim.dt_limit > 0.0 && std::isfinite(lim.dt_limit))
+    return "is beyond the stability limit of the explicit Zhai method (" + lim.governed_by +
+           "); use dt <= " + g(lim.dt_limit) + " s (car " + g(lim.car_dt_limit) + " s, track " +
+           g(lim.track_dt_limit) + " s)" + (unstable.empty() ? "" : "; note: " + unstable);
+  // No Δt > 0 passed (or the estimate is not a number).
+  std::string why = !unstable.empty()
+                        ? unstable
+                        : "no growing mode: the estimate failed numerically (linearisation or "
+                          "eigenvalues), not a property of the car";
+  return "cannot be checked: the stability limit of the " +
+         std::string(lim.car_dt_limit > 0.0 && std::isfinite(lim.car_dt_limit) ? "track" : "linearised car") +
+         " could not be computed (limit " + g(lim.dt_limit) + " s; car " + g(lim.car_dt_limit) +
+         " s, track " + g(lim.track_dt_limit) + " s); " + why;
 }
 
 }  // namespace ttdyn::system

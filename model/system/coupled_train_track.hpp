@@ -87,7 +87,17 @@ struct CoupledStepLimit {
   double car_dt_limit = 0.0;     // the cars' (rails fixed), smallest Car::step_limit
   double track_dt_limit = 0.0;   // the track's highest mode (∞ for the rigid track)
   std::string governed_by;
+  // The linearised cars' fastest-growing pole: rate (1/s), frequency (Hz) and the state entry
+  // dominating its mode ("car1 ws2 yaw"); car_growing is empty unless the growth exceeds
+  // vehicle::kUnstableGrowthRate, i.e. a car is itself unstable at its static state.
+  double car_growth = 0.0, car_growth_frequency = 0.0;
+  std::string car_growing;
 };
+
+// What is wrong with a Δt above lim.dt_limit, as the rest of a sentence "dt = … s …": beyond the
+// limit, with the Δt to use; or, when no limit could be computed (0 or not finite), that it could
+// not, and whether a linearised car is itself unstable (then named).
+std::string describe_step_limit_violation(const CoupledStepLimit& lim);
 
 class CoupledTrainTrack {
  public:

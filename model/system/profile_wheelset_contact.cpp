@@ -81,7 +81,12 @@ void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, do
     k.yaw_rate = m.dyaw;
     // Vehicle: ω_y = −v/r0 + perturbation; contact: axle angular velocity −Ω along +y.
     k.rolling_speed = m.speed / rolling_radius_ - m.spin_rate_perturbation;
-    k.speed = m.speed;
+    // The axle centre's forward speed: the frame's v plus the wheelset's own ẋ in the frame, so
+    // the longitudinal creepage is (ẋ + r·β̇)/v as in LinearConicalContact (creep resists x and the
+    // spin adds I_y/r² to the longitudinal mass). The contact divides the creepages by this same
+    // speed: Kalker's creepages are relative to the rolling speed; the difference from v is
+    // second order (ẋ/v times the creepage).
+    k.speed = m.speed + m.dx;
     k.frame_yaw_rate = m.speed * m.curvature;
     k.frame_roll_rate = frame_roll_rate;
     k.rail_y = r.y;

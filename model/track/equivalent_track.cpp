@@ -30,14 +30,21 @@ void EquivalentTrack::set_load_points(const std::vector<LoadPoint>& points) {
   loads_.assign(n, PointLoad{});
   kz_.assign(n, 0.0);
   ky_.assign(n, 0.0);
+  moment_coupling_.assign(n, 0.0);
   if (n == 0) return;
   const double L = d_.sleeper_count(p_) * p_.sleeper.spacing;
   for (const auto& pt : points)
     if (!(pt.xi > 0.0 && pt.xi < L))
       throw std::invalid_argument("track load point: xi must lie inside the window");
-  // Compliance with sleepers at offset ε and ε + d/2 (ε from the first point: over a sleeper and
-  // mid-span for it), averaged: the wheels see both once per spacing.
-  std::vector<double> cz(n, 0.0), cy(n, 0.0);
+  // Compliances with sleepers at offset ε and ε + d/2 (ε from the first point: over a sleeper and
+  // mid-span for it), averaged: the wheels see both once per spacing. Lateral: the wheel acts on
+  // the rail head, h above the torsion centre, and the contact reads the head's lateral motion
+  // y + h·φ (a point h above the centre moves by h·φ under a roll φ about +x). By superposition of
+  // a unit lateral force at the torsion centre (F) and a unit torsion moment (M):
+  //   head compliance to a head force  c_h  = (y_F + h·φ_F) + h·(y_M + h·φ_M)
+  //   head compliance to a moment      c_hM = y_M + h·φ_M.
+  const double h = p_.rail.torsion_centre_to_top;
+  std::vector<double> cz(n, 0.0), ch(n, 0.0), chm(n, 0.0);
   const double d = p_.sleeper.spacing;
   for (double shift : {0.0, 0.5 * d}) {
     FlexibleTrackOptions o;
@@ -46,17 +53,34 @@ void EquivalentTrack::set_load_points(const std::vector<LoadPoint>& points) {
     t.set_load_points(points);
     Vec x(t.dofs());
     const Vec v = Vec::Zero(t.dofs());
-    for (std::size_t j = 0; j < n; ++j) t.set_load(static_cast<int>(j), {1.0, 0.0, 0.0});
-    t.static_equilibrium(0.0, x);
+    auto solve = [&](const PointLoad& unit) {
+      for (std::size_t j = 0; j < n; ++j) t.set_load(static_cast<int>(j), unit);
+      t.static_equilibrium(0.0, x);
+    };
+    auto head_y = [&](std::size_t j) {
+      const RailMotion m = t.rail_motion(static_cast<int>(j), x, v);
+      return m.y + h * m.phi;
+    };
+    solve({1.0, 0.0, 0.0});
     for (std::size_t j = 0; j < n; ++j) cz[j] += 0.5 * t.rail_motion(static_cast<int>(j), x, v).z;
-    for (std::size_t j = 0; j < n; ++j) t.set_load(static_cast<int>(j), {0.0, 1.0, 0.0});
-    t.static_equilibrium(0.0, x);
-    for (std::size_t j = 0; j < n; ++j) cy[j] += 0.5 * t.rail_motion(static_cast<int>(j), x, v).y;
+    solve({0.0, 1.0, 0.0});
+    for (std::size_t j = 0; j < n; ++j) ch[j] += 0.5 * head_y(j);
+    solve({0.0, 0.0, 1.0});
+    for (std::size_t j = 0; j < n; ++j) {
+      ch[j] += 0.5 * h * head_y(j);
+      chm[j] += 0.5 * head_y(j);
+    }
   }
   for (std::size_t j = 0; j < n; ++j) {
     kz_[j] = 1.0 / cz[j];
-    ky_[j] = 1.0 / cy[j];
+    ky_[j] = 1.0 / ch[j];
+    moment_coupling_[j] = chm[j] / ch[j];
   }
+}
+
+double EquivalentTrack::head_force(std::size_t j) const {
+  const PointLoad& l = loads_[j];
+  return l.Fy + moment_coupling_[j] * (l.Mx - p_.rail.torsion_centre_to_top * l.Fy);
 }
 
 RailMotion EquivalentTrack::rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const {
@@ -70,7 +94,7 @@ RailMotion EquivalentTrack::rail_motion(int j, const ConstVecRef& x, const Const
 
 void EquivalentTrack::accelerations(double, const ConstVecRef& x, const ConstVecRef& v, VecRef a) {
   for (std::size_t j = 0; j < points_.size(); ++j) {
-    a[2 * j] = (loads_[j].Fy - ky_[j] * x[2 * j] - cy_ * v[2 * j]) / mass_;
+    a[2 * j] = (head_force(j) - ky_[j] * x[2 * j] - cy_ * v[2 * j]) / mass_;
     a[2 * j + 1] = (loads_[j].Fz - kz_[j] * x[2 * j + 1] - cz_ * v[2 * j + 1]) / mass_;
   }
 }
@@ -90,7 +114,7 @@ double EquivalentTrack::highest_mode_damping_ratio() const {
 
 StaticSolveReport EquivalentTrack::static_equilibrium(double, VecRef x) {
   for (std::size_t j = 0; j < points_.size(); ++j) {
-    x[2 * j] = loads_[j].Fy / ky_[j];
+    x[2 * j] = head_force(j) / ky_[j];
     x[2 * j + 1] = loads_[j].Fz / kz_[j];
   }
   return {1, 0.0};

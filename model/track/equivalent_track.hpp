@@ -11,7 +11,16 @@
 // (sleepers under the points' grid offset and half a spacing further); the damping is the pad,
 // ballast and subgrade dampers in series like the springs (vertical: C_pv, C_b, C_f; lateral:
 // C_ph, C_by).
-// Rail roll is not represented (φ = 0). State: per load point [y, z].
+// Lateral: the wheel acts on the rail head, h = torsion_centre_to_top above the torsion centre,
+// where the flexible rail is softer than at its centre (its roll adds h·φ). The lateral coordinate
+// is the head's lateral displacement, on the flexible track's static head stiffness: the
+// compliance of y + h·φ under a lateral force at the head (F_y with the moment h·F_y about the
+// torsion centre). The rest of the torsion moment (the vertical load's eccentricity, M_x − h·F_y)
+// moves the head too: it enters as the head force F_y + β·(M_x − h·F_y), β the flexible track's
+// head displacement per unit moment over that per unit head force, so the static head deflection
+// under any (F_y, M_x) is the flexible one. Rail roll itself is not a coordinate (φ = 0 is reported
+// and the contact translates the rail profile by the head displacement). State: per load point
+// [y_head, z].
 //
 // rigid: no track coordinates; the rails do not move.
 #include <memory>
@@ -42,18 +51,21 @@ class EquivalentTrack final : public TrackModel {
 
   double mass() const { return mass_; }
   double vertical_stiffness(int j) const { return kz_[j]; }
-  double lateral_stiffness(int j) const { return ky_[j]; }
+  double lateral_stiffness(int j) const { return ky_[j]; }  // at the rail head
+  // β of the head force: head displacement per unit torsion moment / per unit head force [1/m].
+  double lateral_moment_coupling(int j) const { return moment_coupling_[j]; }
   double vertical_damping() const { return cz_; }
   double lateral_damping() const { return cy_; }
 
  private:
+  double head_force(std::size_t j) const;  // lateral force at the head equivalent to the loads
 
   TrackParameters p_;
   TrackDiscretization d_;
   double mass_ = 0.0, cz_ = 0.0, cy_ = 0.0;
   std::vector<LoadPoint> points_;
   std::vector<PointLoad> loads_;
-  std::vector<double> kz_, ky_;
+  std::vector<double> kz_, ky_, moment_coupling_;
 };
 
 class RigidTrack final : public TrackModel {

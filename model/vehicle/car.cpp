@@ -142,6 +142,9 @@ Car::StepLimit Car::step_limit(double t, const Vec& x, const Vec& v) {
   s.omega_max = e.omega_max;
   s.zeta = e.zeta;
   s.governed_by = "linearised car";
+  s.growth = e.growth;
+  s.growth_omega = e.growth_omega;
+  s.growing_dof = e.growing_dof;
   s.maxwell_dt_limit = std::numeric_limits<double>::infinity();
   const double zeta1 = integrator::stability_limit_omega_dt(1.0);  // critically damped pole
   for (int k : maxwell_) {

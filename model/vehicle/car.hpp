@@ -116,6 +116,10 @@ class Car {
     double omega_max = 0.0, zeta = 0.0;  // highest pole of the linearisation
     double maxwell_rate = 0.0, maxwell_dt_limit = 0.0;
     std::string governed_by;  // "linearised car" or the Maxwell element's name
+    // The linearised car's fastest-growing pole (TimeStepEstimate): rate 1/s, |Im λ| rad/s and
+    // the state entry dominating its mode (−1 unless growth > kUnstableGrowthRate).
+    double growth = 0.0, growth_omega = 0.0;
+    Eigen::Index growing_dof = -1;
   };
   StepLimit step_limit(double t, const Vec& x, const Vec& v);
 

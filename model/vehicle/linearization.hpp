@@ -42,24 +42,38 @@ struct TimeStepEstimate {
   double omega_max = 0.0;  // largest |λ| of the linearised first-order system, rad/s
   double zeta = 0.0;       // −Re λ/|λ| of that pole
   double dt_limit = 0.0;   // largest Δt whose Zhai step amplifies no mode beyond e^{Re λ·Δt}
+  // The fastest-growing pole of the linearisation (a physically unstable system has growth > 0
+  // beyond the finite-difference round-off, ≈ 1e−5 1/s): its rate, its |Im λ| and the state
+  // entry with the largest displacement in its mode shape (−1 when nothing grows).
+  double growth = 0.0;        // max Re λ, 1/s
+  double growth_omega = 0.0;  // rad/s
+  Eigen::Index growing_dof = -1;
 };
+
+// Growth rate above which a linearisation counts as physically unstable: far above the ≈ 1e−5 1/s
+// of the central-difference round-off, and an e-folding time of 100 s, longer than any case runs.
+inline constexpr double kUnstableGrowthRate = 1e-2;  // 1/s
 
 // Spectral radius of one steady Zhai step (ψ, φ) on ẍ = Jx·x + Jv·ẋ.
 inline double zhai_spectral_radius(const Eigen::MatrixXd& Jx, const Eigen::MatrixXd& Jv,
                                    double dt, integrator::ZhaiParameters p = {}) {
   const Eigen::Index n = Jx.rows();
-  // State (x_n, v_n, a_{n−1}); a_n = Jx·x_n + Jv·v_n.
+  // State (x_n, Δt·v_n, Δt²·a_{n−1}); a_n = Jx·x_n + Jv·v_n. The Δt scaling is a similarity
+  // transform (same eigenvalues) that keeps every block O(1): unscaled, the a-row holds Jx itself
+  // (~1e6 1/s² for the Hertz and stiff primary modes), and the eigensolver's error on the neutral
+  // rolling mode (a defective eigenvalue 1, error ~ sqrt(ε·‖A‖)) reached 1e−4 at every Δt, above
+  // the tolerance below: no Δt passed ("use dt <= 0 s", issue 15 item 7).
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * n, 3 * n);
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   const double dt2 = dt * dt;
   A.block(0, 0, n, n) = I + (0.5 + p.psi) * dt2 * Jx;
-  A.block(0, n, n, n) = dt * I + (0.5 + p.psi) * dt2 * Jv;
-  A.block(0, 2 * n, n, n) = -p.psi * dt2 * I;
-  A.block(n, 0, n, n) = (1.0 + p.phi) * dt * Jx;
+  A.block(0, n, n, n) = I + (0.5 + p.psi) * dt * Jv;
+  A.block(0, 2 * n, n, n) = -p.psi * I;
+  A.block(n, 0, n, n) = (1.0 + p.phi) * dt2 * Jx;
   A.block(n, n, n, n) = I + (1.0 + p.phi) * dt * Jv;
-  A.block(n, 2 * n, n, n) = -p.phi * dt * I;
-  A.block(2 * n, 0, n, n) = Jx;
-  A.block(2 * n, n, n, n) = Jv;
+  A.block(n, 2 * n, n, n) = -p.phi * I;
+  A.block(2 * n, 0, n, n) = dt2 * Jx;
+  A.block(2 * n, n, n, n) = dt * Jv;
   Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
   return es.eigenvalues().cwiseAbs().maxCoeff();
 }
@@ -74,13 +88,29 @@ inline TimeStepEstimate time_step_estimate(const Eigen::MatrixXd& Jx, const Eige
   Eigen::EigenSolver<Eigen::MatrixXd> es(S, false);
   TimeStepEstimate e;
   double growth = 0.0;  // largest physical growth rate max(0, Re λ), 1/s
+  Eigen::Index growing = -1;
   for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
     const auto l = es.eigenvalues()[i];
-    growth = std::max(growth, l.real());
+    if (l.real() > growth) {
+      growth = l.real();
+      growing = i;
+    }
     if (std::abs(l) > e.omega_max) {
       e.omega_max = std::abs(l);
       e.zeta = -l.real() / std::abs(l);
     }
+  }
+  e.growth = growth;
+  if (growth > kUnstableGrowthRate) {
+    // Only then the mode shape (the eigenvectors cost a second decomposition).
+    e.growth_omega = std::abs(es.eigenvalues()[growing].imag());
+    Eigen::EigenSolver<Eigen::MatrixXd> ev(S, true);
+    Eigen::Index best = 0;
+    for (Eigen::Index i = 0; i < ev.eigenvalues().size(); ++i)
+      if (std::abs(ev.eigenvalues()[i] - es.eigenvalues()[growing]) <
+          std::abs(ev.eigenvalues()[best] - es.eigenvalues()[growing]))
+        best = i;
+    ev.eigenvectors().col(best).head(n).cwiseAbs().maxCoeff(&e.growing_dof);
   }
   if (e.omega_max == 0.0) {
     e.dt_limit = INFINITY;

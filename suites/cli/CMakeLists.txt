@@ -3,12 +3,21 @@
 set(TTDYN_EXE $<TARGET_FILE:ttdyn>)
 set(CLI_DIR "${TTDYN_SOURCE_ROOT}/suites/cli")
 
-# ttdyn_cli_test(<name> EXIT <code> [MATCH <regex>] COMMAND <args...>)
+# ttdyn_cli_test(<name> EXIT <code> [MATCH <regex>] [OUT_DIR <dir> [FILE_MATCH <file> <regex>]...
+#                [MIN_ROWS <file> <n>]] COMMAND <args...>)
+# OUT_DIR (relative to the build tree's cli-out/) is emptied before the run; FILE_MATCH checks a
+# file in it against a regex, MIN_ROWS that a CSV file there has at least n data rows.
 function(ttdyn_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;MATCH" "COMMAND" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;MATCH;OUT_DIR" "COMMAND;FILE_MATCH;MIN_ROWS" ${ARGN})
+  set(out_dir "")
+  if(T_OUT_DIR)
+    set(out_dir "${CMAKE_BINARY_DIR}/cli-out/${T_OUT_DIR}")
+    list(TRANSFORM T_COMMAND REPLACE "@OUT_DIR@" "${out_dir}")
+  endif()
   add_test(NAME cli.${name}
            COMMAND "${CMAKE_COMMAND}" -DEXE=${TTDYN_EXE} "-DARGS=${T_COMMAND}"
-                   -DEXPECT_EXIT=${T_EXIT} "-DMATCH=${T_MATCH}"
+                   -DEXPECT_EXIT=${T_EXIT} "-DMATCH=${T_MATCH}" "-DOUT_DIR=${out_dir}"
+                   "-DFILE_MATCH=${T_FILE_MATCH}" "-DMIN_ROWS=${T_MIN_ROWS}"
                    -P "${CLI_DIR}/run_cli.cmake"
            WORKING_DIRECTORY "${TTDYN_SOURCE_ROOT}")
   set_tests_properties(cli.${name} PROPERTIES LABELS unit)
@@ -52,3 +61,16 @@ ttdyn_cli_test(hertz_json EXIT 0 MATCH "\"a_m\": 0.00667644"
 ttdyn_cli_test(contact_anchor EXIT 0 MATCH "\n0,0,0,[0-9.]+,-753\\.2[0-9]*,0\\.024[0-9]*,459\\.9[0-9]*,753\\.2"
                COMMAND contact --wheel reference/data/profiles/MBench_S1002_v3.prw
                        --rail reference/data/profiles/MBench_UIC60_v3.prr --y -1:1:1 --csv)
+# Run-away (issue 15 item 7): a time step beyond the stability limit with the guard set to warn
+# grows from round-off until the run-away guard stops it: exit 3, the message names the time, car,
+# wheelset or body and degree of freedom; the folder keeps the rows recorded up to then, and
+# run.toml says complete = false with the reason.
+ttdyn_cli_test(run_runaway EXIT 3
+               MATCH "run-away: .*dt-beyond-limit.toml: run-away at t = [0-9.e-]+ s: car1 (body|bogie[12]|ws[1-4]) (x|y|z|roll|pitch|spin|yaw): "
+               OUT_DIR runaway
+               FILE_MATCH run.toml "complete = false\nstopped = \"run-away at t = [0-9.e-]+ s: car1 "
+               MIN_ROWS series.csv 5
+               COMMAND run suites/cli/runaway/dt-beyond-limit.toml --out @OUT_DIR@)
+ttdyn_cli_test(run_complete_marks_complete EXIT 0 OUT_DIR quarter-car
+               FILE_MATCH run.toml "complete = true\n"
+               COMMAND run ${H0} --out @OUT_DIR@)

@@ -1,4 +1,5 @@
-// ttdyn run CASE --out DIR — run one case and write series.csv, metrics.csv and run.toml.
+// ttdyn run CASE --out DIR — run one case and write series.csv, metrics.csv and run.toml. A run
+// stopped by the run-away guard writes what it recorded (run.toml: complete = false) and exits 3.
 #include <unistd.h>
 
 #include <iostream>
@@ -32,8 +33,17 @@ const bool registered = ttdyn::cli::register_command(
         const auto c = ttdyn::harness::load_case(opt->case_path, opt->overrides.overrides());
         ttdyn::harness::RunOptions ro;
         ro.progress = isatty(STDERR_FILENO) != 0;
-        const auto run = ttdyn::harness::run_case(c, ro);
         const std::string dir = opt->out.empty() ? "reports/out/runs/" + c.id : opt->out;
+        ttdyn::harness::RunOutput run;
+        try {
+          run = ttdyn::harness::run_case(c, ro);
+        } catch (const ttdyn::harness::RunAwayError& e) {
+          // Keep what was recorded up to the run-away (run.toml: complete = false).
+          ttdyn::harness::write_run_folder(e.partial, dir);
+          std::cerr << "ttdyn: run-away: " << e.what() << "\n  partial output in " << dir
+                    << "/ (series.csv, metrics.csv, run.toml with complete = false)\n";
+          return ttdyn::cli::exit_runaway;
+        }
         ttdyn::harness::write_run_folder(run, dir);
         const auto& i = run.info;
         if (opt->json) {

@@ -15,7 +15,8 @@
 //   }
 //
 // The runner returns the exit code. Bad input is reported by throwing ttdyn::harness::InputError
-// (or std::invalid_argument from the model); main() prints it and exits with exit_bad_input.
+// (or std::invalid_argument from the model); main() prints it and exits with exit_bad_input. A run
+// that runs away throws ttdyn::harness::RunAwayError: exit_runaway.
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ namespace ttdyn::cli {
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_check_failed = 1;
 inline constexpr int exit_bad_input = 2;
+inline constexpr int exit_runaway = 3;     // a run stopped by the run-away guard
+inline constexpr int exit_internal_error = 4;
 
 using Runner = std::function<int()>;
 using Setup = std::function<Runner(CLI::App&)>;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/run/run_output.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
 namespace ttdyn::cli {
@@ -18,7 +19,8 @@ std::vector<Command>& registry() {
 int main(int argc, char** argv) {
   using namespace ttdyn::cli;
   CLI::App app{"ttdyn — dynamics of a high-speed train coupled with a flexible ballast track.\n"
-               "Exit codes: 0 ok, 1 a check failed, 2 bad input."};
+               "Exit codes: 0 ok, 1 a check failed, 2 bad input, 3 a run ran away "
+               "(state not finite or a wheel-rail force/penetration beyond its bound)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "ttdyn 0.1.0");
 
@@ -48,9 +50,12 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "ttdyn: error: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const ttdyn::harness::RunAwayError& e) {
+    std::cerr << "ttdyn: run-away: " << e.what() << "\n";
+    return exit_runaway;
   } catch (const std::exception& e) {
     std::cerr << "ttdyn: internal error: " << e.what() << "\n";
-    return 3;
+    return exit_internal_error;
   }
   return exit_bad_input;
 }

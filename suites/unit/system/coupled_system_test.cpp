@@ -11,6 +11,7 @@
 
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/coupled_train_track.hpp"
+#include "model/system/runaway_guard.hpp"
 #include "model/system/threads.hpp"
 #include "model/vehicle/static_equilibrium.hpp"
 #include "tools/harness/case/case_file.hpp"
@@ -34,11 +35,13 @@ Eigen::VectorXd run(harness::VehicleSetup& s, long steps, long* allocs = nullptr
   const auto st = sys.static_equilibrium(harness::static_options(s));
   integrator::ZhaiExplicit integ(sys.size(), s.dt);
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
+  system::RunAwayGuard guard(sys, s.runaway);  // as the runner's loop: checked every step
   const long before = ttdyn::test::allocation_count();
   for (long n = 0; n < steps; ++n) {
     const double t0 = integ.time();
     integ.step(sys);
     sys.after_step(t0, integ.time(), integ.x_mut(), integ.v_mut());
+    EXPECT_FALSE(guard.check(integ.time(), integ.x(), integ.v())) << guard.report().message();
   }
   if (allocs) *allocs = ttdyn::test::allocation_count() - before;
   return integ.x();

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/track/equivalent_track.hpp"
@@ -55,6 +56,59 @@ TEST(EquivalentTrack, StaticStiffnessEqualsTheFlexibleTracksAndMassIs155kg) {
   Vec x(eq->dofs());
   eq->static_equilibrium(0.0, x);
   EXPECT_NEAR(eq->rail_motion(0, x, Vec::Zero(eq->dofs())).z, 64.7e3 * c, 1e-9 * 64.7e3 * c);
+}
+
+// Issue 15 item 5: the wheel loads the rail head, h = 0.09453 m above the torsion centre, and the
+// contact reads the head's y + h·φ. The equivalent track's static head deflection under a wheel's
+// lateral force and torsion moment (head force F_y with its arm h, plus a vertical load's
+// eccentricity) is the flexible track's, averaged over a sleeper and mid-span like its stiffness.
+TEST(EquivalentTrack, StaticHeadDeflectionUnderALateralLoadEqualsTheFlexibleTracks) {
+  const TrackParameters p;
+  const TrackDiscretization d = window60();
+  const std::vector<LoadPoint> pts{{Rail::left, 60.0}, {Rail::right, 60.0}};
+  const double h = p.rail.torsion_centre_to_top;
+  const double Q = 20e3, P = 64.7e3, e = 0.005;  // N, N, m: lateral force, wheel load, offset
+  const PointLoad load{P, Q, h * Q + e * P};      // Mx about the torsion centre
+  double head = 0.0, centre = 0.0, spread = 0.0;
+  for (double eps : {0.0, 0.3}) {
+    FlexibleTrackOptions o;
+    o.initial_offset = eps;
+    FlexibleTrack f(p, d, o);
+    f.set_load_points(pts);
+    for (int j = 0; j < 2; ++j) f.set_load(j, load);
+    Vec x(f.dofs());
+    f.static_equilibrium(0.0, x);
+    const RailMotion m = f.rail_motion(0, x, Vec::Zero(f.dofs()));
+    head += 0.5 * (m.y + h * m.phi);
+    spread += (eps == 0.0 ? -1.0 : 1.0) * (m.y + h * m.phi);
+    // The old equivalent's view: a force at the torsion centre, read there.
+    f.set_load(0, {0.0, 1.0, 0.0});
+    f.set_load(1, {0.0, 1.0, 0.0});
+    f.static_equilibrium(0.0, x);
+    centre += 0.5 * f.rail_motion(0, x, Vec::Zero(f.dofs())).y;
+  }
+  auto eq = make_track(TrackOption::equivalent, p, d);
+  eq->set_load_points(pts);
+  for (int j = 0; j < 2; ++j) eq->set_load(j, load);
+  Vec x(eq->dofs());
+  eq->static_equilibrium(0.0, x);
+  const RailMotion m = eq->rail_motion(0, x, Vec::Zero(eq->dofs()));
+  const auto& E = static_cast<const EquivalentTrack&>(*eq);
+  std::cout << "[equivalent] head deflection " << m.y << " m (flexible " << head
+            << " m, sleeper-passing spread " << spread << " m); head stiffness "
+            << E.lateral_stiffness(0) << " N/m vs " << 1.0 / centre
+            << " N/m at the torsion centre (ratio " << 1.0 / (centre * E.lateral_stiffness(0))
+            << "), moment coupling " << E.lateral_moment_coupling(0) << " 1/m\n";
+  // The same static solves (CG to 1e-12) and exact superposition: agreement to 1e-8.
+  EXPECT_NEAR(m.y, head, 1e-8 * std::abs(head));
+  EXPECT_EQ(m.phi, 0.0);  // roll is not a coordinate: the head displacement is all of y
+  // The head is markedly softer than the torsion centre (issue: the old model was ≈ 1.5–2× stiff).
+  EXPECT_GT(1.0 / (centre * E.lateral_stiffness(0)), 1.3);
+  // Through the time-stepping interface the head settles at the same place.
+  ttdyn::integrator::ZhaiExplicit integ(eq->dofs(), 1.4e-5);
+  integ.initialize(*eq, 0.0, Vec::Zero(eq->dofs()), Vec::Zero(eq->dofs()));
+  for (int i = 0; i < 50000; ++i) integ.step(*eq);  // 0.7 s ≫ the decay time 2m/c ≈ 0.014 s
+  EXPECT_NEAR(eq->rail_motion(0, integ.x(), integ.v()).y / head, 1.0, 1e-8);
 }
 
 TEST(EquivalentTrack, StepsAsAnOscillatorThroughTheCommonInterface) {

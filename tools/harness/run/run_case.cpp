@@ -11,6 +11,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/atomic_file.hpp"
 #include "tools/harness/io/channel_csv.hpp"
+#include "tools/harness/io/json_text.hpp"
 #include "tools/harness/run/case_kinds.hpp"
 #include "tools/harness/run/post_processing.hpp"
 
@@ -79,24 +80,39 @@ void validate_case(const LoadedCase& c) {
   c.tree.require_all_used();
 }
 
+namespace {
+
+void fill_provenance(const LoadedCase& c, std::chrono::steady_clock::time_point t0, RunInfo& i) {
+  i.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  i.case_id = c.id;
+  i.case_path = c.path;
+  i.case_hash = c.case_hash;
+  i.params_hash = c.params_hash;
+  i.git_revision = git_revision();
+  i.compiler = TTDYN_COMPILER;
+  i.build_type = TTDYN_BUILD_TYPE;
+}
+
+}  // namespace
+
 RunOutput run_case(const LoadedCase& c, const RunOptions& opt) {
-  {
-    const CaseKind& k = kind_of(c);
-    const auto t0 = std::chrono::steady_clock::now();
-    RunOutput out = k.run(c, opt);
-    post_process(c.tree, out.series, out.metrics);
-    keep_channels(c.tree, out.series);
-    c.tree.require_all_used();
-    out.info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    out.info.case_id = c.id;
-    out.info.case_path = c.path;
-    out.info.case_hash = c.case_hash;
-    out.info.params_hash = c.params_hash;
-    out.info.git_revision = git_revision();
-    out.info.compiler = TTDYN_COMPILER;
-    out.info.build_type = TTDYN_BUILD_TYPE;
-    return out;
+  const CaseKind& k = kind_of(c);
+  const auto t0 = std::chrono::steady_clock::now();
+  RunOutput out;
+  try {
+    out = k.run(c, opt);
+  } catch (RunAwayError& e) {
+    // What was recorded up to the run-away, as recorded: post-processing (filters, metrics over
+    // the output window) is not applied to an incomplete series; the kept channels are.
+    keep_channels(c.tree, e.partial.series);
+    fill_provenance(c, t0, e.partial.info);
+    throw;
   }
+  post_process(c.tree, out.series, out.metrics);
+  keep_channels(c.tree, out.series);
+  c.tree.require_all_used();
+  fill_provenance(c, t0, out.info);
+  return out;
 }
 
 void write_run_folder(const RunOutput& run, const std::string& dir) {
@@ -110,9 +126,12 @@ void write_run_folder(const RunOutput& run, const std::string& dir) {
                   "[run]\ncase_id = \"{}\"\ncase_path = \"{}\"\ncase_hash = \"{}\"\n"
                   "params_hash = \"{}\"\ngit_revision = \"{}\"\ncompiler = \"{}\"\n"
                   "build_type = \"{}\"\ndt = {:.10e}\nsteps = {}\nsimulated_s = {:.10e}\n"
-                  "wall_s = {:.6f}\n",
+                  "wall_s = {:.6f}\ncomplete = {}\n{}",
                   i.case_id, i.case_path, i.case_hash, i.params_hash, i.git_revision, i.compiler,
-                  i.build_type, i.dt, i.steps, i.simulated_s, i.wall_s));
+                  i.build_type, i.dt, i.steps, i.simulated_s, i.wall_s, i.complete,
+                  i.complete ? std::string()
+                             // JSON's string escapes are TOML basic-string escapes
+                             : "stopped = " + json_string(i.stopped) + "\n"));
 }
 
 }  // namespace ttdyn::harness

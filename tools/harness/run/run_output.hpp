@@ -3,8 +3,11 @@
 //   series.csv   time histories, first column t[s] (decimated to the case's output rate)
 //   metrics.csv  scalar results: one header row of name[unit] fields, one row of values
 //   run.toml     provenance: case hash, resolved-parameter hash, git revision, compiler, build type,
-//                dt, steps, wall time
+//                dt, steps, wall time, and whether the run completed (complete = false with the
+//                reason when it was stopped by the run-away guard)
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "model/system/channel_table.hpp"
 
@@ -20,12 +23,24 @@ struct RunInfo {
   double setup_s = 0.0;  // model building, static equilibrium, tables (filled by the runner)
   double loop_s = 0.0;   // the time loop alone (filled by the runner)
   long dofs = 0;         // degrees of freedom of the integrated system (filled by the runner)
+  bool complete = true;  // false: stopped early (run-away); series holds the rows up to then
+  std::string stopped;   // why it stopped (the run-away report), empty when complete
 };
 
 struct RunOutput {
   RunInfo info;
   system::ChannelTable series;   // channels[0] = t[s]
   system::ChannelTable metrics;  // one row; no abscissa
+};
+
+// A run stopped by the run-away guard (issue 15 item 7): the message names the time, the car, the
+// body or wheelset and the degree of freedom; `partial` holds what was recorded up to then, with
+// info.complete = false. `ttdyn run` writes it and exits with code 3.
+class RunAwayError : public std::runtime_error {
+ public:
+  RunAwayError(const std::string& message, RunOutput partial_run)
+      : std::runtime_error(message), partial(std::move(partial_run)) {}
+  RunOutput partial;
 };
 
 // Adds one scalar metric (a one-row channel) to a metrics table.

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
@@ -101,6 +102,12 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   s->speed = t.number("run.speed_kmh", Range::positive()) / 3.6;
   s->distance = t.number("run.distance", Range::positive());
   s->dt = t.number("run.dt", Range::positive());
+  s->dt_guard_refuses = t.text_or("run.dt_guard", "refuse", {"refuse", "warn"}) == "refuse";
+  s->runaway.force_factor = t.number_or("run.runaway_force_factor",
+                                        system::RunAwayBounds::kDefaultForceFactor,
+                                        Range{1.0, std::nullopt, true, false});
+  s->runaway.max_penetration = t.number_or(
+      "run.runaway_penetration", system::RunAwayBounds::kDefaultPenetration, Range::positive());
   s->s0 = t.number_or("run.start", 0.0);
   s->rate = t.number("output.rate_hz", Range::positive());
   s->floor_height = t.number("output.floor_height", Range::positive());
@@ -178,12 +185,11 @@ system::CoupledStaticResult solve_static(VehicleSetup& s, const LoadedCase& c) {
 
 system::CoupledStepLimit check_step(VehicleSetup& s, const LoadedCase& c, const Eigen::VectorXd& xs) {
   const auto lim = s.system->step_limit(xs);
-  if (s.dt > lim.dt_limit)
-    throw InputError(fmt::format(
-        "{}: dt = {} s is beyond the stability limit of the explicit Zhai method ({}); use "
-        "dt <= {:.4g} s (car {:.4g} s, track {:.4g} s)",
-        c.tree.where("run.dt"), s.dt, lim.governed_by, lim.dt_limit, lim.car_dt_limit,
-        lim.track_dt_limit));
+  if (s.dt <= lim.dt_limit) return lim;  // a NaN limit refuses too
+  const std::string msg = fmt::format("{}: dt = {} s {}", c.tree.where("run.dt"), s.dt,
+                                      system::describe_step_limit_violation(lim));
+  if (s.dt_guard_refuses) throw InputError(msg);
+  std::cerr << "ttdyn: warning (run.dt_guard = \"warn\"): " << msg << "\n";
   return lim;
 }
 
@@ -309,11 +315,19 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   };
   record();
   Progress progress(c.id.c_str(), steps, s->speed * s->dt);
+  // Run-away guard (issue 15 item 7): after every step; on a trip the loop stops at once and the
+  // rows recorded so far are returned with the report (RunAwayError below).
+  system::RunAwayGuard guard(sys, s->runaway);
+  long done = steps;
   const auto t_loop = std::chrono::steady_clock::now();
   for (long n = 1; n <= steps; ++n) {
     const double t0 = integ.time();
     integ.step(sys);
     sys.after_step(t0, integ.time(), integ.x_mut(), integ.v_mut());
+    if (guard.check(integ.time(), integ.x(), integ.v())) {
+      done = n;
+      break;
+    }
     if (rec.due(n)) record();
     progress.update(n);
   }
@@ -323,7 +337,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   RunOutput out;
   out.series = rec.table();
   out.info.dt = s->dt;
-  out.info.steps = steps;
+  out.info.steps = done;
   out.info.simulated_s = integ.time();
   out.info.dofs = static_cast<long>(sys.size());
   out.info.setup_s = std::chrono::duration<double>(t_loop - t_setup).count();
@@ -355,6 +369,16 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   }
   if (ncars > 1)
     add_metric(out.metrics, "static.max_connection_force", "N", st.max_connection_force);
+  if (guard.report().detected) {
+    out.info.complete = false;
+    out.info.stopped = "run-away at " + guard.report().message();
+    const auto& t_rows = out.series.channels.at(0).values;
+    std::string msg = fmt::format("{}: {} (step {} of {}; the rows recorded up to t = {:.6g} s "
+                                  "are kept, marked complete = false)",
+                                  c.path, out.info.stopped, done, steps,
+                                  t_rows.empty() ? 0.0 : t_rows.back());
+    throw RunAwayError(msg, std::move(out));
+  }
   return out;
 }
 

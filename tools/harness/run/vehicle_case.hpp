@@ -14,6 +14,7 @@
 #include "model/coupling/intercar_parameters.hpp"
 #include "model/system/coupled_train_track.hpp"
 #include "model/system/profile_wheelset_contact.hpp"
+#include "model/system/runaway_guard.hpp"
 #include "model/system/train.hpp"
 #include "model/track/alignment.hpp"
 #include "model/track/equivalent_track.hpp"
@@ -58,6 +59,11 @@ struct VehicleSetup {
   std::unique_ptr<system::CoupledTrainTrack> system;
   track::TrackOption track_option = track::TrackOption::rigid;
   double speed = 0, distance = 0, dt = 0, rate = 0, floor_height = 0, s0 = 0;
+  // run.dt_guard: "refuse" (default) a Δt beyond the stability limit with exit 2, or "warn" and
+  // run anyway (to measure where a case really runs away); run.runaway_force_factor and
+  // run.runaway_penetration: the run-away guard's bounds (model/system/runaway_guard.hpp).
+  bool dt_guard_refuses = true;
+  system::RunAwayBounds runaway;
   vehicle::Car& car(int k = 0) { return train->car(k); }
 };
 
