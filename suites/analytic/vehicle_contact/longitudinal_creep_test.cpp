@@ -185,11 +185,13 @@ TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
   cp.static_load = p.static_wheel_load();
   cp.f11 = 0.5 * profile_f11_sum(pc, v, s->contact.material);
   LinearConicalContact lc(cp);
-  // ẋ = 1 mm/s: ξx = 3.3e−5, u = F/(μN) ≈ 0.02, so Shen–Hedrick–Elkins lowers the profile
-  // contact's force by u/3 ≈ 0.6 %; the profile contact also divides by v + ẋ (3e−5 relative).
-  // Tolerance 1 %: that saturation plus the wheels' loads differing from P0 by the static solve's
-  // round-off.
-  constexpr double kAgreement = 0.01;
+  // ẋ = 1 mm/s: ξx = 3.3e−5, Fx ≈ 370 N per wheel. The profile contact saturates its creep forces
+  // by Shen–Hedrick–Elkins, F'/F = 1 − u/3 + u²/27 with u = |F|/(μN), and on the tread each wheel
+  // already carries the lateral creep force of its spin (contact angle 0.024 rad: spin creepage
+  // sin δ/r ≈ 0.056 1/m, f23·φ ≈ 1.3 kN), so F'/F ≈ 0.99 (seen 0.9889); the conical one is linear.
+  // Tolerance 3 %: that saturation (the profile's own factor is printed and checked below) plus
+  // the 3e−5 of the profile contact dividing by v + ẋ.
+  constexpr double kAgreement = 0.03;
   for (double xdot : {1e-3, -1e-3}) {
     WheelsetMotion m;
     m.speed = v;
@@ -202,6 +204,12 @@ TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
                 fp.force[0], fl.force[0], ref);
     EXPECT_NEAR(fl.force[0], ref, 1e-9 * std::abs(ref));
     EXPECT_NEAR(fp.force[0], fl.force[0], kAgreement * std::abs(fl.force[0]));
+    // The difference is the saturation: with each wheel's SHE factor the two agree to 0.1 %.
+    const double eps = 0.5 * (pc.result(0, 0).creep.saturation + pc.result(0, 1).creep.saturation);
+    std::printf("  SHE factor of the profile contact %.5f, Fx profile / (factor·conical) − 1 = %.2e\n",
+                eps, fp.force[0] / (eps * fl.force[0]) - 1.0);
+    EXPECT_LT(eps, 1.0);
+    EXPECT_NEAR(fp.force[0], eps * fl.force[0], 1e-3 * std::abs(fl.force[0]));
     // Its pitch moment is the spin's share r·Fx (contact below the axle).
     EXPECT_NEAR(fp.moment[1], cp.wheel_radius * fp.force[0], 0.01 * std::abs(fp.moment[1]));
   }
