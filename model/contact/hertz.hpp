@@ -58,7 +58,7 @@ HertzContact hertz_contact(const HertzShape& shape, double load);
 double zhai_G_conical(double wheel_radius);  // 4.57·R^−0.149·1e−8
 double zhai_G_worn(double wheel_radius);     // 3.86·R^−0.115·1e−8
 
-// Nonlinear unilateral spring, paper Eq. (21): N = (δ_n/G)^{3/2} for δ_n > 0, else 0.
+// Nonlinear unilateral spring [Ling Eq. 21]: N = (δ_n/G)^{3/2} for δ_n > 0, else 0.
 double hertz_normal_force(double normal_approach, double G);
 
 }  // namespace ttdyn::contact

@@ -111,6 +111,7 @@ class FlexibleTrack final : public TrackModel {
   void synthesize_pad_fields(const ConstVecRef& x, const ConstVecRef& v, double speed,
                              double offset);
   // Sleeper and block forces and the pad reactions rz_, ry_, rt_ of every seat (NS: see .cpp).
+  // [Ling Eq. 18] sleeper lateral; [Ling Eq. 19] [Ling Eq. 20] left and right ballast blocks.
   template <int NS>
   void sleeper_forces(const MovingWindow::Geometry& g, const ConstVecRef& x, const ConstVecRef& v,
                       VecRef f);

@@ -25,12 +25,14 @@ class TimoshenkoModalFamily {
   TimoshenkoModalFamily() = default;
   // E, G [Pa], rho [kg/m³], A [m²], I [m⁴] about the bending axis, kappa shear coefficient,
   // length l_r [m], `modes` = number of sine modes k = 1..modes.
+  // Modal stiffness of the rail's lateral [Ling Eq. 10] or vertical [Ling Eq. 11] bending.
   TimoshenkoModalFamily(double E, double G, double rho, double A, double I, double kappa,
                         double length, int modes);
 
   int modes() const { return static_cast<int>(a_.size()); }
   double length() const { return length_; }
   // √(2/(ρA·l_r)): the amplitude of the mass-normalized deflection shape.
+  // Y_k = Z_k = amplitude·sin(kπx/l_r): [Ling Eq. 13] [Ling Eq. 14].
   double shape_amplitude() const { return shape_amplitude_; }
   // Entries of the 2×2 modal stiffness of mode k (1-based): [[a, −c], [−c, b]].
   double a(int k) const { return a_[k - 1]; }
@@ -52,8 +54,10 @@ class TorsionModalFamily {
  public:
   TorsionModalFamily() = default;
   // G [Pa], K_r torsion constant [m⁴], rho [kg/m³], I0 polar moment [m⁴].
+  // St-Venant torsion modes of the rail [Ling Eq. 12].
   TorsionModalFamily(double G, double K_torsion, double rho, double I0, double length, int modes);
   int modes() const { return static_cast<int>(k_.size()); }
+  // Φ_k = amplitude·sin(kπx/l_r) [Ling Eq. 15].
   double shape_amplitude() const { return shape_amplitude_; }  // √(2/(ρI_0·l_r))
   double stiffness(int k) const { return k_[k - 1]; }
   const Eigen::VectorXd& stiffness_all() const { return k_; }

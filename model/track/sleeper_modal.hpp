@@ -24,11 +24,13 @@ class SleeperModal {
  public:
   SleeperModal() = default;
   // `modes` ≥ 2: heave, roll and modes−2 elastic modes.
+  // Modal stiffness of the free–free modes [Ling Eq. 16], corrected per docs/model.md §14.
   SleeperModal(const SleeperParameters& p, int modes);
 
   int modes() const { return static_cast<int>(stiffness_.size()); }
   double length() const { return length_; }
   // Mass-normalized shape of mode m (0-based) at y ∈ [0, l_s].
+  // [Ling Eq. 17], normalized with the total mass M_s (docs/model.md §14).
   double shape(int m, double y) const;
   // Modal stiffness ω_m² [1/s²] (0 for the rigid modes).
   const Eigen::VectorXd& stiffness() const { return stiffness_; }

@@ -57,6 +57,7 @@ class Car {
   Car(const VehicleParameters&, track::Alignment&&, WheelsetContact&, CarRunning) = delete;
 
   Eigen::Index size() const { return kBodyDofs + static_cast<Eigen::Index>(maxwell_.size()); }
+  // The seven bodies' equations of motion: [Ling Eq. 1] [Ling Eq. 2] [Ling Eq. 3].
   // x, v, a may be segments of a larger (train) state: Eigen::Ref binds to them without copying.
   void accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
                      Eigen::Ref<Vec> a);
