@@ -1,10 +1,10 @@
 #pragma once
-// Wheel–rail contact geometry of one wheel on its rail (DESIGN §7.1): the trace-line / minimum
+// Wheel–rail contact geometry of one wheel on its rail (docs/model.md §7.1): the trace-line / minimum
 // vertical distance method (Wang 1984, as used by the paper §2.4) for a wheelset that is displaced,
 // rolled and yawed, on a rail that is itself displaced laterally and vertically and rolled.
 //
 // Frames and signs
-//  * Track frame (DESIGN §3): x forward, y to the right, z down; roll φ about x (positive turns +y
+//  * Track frame (docs/model.md §3): x forward, y to the right, z down; roll φ about x (positive turns +y
 //    toward +z, i.e. lowers the right side), yaw ψ about z (positive turns the nose to the right).
 //  * Each side is computed in its SIDE-LOCAL frame: the right side is the track frame; the left side is
 //    its mirror image y → −y (so φ → −φ, ψ → −ψ, lateral displacements change sign). In that frame
@@ -167,7 +167,7 @@ class WheelRailGeometry {
 };
 
 // Turns profile points by `angle` [rad] about the origin, positive turning +y toward +z (the roll
-// sign of DESIGN §3 in the side-local frame).
+// sign of docs/model.md §3 in the side-local frame).
 Profile rotated_profile(const Profile& p, double angle);
 
 }  // namespace ttdyn::contact

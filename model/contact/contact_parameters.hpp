@@ -1,5 +1,5 @@
 #pragma once
-// The contact parameter set of a case (slot `contact`, DESIGN §7): which profiles, how they are
+// The contact parameter set of a case (slot `contact`, docs/model.md §7): which profiles, how they are
 // mounted, the material and friction, and the search resolution. Filled by
 // tools/harness/params/contact_params.hpp from reference/data/params/contact-*.toml.
 #include <string>

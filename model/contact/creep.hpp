@@ -1,5 +1,5 @@
 #pragma once
-// Tangential contact forces from creepages (DESIGN §7.2): Kalker's linear theory with
+// Tangential contact forces from creepages (docs/model.md §7.2): Kalker's linear theory with
 // Shen–Hedrick–Elkins saturation (Shen, Hedrick & Elkins 1983).
 //
 // Contact frame: t1 along the rolling direction, t2 lateral in the contact plane, t3 the normal into

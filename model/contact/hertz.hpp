@@ -1,5 +1,5 @@
 #pragma once
-// Hertz normal contact (paper Eq. (21), DESIGN §7.2).
+// Hertz normal contact (paper Eq. (21), docs/model.md §7.2).
 //
 // Relative curvatures A (rolling direction x) and B (lateral, in the contact plane) [1/m]:
 //   A = ½(wheel rolling curvature + rail longitudinal curvature (0)),
@@ -54,7 +54,7 @@ struct HertzContact {
 
 HertzContact hertz_contact(const HertzShape& shape, double load);
 
-// Zhai's empirical contact constants (DESIGN §7.2), R the wheel radius [m]: G [m/N^{2/3}].
+// Zhai's empirical contact constants (docs/model.md §7.2), R the wheel radius [m]: G [m/N^{2/3}].
 double zhai_G_conical(double wheel_radius);  // 4.57·R^−0.149·1e−8
 double zhai_G_worn(double wheel_radius);     // 3.86·R^−0.115·1e−8
 

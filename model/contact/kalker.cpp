@@ -8,7 +8,7 @@
 namespace ttdyn::contact {
 namespace {
 
-// DESIGN §7.2, transcribed row by row (19 nodes each).
+// docs/model.md §7.2, transcribed row by row (19 nodes each).
 using Row = std::array<double, 19>;
 constexpr Row c11_025{3.31, 3.37, 3.44, 3.53, 3.62, 3.72, 3.81, 3.91, 4.01, 4.12,
                       4.22, 4.36, 4.54, 4.78, 5.10, 5.57, 6.34, 7.78, 11.7};

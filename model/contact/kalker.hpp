@@ -1,5 +1,5 @@
 #pragma once
-// Kalker's linear creep coefficients C11, C22, C23, C33 (DESIGN §7.2 table: Kalker 1990 Table E3 for
+// Kalker's linear creep coefficients C11, C22, C23, C33 (docs/model.md §7.2 table: Kalker 1990 Table E3 for
 // ν = 0.25 and 0.5), interpolated linearly in ν and piecewise linearly over the table's nodes in the
 // ellipse ratio: a/b = 0.1 … 1.0 (step 0.1), then b/a = 0.9 … 0.1 (step 0.1), i.e. linear in a/b on
 // the first branch and in b/a on the second. a is the semi-axis in the rolling direction.

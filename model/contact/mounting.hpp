@@ -1,5 +1,5 @@
 #pragma once
-// How a wheel profile and a rail profile are placed in the track (DESIGN §7.1). The profile shape and
+// How a wheel profile and a rail profile are placed in the track (docs/model.md §7.1). The profile shape and
 // the mounting are separate inputs: the benchmark set-up of the Manchester files and the vehicle cases
 // (back-to-back 1353 mm, r0 0.43 m) mount the same profiles differently.
 namespace ttdyn::contact {
@@ -16,7 +16,7 @@ struct Mounting {
   // Track: gauge [m] measured `gauge_height` [m] below the top of the rail, on the gauge face (the
   // innermost rail point within that band); an extra rail inclination [rad] turning the rail head
   // toward the track centre (0 for the shipped UIC60 file, which is already canted 1:40); the depth
-  // of the rail's torsion centre below its top [m] (CHN60 value, DESIGN §6/§7.1).
+  // of the rail's torsion centre below its top [m] (CHN60 value, docs/model.md §6/§7.1).
   double gauge = 1.435;
   double gauge_height = 0.014;
   double rail_inclination = 0.0;

@@ -1,9 +1,9 @@
 #pragma once
-// A wheel or rail cross-section profile as a smooth curve parametrised by arc length (DESIGN §7.1).
+// A wheel or rail cross-section profile as a smooth curve parametrised by arc length (docs/model.md §7.1).
 //
 // Frame of every profile (the "side-local profile frame"), SI units [m]:
 //   y  lateral, positive toward the FIELD side (away from the track centre line),
-//   z  vertical, positive DOWN (DESIGN §3).
+//   z  vertical, positive DOWN (docs/model.md §3).
 // A wheel profile has its material above the curve (smaller z), a rail profile below it (larger z).
 // The curve is oriented so that y increases from the first to the last point; a wheel therefore runs
 // from the flange back over the flange to the field side, a rail from the gauge face over the crown

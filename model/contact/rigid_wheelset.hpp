@@ -1,5 +1,5 @@
 #pragma once
-// A rigid wheelset resting on both rails (DESIGN §7.1): for a given lateral displacement and yaw,
+// A rigid wheelset resting on both rails (docs/model.md §7.1): for a given lateral displacement and yaw,
 // the vertical displacement z and roll φ at which both wheels just touch (Δz = 0 on each side).
 // Used by `ttdyn contact`, the equivalent conicity and the static start of the coupled system.
 #include "model/contact/contact_geometry.hpp"

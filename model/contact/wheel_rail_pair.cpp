@@ -105,7 +105,7 @@ void WheelRailPair::evaluate_patch(const WheelOnRailKinematics& k, const LocalPo
   out = ContactPatch{};
   out.point = g;
   out.contact_point = {g.x, m * g.y, g.z};
-  // Normal contact (DESIGN §7.2): approach along the normal from the vertical penetration.
+  // Normal contact (docs/model.md §7.2): approach along the normal from the vertical penetration.
   out.normal_approach = -(g.separation + g.shared_penetration) * std::cos(g.contact_angle_rail);
   const double A = 0.5 * g.wheel_curvature_rolling;
   double B = 0.5 * (g.wheel_curvature_transverse + g.rail_curvature_transverse);

@@ -1,10 +1,10 @@
 #pragma once
-// One wheel on its rail, evaluated per time step without allocation (DESIGN §7): geometry (trace
+// One wheel on its rail, evaluated per time step without allocation (docs/model.md §7): geometry (trace
 // line on displaced rails), Hertz normal force (paper Eq. (21)), creepages, Kalker + Shen–Hedrick–
 // Elkins creep forces, and their resolution into the track frame for the wheelset and, with
 // opposite sign, for the rail (incl. the torsion moment about the rail's torsion centre).
 //
-// Sign conventions (inputs and track-frame outputs are in the REAL track frame, DESIGN §3):
+// Sign conventions (inputs and track-frame outputs are in the REAL track frame, docs/model.md §3):
 //  * x forward, y right, z down; roll about x (positive lowers the right side), yaw about z
 //    (positive turns the nose to the right).
 //  * Wheelset: y, z of the axle centre (z = 0 puts it `nominal_radius` above the rail crown plane,
@@ -83,7 +83,7 @@ struct ContactPatch {
   std::array<double, 3> moment_on_wheelset{};  // [N·m] about the axle centre (incl. spin moment)
   std::array<double, 3> force_on_rail{};       // = −force_on_wheelset
   double rail_torsion_moment = 0;              // [N·m] about +x at the rail's torsion centre
-  double Q = 0;  // lateral force of the wheel on the rail, + toward that rail's field side (§3)
+  double Q = 0;  // lateral force of the wheel on the rail, + toward that rail's field side (docs/model.md §3)
   double P = 0;  // vertical force of the wheel on the rail, + down
 };
 

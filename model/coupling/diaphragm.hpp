@@ -1,5 +1,5 @@
 #pragma once
-// Vestibule diaphragm (DESIGN §5): a linear 6-DOF spring between the facing car-body ends —
+// Vestibule diaphragm (docs/model.md §5): a linear 6-DOF spring between the facing car-body ends —
 // translation x, y, z with one stiffness per axis and rotation roll, pitch, yaw with one per axis.
 // Deflections are measured from the nominal (possibly curved) configuration, so the diaphragm
 // carries no load when both bodies sit at rest in their own track frames.

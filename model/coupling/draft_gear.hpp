@@ -1,5 +1,5 @@
 #pragma once
-// Force laws of the inter-vehicle connections (paper §2.2), corrected per DESIGN §14.
+// Force laws of the inter-vehicle connections (paper §2.2), corrected per docs/model.md §14.
 #include <algorithm>
 #include <cmath>
 
@@ -10,7 +10,7 @@ namespace ttdyn::coupling {
 
 inline double sign_of(double x) { return (x > 0.0) - (x < 0.0); }
 
-// Tight-lock coupler draft gear [Ling Eq. 8] with the sign(Δx) the paper drops (DESIGN §5, §14):
+// Tight-lock coupler draft gear [Ling Eq. 8] with the sign(Δx) the paper drops (docs/model.md §5, §14):
 //   F = 0                                             for |Δx| < Δx0   (slack)
 //   F = sign(Δx)·K1·(|Δx| − Δx0)                      for Δx0 ≤ |Δx| ≤ X0
 //   F = sign(Δx)·[K1·(X0 − Δx0) + K2·(|Δx| − X0)]     beyond
@@ -23,7 +23,7 @@ inline double coupler_force(double dx, const CouplerParameters& p) {
                         p.stiffness_stage2 * (a - p.stage_change));
 }
 
-// Inter-vehicle damper [Ling Eq. 9] with the damping kept beyond the end stop (DESIGN §5, §14):
+// Inter-vehicle damper [Ling Eq. 9] with the damping kept beyond the end stop (docs/model.md §5, §14):
 //   F = F_damp(ΔV) + sign(ΔX)·K_CD·max(|ΔX| − X_0CD, 0)
 // ΔX is the elongation from the element's free length on straight, level track (on a curve the
 // damper really strokes by its geometric length change, ≈ ±50 mm on R = 600 m, toward the stop),

@@ -1,5 +1,5 @@
 #pragma once
-// The connection set between two adjacent car bodies (DESIGN §5, paper §2.2): the tight-lock
+// The connection set between two adjacent car bodies (docs/model.md §5, paper §2.2): the tight-lock
 // coupler (axial, Eq. (8) corrected), the left and right inter-vehicle dampers (axial, Eq. (9)
 // corrected) and the vestibule diaphragm (linear 6-DOF spring).
 //
@@ -17,7 +17,7 @@
 // symmetric chord offset is a choice of coordinates and is kept out (through the references).
 // The element rates include the frame rates (v·dR/ds, v·dO/ds, the references' rates).
 //
-// Attachment points (DESIGN §5 and the crh380a-intercar set): coupler pivots `pivot_inset`
+// Attachment points (docs/model.md §5 and the crh380a-intercar set): coupler pivots `pivot_inset`
 // inside each body end at `pivot_height`; dampers at the body ends (x = ±body_length/2),
 // y = ±lateral_offset, at `damper.height`; the diaphragm at the middle of the gap (half the car
 // spacing from each centre: on a circle the two bodies' tangents meet there, so its two points

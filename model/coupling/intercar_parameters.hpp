@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the inter-vehicle connections (DESIGN §5; paper §2.2, Eqs. (8)–(9)).
+// Parameters of the inter-vehicle connections (docs/model.md §5; paper §2.2, Eqs. (8)–(9)).
 // The shipped set crh380a-intercar is an engineering estimate, not data (see its [meta]).
 #include <cmath>
 #include <stdexcept>

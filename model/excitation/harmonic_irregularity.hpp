@@ -1,7 +1,7 @@
 #pragma once
 // A periodic (endless) sine irregularity z(s) = A·sin(2π·s/L), z positive downward (a dip),
-// DESIGN §3/§8. Used by the harness smoke case H0 (steady-state response); the local one-period
-// defects of the paper's case V1 are separate (DESIGN §8).
+// docs/model.md §3/§8. Used by the harness smoke case H0 (steady-state response); the local one-period
+// defects of the paper's case V1 are separate (docs/model.md §8).
 #include <cmath>
 #include <stdexcept>
 

@@ -1,7 +1,7 @@
 #pragma once
-// The track-irregularity interface the coupled system queries per wheel per step (DESIGN §8).
+// The track-irregularity interface the coupled system queries per wheel per step (docs/model.md §8).
 //
-// Conventions (DESIGN §3): z is downward, so a positive vertical irregularity is a dip; y is to the
+// Conventions (docs/model.md §3): z is downward, so a positive vertical irregularity is a dip; y is to the
 // right looking forward, so a positive lateral irregularity moves that rail to the right. Left/right
 // as seen looking forward. Values are in m, slopes d/ds are dimensionless (m/m); the coupled system
 // multiplies a slope by the speed to get the rate used in the creepages.

@@ -1,5 +1,5 @@
 #pragma once
-// Measured irregularity data held in memory (DESIGN §8): distance and the four rail channels, SI.
+// Measured irregularity data held in memory (docs/model.md §8): distance and the four rail channels, SI.
 // Reading files is the harness's job (tools/harness/excitation/measured_irregularity_csv.hpp);
 // this validates the arrays and builds the queryable table.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Rails from the four track-geometry components and back (DESIGN §8) — the one place the sign
+// Rails from the four track-geometry components and back (docs/model.md §8) — the one place the sign
 // convention lives:
 //   z_L = p − c/2,  z_R = p + c/2     (p vertical profile, c = z_R − z_L cross-level, z down:
 //                                      c > 0 means the left rail is high, like the cant φ_se > 0)

@@ -1,6 +1,6 @@
 #pragma once
 // A random track synthesized from a one-sided PSD by a trigonometric series with seeded uniform
-// random phases (DESIGN §8):
+// random phases (docs/model.md §8):
 //
 //   x_c(s) = Σ_m a_m·cos(2π·n_m·s + θ_m),   a_m = sqrt(2·∫_cell_m S_c(n) dn) ≈ sqrt(2·S_c(n_m)·Δn)
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Random phases that are the same on every machine (DESIGN §8): std::mt19937_64 is fully
+// Random phases that are the same on every machine (docs/model.md §8): std::mt19937_64 is fully
 // specified by the standard, std::uniform_real_distribution is not, so the raw 64-bit output is
 // mapped to [0, 1) by hand: the top 53 bits times 2^-53 (exact in a double).
 #include <cmath>

@@ -57,7 +57,7 @@ double PiecewisePowerLaw::psd_mm2(double n) const {
 }
 
 ChineseHsrSpectrum::ChineseHsrSpectrum() {
-  // DESIGN §8 (TB/T 3352-2014), S = A/n^k [mm²/(1/m)], n [1/m].
+  // docs/model.md §8 (TB/T 3352-2014), S = A/n^k [mm²/(1/m)], n [1/m].
   laws_[0] = {{0.0187, 0.0474, 0.1533},
               {1.0544e-5, 3.5588e-3, 1.9784e-2, 3.9488e-4},
               {3.3891, 1.9271, 1.3643, 3.4516}};  // vertical profile

@@ -1,12 +1,12 @@
 #pragma once
-// Track-irregularity spectra (DESIGN §8), all returned in ONE unit system: one-sided PSD in
+// Track-irregularity spectra (docs/model.md §8), all returned in ONE unit system: one-sided PSD in
 // m²/(cycles/m) as a function of the spatial frequency n [cycles/m]. The conversions from the
 // published units happen in track_spectra.cpp and nowhere else:
 //   - Chinese TB/T 3352-2014: S(n) = A/n^k in mm²/(1/m)       →  × 1e-6
 //   - German high-speed:      S(Ω) in m²/(rad/m), Ω in rad/m  →  S_n(n) = 2π·S_Ω(2πn)
 //     (the same variance: ∫S_n dn = ∫S_Ω dΩ with Ω = 2πn)
 //
-// Components and the cross-level convention (DESIGN §3, §8):
+// Components and the cross-level convention (docs/model.md §3, §8):
 //   vertical_profile p (m, + = dip), alignment a (m, + = right), gauge g (m, + = wider),
 //   cross_level c = z_R − z_L (m, rail-height difference; + = left rail high, like the cant φ_se).
 // The rails follow as  z_L/R = p ∓ c/2,  y_L/R = a ∓ g/2  (rail_combination.hpp).
@@ -51,7 +51,7 @@ struct PiecewisePowerLaw {
 };
 
 // TB/T 3352-2014 Chinese high-speed (ballastless and ballasted HSR) track spectrum, coefficients
-// as given in DESIGN §8 (the standard's Table of fitted piecewise power laws, 2–200 m).
+// as given in docs/model.md §8 (the standard's Table of fitted piecewise power laws, 2–200 m).
 class ChineseHsrSpectrum final : public TrackSpectrum {
  public:
   ChineseHsrSpectrum();
@@ -64,7 +64,7 @@ class ChineseHsrSpectrum final : public TrackSpectrum {
   std::array<PiecewisePowerLaw, 4> laws_;
 };
 
-// German high-speed spectra (low / high disturbance), DESIGN §8; Ω in rad/m:
+// German high-speed spectra (low / high disturbance), docs/model.md §8; Ω in rad/m:
 //   S_v = A_v·Ωc² / ((Ω²+Ωr²)(Ω²+Ωc²)),  S_a likewise with A_a,
 //   S_c = (A_v/b²)·Ωc²·Ω² / ((Ω²+Ωr²)(Ω²+Ωc²)(Ω²+Ωs²))   (angle, rad²/(rad/m)),
 //   S_g = A_g·Ωc²·Ω² / ((Ω²+Ωr²)(Ω²+Ωc²)(Ω²+Ωs²)).

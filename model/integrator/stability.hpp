@@ -2,7 +2,7 @@
 // Stability limit of Zhai's method for a damped linear oscillator x'' + 2ζω x' + ω² x = 0,
 // computed from the spectral radius of the method's amplification matrix (not from a formula, so
 // it holds for any ψ, φ and damping). With ψ = φ = 1/2 and ζ = 0 the limit is ω·Δt = 2
-// (DESIGN §8); damping lowers it.
+// (docs/model.md §8); damping lowers it.
 #include <string>
 
 #include "model/integrator/zhai_explicit.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Zhai's explicit two-step integration ("new fast explicit integration", W. Zhai, Int. J. Numer.
-// Meth. Engng 39 (1996) 4199–4214), DESIGN §8:
+// Meth. Engng 39 (1996) 4199–4214), docs/model.md §8:
 //   X_{n+1} = X_n + V_n·Δt + (1/2 + ψ)·A_n·Δt² − ψ·A_{n−1}·Δt²
 //   V_{n+1} = V_n + (1 + φ)·A_n·Δt − φ·A_{n−1}·Δt
 // then A_{n+1} from the equations of motion at (t_{n+1}, X_{n+1}, V_{n+1}).

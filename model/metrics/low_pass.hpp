@@ -1,5 +1,5 @@
 #pragma once
-// Zero-phase low-pass filtering of force histories before Q/P and ΔP/P̄ are evaluated (DESIGN §9:
+// Zero-phase low-pass filtering of force histories before Q/P and ΔP/P̄ are evaluated (docs/model.md §9:
 // 20 Hz, zero-phase, cut-off stated per case): a digital Butterworth low-pass run forward and then
 // backward over the record, so its phase cancels and peaks stay where they were.
 //

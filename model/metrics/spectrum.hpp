@@ -1,5 +1,5 @@
 #pragma once
-// Spectra of uniformly sampled signals (DESIGN §9, V2): the single-sided amplitude spectrum that the
+// Spectra of uniformly sampled signals (docs/model.md §9, V2): the single-sided amplitude spectrum that the
 // Sperling index is built on, and Welch's power spectral density for the spectra the report plots.
 //
 // The abscissa may be time or distance: `spacing` is the sample spacing in the abscissa's unit

@@ -1,5 +1,5 @@
 #pragma once
-// Sperling ride index W_z (GB 5599-85 as the paper cites it; windows of GB/T 5599-2019), DESIGN §9.
+// Sperling ride index W_z (GB 5599-85 as the paper cites it; windows of GB/T 5599-2019), docs/model.md §9.
 //
 // Spectral form (the standard's): per line i of the single-sided PEAK amplitude spectrum
 // (spectrum.hpp, amplitude_spectrum: a sinusoid of peak a gives one line of value a),

@@ -1,5 +1,5 @@
 #pragma once
-// Running-safety indices from wheel–rail force histories (DESIGN §9, V4/V5; sign convention §3):
+// Running-safety indices from wheel–rail force histories (docs/model.md §9, V4/V5; sign convention docs/model.md §3):
 //   derailment coefficient   Q/P per wheel, Q the lateral force of the wheel on the rail (> 0 toward
 //                            that rail's field side, so a flanging wheel has Q > 0), P the vertical load;
 //   wheel-load reduction     ΔP/P̄ = |P_L − P_R| / (P_L + P_R) per wheelset: ΔP = P̄ − P_low with
@@ -8,7 +8,7 @@
 // The Q/P maximum is of the signed ratio: a wheel pushed toward its field side (Q > 0, flanging) is
 // the derailment risk; a negative Q/P (lateral force toward the track centre) is not one.
 // Both are reported as maxima over the wheelsets of a car and over the evaluation section (samples
-// with abscissa ≥ lead-in), on forces low-pass filtered zero-phase (low_pass.hpp; 20 Hz in DESIGN §9,
+// with abscissa ≥ lead-in), on forces low-pass filtered zero-phase (low_pass.hpp; 20 Hz in docs/model.md §9,
 // none by default) and unfiltered, side by side. The filter runs over the whole record, lead-in
 // included, so its edge transient lies outside the evaluation section.
 #include <cstddef>
@@ -18,7 +18,7 @@
 namespace ttdyn::metrics {
 
 struct WheelForceHistory {
-  std::vector<double> Q;  // lateral wheel–rail force [N], §3 sign
+  std::vector<double> Q;  // lateral wheel–rail force [N], sign of docs/model.md §3
   std::vector<double> P;  // vertical wheel–rail force [N], ≥ 0 in contact
 };
 

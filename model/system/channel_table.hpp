@@ -1,5 +1,5 @@
 #pragma once
-// Named output channels of a run (DESIGN §3): a time (or distance) column plus one column per
+// Named output channels of a run (docs/model.md §3): a time (or distance) column plus one column per
 // channel, each with its unit. The recorder decimates the solver's steps to the case's output
 // rate and never allocates inside the time loop once reserve() has been called.
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
 // A train of N cars (model/system/train.hpp) coupled to one track model through the profile
-// wheel–rail contact (DESIGN §5, §6, §7.2, §8; paper Eqs. (8)–(12)): one state vector
+// wheel–rail contact (docs/model.md §5, §6, §7.2, §8; paper Eqs. (8)–(12)): one state vector
 // [train segment (car 1 … car N) | track segment] integrated by Zhai's method (the System concept
 // of model/integrator/zhai_explicit.hpp). VTM is the one-car formation of this same class
 // (issue 5: VTM and TTM differ only in the formation).
@@ -11,11 +11,11 @@
 //   1. the rail's motion at every wheel's load point (track.rail_motion) → contact.set_rail_motion;
 //   2. the train's accelerations: connection loads, then every car (the car loop may run in
 //      parallel, Train::accelerations), each evaluating its contact on those rails;
-//   3. the contact's load ON each rail (action = −reaction, DESIGN §14 last item), in track axes
+//   3. the contact's load ON each rail (action = −reaction, docs/model.md §14 last item), in track axes
 //      (z down, y right), and its torsion moment about the rail's torsion centre → track.set_load;
 //   4. the track's accelerations under those loads.
 // The wheels' load points are fixed in the moving window (the train's nominal positions; the
-// sleepers travel backward, DESIGN §6): the leading wheelset of car 1 sits front_clearance behind
+// sleepers travel backward, docs/model.md §6): the leading wheelset of car 1 sits front_clearance behind
 // the window front, every other wheelset behind it by its nominal distance along the train (car
 // spacing plus the offset in its car). The contact point's small longitudinal offset from the axle
 // (RailLoad::x, ≈ mm at yaw) is not used for the load position.

@@ -1,6 +1,6 @@
 #pragma once
 // The vehicle's per-wheelset contact (model/vehicle/wheelset_contact.hpp) realised with the
-// profile-based wheel–rail contact of model/contact/ (DESIGN §7): for each wheelset, the left and
+// profile-based wheel–rail contact of model/contact/ (docs/model.md §7): for each wheelset, the left and
 // right WheelRailPair evaluated on the rails' current motion at the wheel plus the track
 // irregularity, then summed into the force and moment on the wheelset.
 //

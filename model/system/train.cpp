@@ -21,7 +21,7 @@ Train::Train(const std::vector<vehicle::VehicleParameters>& cars, const track::A
     if (!contacts[k]) throw std::invalid_argument("train: car contact model is null");
     vehicle::CarRunning r;
     r.speed = run.speed;
-    r.s0 = run.s0_front - k * intercar.car_centre_spacing;  // car 1 in front (DESIGN §3)
+    r.s0 = run.s0_front - k * intercar.car_centre_spacing;  // car 1 in front (docs/model.md §3)
     r.first_wheelset_index = 4 * k;
     cars_.push_back(std::make_unique<Car>(cars[k], line_, *contacts[k], r));
     offset_.push_back(size_);

@@ -1,5 +1,5 @@
 #pragma once
-// The train (paper §2.2, DESIGN §5, §9): N cars in one state vector, car 1 in front, each car
+// The train (paper §2.2, docs/model.md §5, §9): N cars in one state vector, car 1 in front, each car
 // at its own track position (car centres `car_centre_spacing` apart), neighbours joined by the
 // inter-car connection set (coupler, L/R inter-vehicle dampers, vestibule diaphragm). VTM is the
 // one-car train of the same code path.

@@ -1,15 +1,15 @@
 #pragma once
-// Track alignment (DESIGN §3, §4): a line of segments — tangent, transition, circular curve, left or
+// Track alignment (docs/model.md §3, §4): a line of segments — tangent, transition, circular curve, left or
 // right hand — giving the curvature κ(s) and cant angle φ_se(s) with their derivatives, the heading
 // ψ_t(s) = ∫κ ds, and the relative pose of the track frames at two positions (used to carry force
 // elements between bodies that sit at different s on a curve).
 //
-// Signs (DESIGN §3): κ > 0 for a curve turning right; φ_se > 0 when the left rail is high, so a
+// Signs (docs/model.md §3): κ > 0 for a curve turning right; φ_se > 0 when the left rail is high, so a
 // right-hand curve has κ > 0 and φ_se > 0. Cant h is measured over 1.5 m: φ_se = asin(h / 1.5 m).
 //
 // Transitions ramp curvature and cant between the neighbouring segments. The default ramp is a
 // half-cosine, r(u) = (1 − cos πu)/2 with u ∈ [0, 1] along the transition, whose slope is zero at
-// both ends, so φ̈_se stays bounded (DESIGN §4). The linear ramp r(u) = u is an option: then
+// both ends, so φ̈_se stays bounded (docs/model.md §4). The linear ramp r(u) = u is an option: then
 // dφ_se/ds jumps at the ramp ends, which the vehicle applies as a velocity change of the frame
 // (cant_rate_jumps()), never as a sampled impulse.
 #include <vector>
@@ -39,7 +39,7 @@ struct AlignmentState {
   double heading = 0.0;         // ψ_t = ∫κ ds from the line's start, rad
 };
 
-// Pose of the frame at s_to seen from the frame at s_from (small angles; DESIGN §4).
+// Pose of the frame at s_to seen from the frame at s_from (small angles; docs/model.md §4).
 struct RelativeFrame {
   double yaw = 0.0;      // ψ_t(s_to) − ψ_t(s_from), rad
   double roll = 0.0;     // φ_se(s_to) − φ_se(s_from), rad

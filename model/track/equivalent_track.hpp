@@ -1,5 +1,5 @@
 #pragma once
-// Track options `equivalent` and `rigid` behind the TrackModel interface (DESIGN §6), standing in
+// Track options `equivalent` and `rigid` behind the TrackModel interface (docs/model.md §6), standing in
 // for the simplified tracks of commercial codes in the HSTTSD-vs-SIMPACK comparison (case V1).
 //
 // equivalent: per load point (wheel) one co-moving rail mass m = ρA·d + M_s/2 (rail over one

@@ -33,7 +33,7 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
   ns_ = d_.sleeper_modes;
   const double L = n_ * p_.sleeper.spacing;  // exactly a whole number of spacings
   const auto& r = p_.rail;
-  // DESIGN §14, Eq. (10): the lateral w-equation uses I_rz (lateral bending), not I_rx.
+  // docs/model.md §14, Eq. (10): the lateral w-equation uses I_rz (lateral bending), not I_rx.
   lat_ = TimoshenkoModalFamily(r.E, r.G, r.rho, r.A, r.I_lateral, r.kappa_lateral, L, my_);
   ver_ = TimoshenkoModalFamily(r.E, r.G, r.rho, r.A, r.I_vertical, r.kappa_vertical, L, mz_);
   tor_ = TorsionModalFamily(r.G, r.K_torsion, r.rho, r.I_polar, L, mt_);
@@ -180,9 +180,9 @@ void FlexibleTrack::synthesize_pad_fields(const ConstVecRef& x, const ConstVecRe
       const double z = k < mz_ ? az * qz[k] : 0.0, zd = k < mz_ ? az * qzd[k] : 0.0;
       const double y = k < my_ ? ay * qy[k] : 0.0, yd = k < my_ ? ay * qyd[k] : 0.0;
       const double p = k < mt_ ? at * qt[k] : 0.0, pd = k < mt_ ? at * qtd[k] : 0.0;
-      // ∂w/∂t − v·∂w/∂ξ with ∂/∂ξ sin(λξ) = λ·cos(λξ) (DESIGN §6: the convective part is kept).
+      // ∂w/∂t − v·∂w/∂ξ with ∂/∂ξ sin(λξ) = λ·cos(λξ) (docs/model.md §6: the convective part is kept).
       const double conv = -speed * lambda_[k];
-      const double stretch = y - lever * p, stretch_d = yd - lever * pd;  // y − h·φ (DESIGN §6)
+      const double stretch = y - lever * p, stretch_d = yd - lever * pd;  // y − h·φ (docs/model.md §6)
       sz[k] = kv * z + cv * zd;
       cz[k] = cv * conv * z;
       sy[k] = kl * stretch + cl * stretch_d;
@@ -245,7 +245,7 @@ void FlexibleTrack::sleeper_forces(const MovingWindow::Geometry& g, const ConstV
       Rz[h] = vz_[h][n] - fp.K_vertical * zs[h] - fp.C_vertical * zsd[h];
       // The pair at ±e restrains roll: moment K_pv·e²·φ + C_pv·e²·φ̇ (two springs of K_pv/2).
       const double Mpair = vt_[h][n];
-      // Fastener, lateral, h below the torsion centre: stretch y − h·φ − Y_s (DESIGN §6).
+      // Fastener, lateral, h below the torsion centre: stretch y − h·φ − Y_s (docs/model.md §6).
       const double Fy = vy_[h][n] - fp.K_lateral * Ys - fp.C_lateral * Ysd;
       fY += Fy;
       rz_[h][n] = -Rz[h];
@@ -317,7 +317,7 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
   }
 
   if (with_loads) {
-    // Point loads on the rail modes (Eqs. (10)–(12), right-hand sides; DESIGN §14: the vertical
+    // Point loads on the rail modes (Eqs. (10)–(12), right-hand sides; docs/model.md §14: the vertical
     // equation takes the vertical force).
     for (std::size_t j = 0; j < points_.size(); ++j) {
       const Rail r = points_[j].rail;

@@ -1,11 +1,11 @@
 #pragma once
-// The flexible three-layer ballast track (paper §2.3, §2.5, §2.6; DESIGN §6):
+// The flexible three-layer ballast track (paper §2.3, §2.5, §2.6; docs/model.md §6):
 //  * per rail, Timoshenko lateral and vertical bending and St-Venant torsion by modal synthesis
 //    (rail_modal.hpp), hinged at both ends of the window;
 //  * at each rail seat a fastener: two vertical springs/dampers of K_pv/2, C_pv/2 at ±e
 //    (e = 0.075 m) restraining rail roll (K_pv·e² per seat), and a lateral spring/damper acting
 //    h = 0.082 m below the torsion centre, so it couples rail lateral motion and roll
-//    (lateral pad stretch = y_r − h·φ_r − Y_s, axes of DESIGN §3);
+//    (lateral pad stretch = y_r − h·φ_r − Y_s, axes of docs/model.md §3);
 //  * per sleeper, vertical free–free Euler modes (sleeper_modal.hpp) resting on a uniformly
 //    distributed support along its length, the left half on the left ballast block and the right
 //    half on the right one, and a rigid lateral mass on the lateral ballast spring K_by (Eq. (18));
@@ -37,7 +37,7 @@ namespace ttdyn::track {
 
 struct FlexibleTrackOptions {
   // Train speed [m/s] (≥ 0): the sleepers move backward through the window at this speed.
-  // 0 gives the ground-fixed configuration of the analytic checks (DESIGN §6, §10.4–10.6).
+  // 0 gives the ground-fixed configuration of the analytic checks (docs/model.md §6, §10.4–10.6).
   double speed = 0.0;
   // Window position of sleeper slot 0 at t = 0 [m], in [0, d).
   double initial_offset = 0.0;

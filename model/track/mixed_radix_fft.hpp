@@ -3,7 +3,7 @@
 // length L: a self-sorting (Stockham) mixed-radix FFT with hand-written butterflies for the
 // radices 4, 2, 3, 5, 7 and a generic one for any other prime.
 //
-// Why: kissfft (Eigen's default backend, BSD — DESIGN §2) has dedicated butterflies only for the
+// Why: kissfft (Eigen's default backend, BSD — docs/model.md §2) has dedicated butterflies only for the
 // radices 2, 3, 4 and 5; any other prime goes through its generic O(p²) butterfly with a modulo per
 // term, which makes the track's 2N = 1400 = 2³·5²·7 transform about 2.5× slower than a 1440-point
 // one (suites/bench/track_fft.cpp), and its recursion reads the twiddles with a stride.

@@ -1,5 +1,5 @@
 #pragma once
-// Geometry of the moving-support window (paper §2.5, Fig. 8; DESIGN §6). The window [0, l_r]
+// Geometry of the moving-support window (paper §2.5, Fig. 8; docs/model.md §6). The window [0, l_r]
 // travels with the train; the N = l_r/d sleepers move backward through it at the train speed v.
 // The sleeper chain is a ring: at time t the sleeper stored in slot s is at window position
 //   ξ_s(t) = ε0 − v·t + s·d  (mod l_r),

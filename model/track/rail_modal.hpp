@@ -1,5 +1,5 @@
 #pragma once
-// Modal synthesis of one rail (paper Eqs. (10)–(15) with the errata of DESIGN §14): Timoshenko
+// Modal synthesis of one rail (paper Eqs. (10)–(15) with the errata of docs/model.md §14): Timoshenko
 // bending, hinged at both ends of the window, in sine modes kπx/l_r, each mode a pair of generalized
 // coordinates (deflection q_k, section rotation w_k) whose 2×2 stiffness is
 //     K_k = [ κGA/(ρA)·λ²            −κGA·λ/√(ρA·ρI)     ]     λ = kπ/l_r

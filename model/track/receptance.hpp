@@ -1,5 +1,5 @@
 #pragma once
-// Point receptance of the flexible track from a time-domain simulation (DESIGN §10.5): a short
+// Point receptance of the flexible track from a time-domain simulation (docs/model.md §10.5): a short
 // smooth force pulse (Hann-shaped, F(t) = F0·sin²(πt/τ), 0 ≤ t ≤ τ) on one rail of the
 // ground-fixed track, integrated with the Zhai method; H(f) = X(f)/F(f) with both Fourier
 // transforms evaluated directly at the requested frequencies over a record long enough for the

@@ -1,5 +1,5 @@
 #pragma once
-// Rail deflections at all sleepers and the modal forces of all pad reactions (DESIGN §6).
+// Rail deflections at all sleepers and the modal forces of all pad reactions (docs/model.md §6).
 //
 // The sleepers sit on a uniform grid ξ_n = ε + n·d, n = 0…N−1, with l_r = N·d, so with
 // θ_kn = kπξ_n/l_r = kπε/l_r + πkn/N:
@@ -9,7 +9,7 @@
 // FFT of length 2N with the twiddle e^{ikπε/l_r} handles any M exactly: the synthesis folds the
 // twiddled coefficients k ↦ k mod 2N before one transform (a length-2N sine transform would be
 // wrong for M > N), the adjoint reads R̂_{k mod 2N}. The transform length 2N together with
-// folding is equivalent to the zero-padded length ≥ 2·max(M, N) of DESIGN §6 and cheaper for M > N.
+// folding is equivalent to the zero-padded length ≥ 2·max(M, N) of docs/model.md §6 and cheaper for M > N.
 // A direct O(N·M) summation with std::sin/std::cos is kept for tests and the benchmark.
 //
 // Twiddles come from a rotation recurrence re-seeded with exact sincos every 64 modes, so their

@@ -67,7 +67,7 @@ SleeperModal::SleeperModal(const SleeperParameters& p, int modes)
     // 1 − C without cancellation: (sinh − sin − cosh + cos)/(sinh − sin), sinh − cosh = −e^{−x}.
     one_minus_c_[m] = (-std::exp(-x) - std::sin(x) + std::cos(x)) / denom;
     const double beta = x / p.length;
-    // DESIGN §14 (Eq. (16)): elastic modal stiffness (α_k/l_s)⁴·E_s·I_s/μ_s.
+    // docs/model.md §14 (Eq. (16)): elastic modal stiffness (α_k/l_s)⁴·E_s·I_s/μ_s.
     stiffness_[m] = std::pow(beta, 4) * p.E * p.I / p.mass_per_length;
   }
   // Shape integrals over each half: composite Gauss–Legendre, 16 panels × 8 points per half.

@@ -1,6 +1,6 @@
 #pragma once
 // Vertical modes of a sleeper: a uniform Euler–Bernoulli beam with free–free ends (paper
-// Eqs. (16)–(17) with the errata of DESIGN §14). Mode 0 is rigid heave, mode 1 rigid roll, modes
+// Eqs. (16)–(17) with the errata of docs/model.md §14). Mode 0 is rigid heave, mode 1 rigid roll, modes
 // j ≥ 2 the elastic free–free modes with α·l_s the roots of cos(x)·cosh(x) = 1 and modal stiffness
 // (α/l_s)⁴·E_s·I_s/μ_s (not the pinned (kπ/l_s)⁴ of the printed Eq. (16)). All shapes are normalized
 // with the total mass M_s (∫ μ_s·Z_j·Z_m dy = δ_jm when μ_s·l_s = M_s):
@@ -39,7 +39,7 @@ class SleeperModal {
   double alpha_l(int m) const { return alpha_l_[m]; }
 
   // Integrals of the shapes over the left half [0, l_s/2] and right half [l_s/2, l_s], for the
-  // uniformly distributed sleeper–ballast support (DESIGN §6): Gram[h](j,m) = ∫_h Z_j Z_m dy,
+  // uniformly distributed sleeper–ballast support (docs/model.md §6): Gram[h](j,m) = ∫_h Z_j Z_m dy,
   // mean[h](j) = ∫_h Z_j dy  [units: 1/kg · m]. Gauss–Legendre, exact to rounding.
   const Eigen::MatrixXd& half_gram(int half) const { return gram_[half]; }
   const Eigen::VectorXd& half_integral(int half) const { return integral_[half]; }

@@ -1,5 +1,5 @@
 #pragma once
-// The interface the coupled train–track system uses (DESIGN §6): vehicle-agnostic point loads at
+// The interface the coupled train–track system uses (docs/model.md §6): vehicle-agnostic point loads at
 // fixed positions of the moving window, rail motion queried at the same points, the track's own
 // state vectors and their accelerations in the form of the Zhai integrator's System concept
 // (model/integrator/zhai_explicit.hpp), the highest frequency for the Δt check, and static
@@ -24,7 +24,7 @@ struct LoadPoint {
   double xi = 0.0;
 };
 
-// Load on the rail at a load point, in track axes (DESIGN §3: y right, z down): vertical force
+// Load on the rail at a load point, in track axes (docs/model.md §3: y right, z down): vertical force
 // Fz [N] (downward positive), lateral force Fy [N] (positive to the right), moment Mx [N·m] about
 // the x axis through the rail's torsion centre.
 struct PointLoad {

@@ -50,7 +50,7 @@ void TrackParameters::validate() const {
   require_positive(sleeper.rail_seat_offset, "sleeper.rail_seat_offset");
   require_positive(sleeper.K_lateral_ballast, "sleeper.K_lateral_ballast");
   require_non_negative(sleeper.C_lateral_ballast, "sleeper.C_lateral_ballast");
-  // The modes are normalized with the total mass (DESIGN §6, errata Eq. (17)) and the elastic
+  // The modes are normalized with the total mass (docs/model.md §6, errata Eq. (17)) and the elastic
   // stiffness uses μ_s: both describe the same uniform beam only when μ_s·l_s = M_s.
   if (std::abs(sleeper.mass_per_length * sleeper.length - sleeper.mass) > 1e-3 * sleeper.mass)
     throw std::invalid_argument(
@@ -76,7 +76,7 @@ void TrackDiscretization::validate(const TrackParameters& p) const {
   require_positive(window_length, "window_length");
   const double n = window_length / p.sleeper.spacing;
   // The moving-support window must hold a whole number of spacings so the sleepers stay uniformly
-  // spaced with one common offset (DESIGN §6).
+  // spaced with one common offset (docs/model.md §6).
   if (std::abs(n - std::round(n)) > 1e-9 * n || std::lround(n) < 4)
     throw std::invalid_argument(
         "track.window_length: must be a whole number (>= 4) of sleeper spacings, got " +

@@ -1,13 +1,13 @@
 #pragma once
-// Typed parameters of the three-layer ballast track (DESIGN §6, paper §2.3). Plain data, SI units;
+// Typed parameters of the three-layer ballast track (docs/model.md §6, paper §2.3). Plain data, SI units;
 // the loader (tools/harness/params/track_params.cpp) fills it from the `track_structure` slot of a
 // case, and validate() throws std::invalid_argument naming the field.
 //
-// Axes per DESIGN §3: x forward, y lateral to the right, z downward; rail roll φ about x.
+// Axes per docs/model.md §3: x forward, y lateral to the right, z downward; rail roll φ about x.
 
 namespace ttdyn::track {
 
-// CHN60 rail, per rail (paper §2.3; DESIGN §6).
+// CHN60 rail, per rail (paper §2.3; docs/model.md §6).
 struct RailParameters {
   double E = 2.059e11;                // Young's modulus [Pa]
   double G = 7.9e10;                  // shear modulus [Pa]
@@ -23,7 +23,7 @@ struct RailParameters {
   double torsion_centre_to_top = 0.09453;  // [m] (used by the contact geometry)
 };
 
-// Fastener (rail pad) at each rail seat (DESIGN §6).
+// Fastener (rail pad) at each rail seat (docs/model.md §6).
 struct FastenerParameters {
   double K_vertical = 60e6;     // total vertical pad stiffness [N/m] (two springs of K/2)
   double C_vertical = 50e3;     // total vertical pad damping [N·s/m]
@@ -33,7 +33,7 @@ struct FastenerParameters {
   double lateral_lever = 0.082;     // lateral force acts this far below the torsion centre [m]
 };
 
-// Concrete sleeper (DESIGN §6; mixed provenance, see the parameter file).
+// Concrete sleeper (docs/model.md §6; mixed provenance, see the parameter file).
 struct SleeperParameters {
   double mass = 237.0;            // total mass M_s [kg]
   double length = 2.5;            // l_s [m]
@@ -46,7 +46,7 @@ struct SleeperParameters {
   double C_lateral_ballast = 40e3;  // C_by [N·s/m]
 };
 
-// Ballast blocks, two per sleeper (paper Eqs. (19)–(20); DESIGN §6).
+// Ballast blocks, two per sleeper (paper Eqs. (19)–(20); docs/model.md §6).
 struct BallastParameters {
   double block_mass = 341.3;    // M_bs [kg]
   double K_sleeper = 240e6;     // sleeper–ballast, per block [N/m]

@@ -23,7 +23,7 @@ class TrackStepper {
   virtual const Vec& v() const = 0;
 };
 
-// Zhai's explicit method (DESIGN §8) with the moving-window events after each step.
+// Zhai's explicit method (docs/model.md §8) with the moving-window events after each step.
 class ZhaiTrackStepper final : public TrackStepper {
  public:
   ZhaiTrackStepper(TrackModel& track, double dt, integrator::ZhaiParameters p = {})

@@ -1,7 +1,7 @@
 #pragma once
-// One car of the paper's vehicle model (§2.1, DESIGN §4): car body, two bogie frames, four
+// One car of the paper's vehicle model (§2.1, docs/model.md §4): car body, two bogie frames, four
 // wheelsets, 6 DOF each = 42 DOF, plus one internal state per Maxwell damper. Equations of motion
-// (paper Eqs. (1)–(3), erratum §14: the wheelset roll equation uses the contact roll moment
+// (paper Eqs. (1)–(3), erratum docs/model.md §14: the wheelset roll equation uses the contact roll moment
 // M_wrx) are Newton–Euler for small rotations about each CG, each body in the track frame at its
 // own position s = s0 + v·t + s_offset, measured from the body's chord reference c(s) (a car
 // body rests on the chord between its bogies, a bogie on the chord between its wheelsets:
@@ -123,7 +123,7 @@ class Car {
   const std::vector<AntiRollBar>& anti_roll_bars() const { return bars_; }
   // The fastest Maxwell relaxation rate K_s/C2 (1/s), for the stability estimate.
   double fastest_maxwell_rate() const;
-  // Largest stable Zhai Δt (DESIGN §8): the linearised car at state (x, v) at time t (exact
+  // Largest stable Zhai Δt (docs/model.md §8): the linearised car at state (x, v) at time t (exact
   // amplification matrix, model/vehicle/linearization.hpp), and — because a linearisation about
   // rest sees the bilinear dampers on their stiff C1 branch — also each Maxwell element on its
   // C2 branch, a critically damped double pole at K_s/C2. The smaller limit wins.

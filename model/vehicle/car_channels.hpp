@@ -1,5 +1,5 @@
 #pragma once
-// Output channels of one car (DESIGN §3 naming; issue 4): every body's displacements (from the
+// Output channels of one car (docs/model.md §3 naming; issue 4): every body's displacements (from the
 // static state), velocities and accelerations; the car-body acceleration at the floor above each
 // bogie centre; every wheel's P, Q, creep forces, contact position, separation, number of contact
 // patches and flange normal force; every suspension element's force. The names and units are fixed when the car is built, the values are

@@ -34,7 +34,7 @@ double bump_stop_force(const BumpStopParameters& b, double deflection) {
   } else {
     std::size_t i = 1;
     while (i < n - 1 && e > x[i]) ++i;
-    // Segment [i−1, i]; beyond the last point this is the last segment, extended (DESIGN §4).
+    // Segment [i−1, i]; beyond the last point this is the last segment, extended (docs/model.md §4).
     force = f[i - 1] + (f[i] - f[i - 1]) * (e - x[i - 1]) / (x[i] - x[i - 1]);
   }
   return std::copysign(force, deflection);

@@ -1,5 +1,5 @@
 #pragma once
-// Scalar force laws of the suspension elements (paper §2.1, DESIGN §4). Each acts along one axis
+// Scalar force laws of the suspension elements (paper §2.1, docs/model.md §4). Each acts along one axis
 // of an element; the sign convention is that of a spring: a positive deflection (or deflection
 // rate) of body B relative to body A gives a positive force on A (A pulled toward B).
 #include "model/vehicle/vehicle_parameters.hpp"

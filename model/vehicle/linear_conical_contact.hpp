@@ -12,7 +12,7 @@
 //    static load, scaled by (N/P0)^{2/3} as the contact area ab ∝ N^{2/3} (Hertz), so a lifted
 //    wheel carries no creep force:
 //      Fx = −f11·ξx,  Fy = −f22·ξy − f23·ξsp,  Mz = f23·ξy − f33·ξsp,
-//    with creepages (DESIGN §7.2; frame yaw rate v·κ included, cant rate neglected)
+//    with creepages (docs/model.md §7.2; frame yaw rate v·κ included, cant rate neglected)
 //      ξx = ẋ/v ∓ λ·y_rel/r0 + r0·β̇/v ∓ b0·(ψ̇/v + κ)   (upper sign right wheel),
 //      ξy = (ẏ_rel − r0·φ̇)/v − ψ,   ξsp = (ψ̇ + v·κ)/v ∓ λ/r0.
 // All forces act at the contact points (knife-edge rails at ±b0 in the track frame).

@@ -1,6 +1,6 @@
 #pragma once
 // Linearisation of a second-order System (model/integrator/zhai_explicit.hpp concept) about a
-// state by central differences, and from it the time-step limit of Zhai's method (DESIGN §8): the
+// state by central differences, and from it the time-step limit of Zhai's method (docs/model.md §8): the
 // exact spectral radius of one Zhai step applied to the linearised system, so stiffness, damping
 // (creep, Maxwell relaxation) and their coupling all count — no per-element guesswork.
 #include <Eigen/Core>

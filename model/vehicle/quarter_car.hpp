@@ -1,7 +1,7 @@
 #pragma once
 // The harness's smoke-test model (case H0): a 2-DOF quarter vehicle — sprung mass on a
 // spring–damper over an unsprung mass on a linear (bilateral) contact spring–damper — running
-// over a rigid base with an irregularity z_r(s). z is downward (DESIGN §3) and displacements are
+// over a rigid base with an irregularity z_r(s). z is downward (docs/model.md §3) and displacements are
 // measured from static equilibrium, so gravity only appears in the contact load P.
 //   m_s·z̈_s = −k_s(z_s − z_u) − c_s(ż_s − ż_u)
 //   m_u·z̈_u =  k_s(z_s − z_u) + c_s(ż_s − ż_u) − k_c(z_u − z_r) − c_c(ż_u − ż_r)

@@ -1,5 +1,5 @@
 #pragma once
-// Rigid body with 6 DOF and small rotations (paper Eqs. (1)–(3), DESIGN §4). The coordinates of a
+// Rigid body with 6 DOF and small rotations (paper Eqs. (1)–(3), docs/model.md §4). The coordinates of a
 // body are relative to the track frame at its own track position s: translation u = (X, Y, Z) of
 // the CG and rotation θ = (φ, β, ψ) (roll, pitch, yaw), measured from the static state. A point at
 // offset ρ from the CG moves by u_P = u + θ × ρ (small rotations).
@@ -20,7 +20,7 @@ struct RigidBody {
   std::string name;       // "body", "bogie1", "ws3", ...
   BodyInertia inertia;
   double s_offset = 0.0;  // longitudinal position of the CG ahead of the car centre, m
-  double cg_height = 0.0; // above rail top, m: the height over the frame's roll axis (DESIGN §4)
+  double cg_height = 0.0; // above rail top, m: the height over the frame's roll axis (docs/model.md §4)
   bool spins = false;     // wheelset: the pitch DOF is the spin perturbation; attachments (axle
                           // boxes) do not turn with it and suspension moments about the axle
                           // are not transmitted by the bearings

@@ -1,5 +1,5 @@
 #pragma once
-// Typed parameters of one car (DESIGN §4.1; set `crh380a` in reference/data/params/). SI units.
+// Typed parameters of one car (docs/model.md §4.1; set `crh380a` in reference/data/params/). SI units.
 // Heights are above the top of rail; "half span" is the lateral distance of an element from the
 // car's centre plane; longitudinal distances of bogie-mounted elements are from the bogie centre.
 #include <vector>
@@ -31,7 +31,7 @@ struct VehicleParameters {
   BodyInertia carbody, bogie, wheelset;
   double carbody_cg_height = 0.0;  // m above rail top
   double bogie_cg_height = 0.0;
-  bool bogie_inertia_placeholder = false;  // flagged in the source (DESIGN §4.1)
+  bool bogie_inertia_placeholder = false;  // flagged in the source (docs/model.md §4.1)
   double wheel_radius = 0.0;  // r0; also the wheelset centre height
   double back_to_back = 0.0;  // m
   double taping_line_from_flange_back = 0.0;  // m
@@ -57,7 +57,7 @@ struct VehicleParameters {
   double traction_rod_stiffness = 0.0, traction_rod_bogie_height = 0.0,
          traction_rod_body_height = 0.0;
   double anti_roll_stiffness = 0.0;  // N·m/rad
-  bool maxwell_dampers = true;  // use series_stiffness where given (DESIGN §4)
+  bool maxwell_dampers = true;  // use series_stiffness where given (docs/model.md §4)
 
   double gravity = 9.81;  // m/s²
 

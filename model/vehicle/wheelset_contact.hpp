@@ -1,7 +1,7 @@
 #pragma once
 // The vehicle's view of wheel–rail contact: one call per wheelset and evaluation, allocation-free.
 // The vehicle supplies the wheelset's motion relative to the track frame at its own position s
-// (DESIGN §3 axes: x forward, y right, z down; roll φ about x, yaw ψ about z); the contact model
+// (docs/model.md §3 axes: x forward, y right, z down; roll φ about x, yaw ψ about z); the contact model
 // returns the resultant force and moment on the wheelset at its centre of gravity in that frame,
 // plus per-wheel quantities for the output channels. Rail motion and irregularities are the
 // contact model's business (it may hold references to the track and excitation subsystems).

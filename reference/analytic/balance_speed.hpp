@@ -1,7 +1,7 @@
 #pragma once
 // Balance (equilibrium) speed of a canted curve: the speed at which gravity's component along the
 // canted track plane balances the centrifugal acceleration, g·sin φ_se = v²/R·cos φ_se, i.e.
-// v_b = sqrt(g·R·tan φ_se) with φ_se = asin(h / 1.5 m) (DESIGN §3, §4, §10.8).
+// v_b = sqrt(g·R·tan φ_se) with φ_se = asin(h / 1.5 m) (docs/model.md §3, §4, §10.8).
 #include <cmath>
 
 namespace ttdyn::reference {

@@ -1,5 +1,5 @@
 #pragma once
-// Two-DOF estimate of the car body's bounce and pitch natural frequencies (DESIGN §10, issue 4):
+// Two-DOF estimate of the car body's bounce and pitch natural frequencies (docs/model.md §10, issue 4):
 // the car body as a rigid beam on two supports at ±l (the bogie centres), each support the series
 // combination of the secondary vertical stiffness of one bogie (two air springs) and the primary
 // vertical stiffness under it (four axle boxes); bogie and wheelset masses neglected (their own

@@ -1,5 +1,5 @@
 #pragma once
-// Conical wheelset kinematics (DESIGN §10.7; Klingel 1883, see e.g. Wickens, Fundamentals of Rail
+// Conical wheelset kinematics (docs/model.md §10.7; Klingel 1883, see e.g. Wickens, Fundamentals of Rail
 // Vehicle Dynamics, 2003, ch. 2). A wheelset of cone slope λ displaced laterally by y rolls on
 // radii r0 ± λy, so the rolling-radius difference is Δr = 2λy; free kinematic (Klingel) motion is
 // harmonic with wavelength L = 2π·sqrt(r0·b0/λ), b0 half the distance between the contact points.

@@ -1,5 +1,5 @@
 #pragma once
-// Free–free uniform Euler–Bernoulli beam (DESIGN §10.2): the elastic modes have α·l the positive
+// Free–free uniform Euler–Bernoulli beam (docs/model.md §10.2): the elastic modes have α·l the positive
 // roots of cos(x)·cosh(x) = 1 and frequencies f_k = (α_k·l)²/(2π·l²)·√(E·I/μ), μ mass per metre.
 // Source: Blevins, "Formulas for natural frequency and mode shape" (1979), Table 8-1, case 1.
 // The roots are found here by bisection of g(x) = cos(x) − 1/cosh(x) on [kπ, (k+1)π], which

@@ -4,7 +4,7 @@
 // of the mode is 2d, so the rail's nodes sit on the sleepers). Source: K.L. Knothe & S.L. Grassie,
 // "Modelling of railway track and vehicle/track interaction at high frequencies", Vehicle System
 // Dynamics 22 (1993) 209–262, §3; with the frequency equation of timoshenko_simply_supported.hpp.
-// DESIGN §10.5: ≈ 1.13 kHz vertical, ≈ 0.55 kHz lateral for CHN60 at d = 0.6 m.
+// docs/model.md §10.5: ≈ 1.13 kHz vertical, ≈ 0.55 kHz lateral for CHN60 at d = 0.6 m.
 #include <cmath>
 
 #include "reference/analytic/timoshenko_simply_supported.hpp"

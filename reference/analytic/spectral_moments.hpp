@@ -1,5 +1,5 @@
 #pragma once
-// Closed forms for checking PSD estimators (DESIGN §10.9): what a density must integrate to.
+// Closed forms for checking PSD estimators (docs/model.md §10.9): what a density must integrate to.
 // Header-only; independent of model/.
 #include <cstddef>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// Closed-form Sperling index of pure sinusoids (DESIGN §10.9), written from the formulas of GB 5599
-// (as quoted in DESIGN §9) independently of model/metrics — a reference must not be produced by the
+// Closed-form Sperling index of pure sinusoids (docs/model.md §10.9), written from the formulas of GB 5599
+// (as quoted in docs/model.md §9) independently of model/metrics — a reference must not be produced by the
 // model it checks. Header-only.
 //
 // A sinusoid of PEAK amplitude a [m/s²] at f [Hz] occupies one line of the single-sided peak

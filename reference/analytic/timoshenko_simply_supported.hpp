@@ -6,7 +6,7 @@
 //   ρA·ρI·ω⁴ − [ρA·(EIλ² + κGA) + ρI·κGA·λ²]·ω² + κGA·EI·λ⁴ = 0.
 // The roots are evaluated without cancellation: the discriminant is written as a sum of
 // non-negative terms and the small root as (product of roots)/(large root).
-// Independent of model/ (DESIGN §10.1).
+// Independent of model/ (docs/model.md §10.1).
 #include <cmath>
 
 namespace ttdyn::reference {

@@ -2,7 +2,7 @@
 // Infinite Euler–Bernoulli beam on a Winkler foundation under a point load P (Zimmermann 1888;
 // Hetényi, "Beams on elastic foundation", 1946, §2): β = (k/(4EI))^{1/4} [1/m],
 // w(x) = w0·e^{−β|x|}·(cos β|x| + sin β|x|), w0 = P·β/(2k), k foundation modulus [N/m²].
-// For a discretely supported rail, k = (support stiffness per seat)/(spacing) (DESIGN §10.4).
+// For a discretely supported rail, k = (support stiffness per seat)/(spacing) (docs/model.md §10.4).
 #include <cmath>
 #include <initializer_list>
 

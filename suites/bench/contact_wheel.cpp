@@ -1,5 +1,5 @@
 // One wheel's contact evaluation per time step (geometry + Hertz normal + creep + resolution), the
-// kernel the coupled system calls 2 × wheelsets × (integrator stages) times per step (DESIGN §13).
+// kernel the coupled system calls 2 × wheelsets × (integrator stages) times per step (docs/model.md §13).
 #include <string>
 
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Cost of the post-processing metrics on run-sized records (DESIGN §13: benchmarks never gate).
+// Cost of the post-processing metrics on run-sized records (docs/model.md §13: benchmarks never gate).
 #include <benchmark/benchmark.h>
 
 #include <random>

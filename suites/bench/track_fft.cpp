@@ -1,4 +1,4 @@
-// The rail transform's FFT alone (DESIGN §13): Eigen's kissfft vs the Stockham mixed-radix FFT of
+// The rail transform's FFT alone (docs/model.md §13): Eigen's kissfft vs the Stockham mixed-radix FFT of
 // model/track/mixed_radix_fft.hpp, at the track's 2N = 1400 (= 2³·5²·7, 700 sleepers), at
 // 2N = 1440 (no prime above 5) and at 2N = 2800 (1400 sleepers).
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// One time step of the flexible track (DESIGN §13): 420 m window (700 sleepers), 250/500/1000/2000
+// One time step of the flexible track (docs/model.md §13): 420 m window (700 sleepers), 250/500/1000/2000
 // modes per rail family, fast (FFT) vs direct transforms; two loaded wheels, 350 km/h.
 #include <benchmark/benchmark.h>
 

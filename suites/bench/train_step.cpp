@@ -1,5 +1,5 @@
 // Cost of one Zhai step of the N-car train (1, 2, 4, 8, 16 cars) on rigid track with the
-// linearised conical contact, tangent and curved line (DESIGN §13: work per step linear in the
+// linearised conical contact, tangent and curved line (docs/model.md §13: work per step linear in the
 // number of cars). The counter "per_car_us" is the wall time per step divided by N; its ratio
 // between N cars and one car is the cost-per-car ratio. Never part of the gate.
 #include <benchmark/benchmark.h>

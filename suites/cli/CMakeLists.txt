@@ -57,7 +57,7 @@ ttdyn_cli_test(run_unknown_set_key EXIT 2 MATCH "--set run.nope: unknown key"
 ttdyn_cli_test(hertz_json EXIT 0 MATCH "\"a_m\": 0.00667644"
                COMMAND hertz --load 80000 --wheel-rolling-radius 0.46 --wheel-transverse-radius inf
                        --rail-transverse-radius 0.3 --E 2.1e11 --nu 0.28 --json)
-# DESIGN §7.1 sanity anchor of the benchmark set-up: centred contact near ±753 mm, 0.024 rad, 459.9 mm.
+# docs/model.md §7.1 sanity anchor of the benchmark set-up: centred contact near ±753 mm, 0.024 rad, 459.9 mm.
 ttdyn_cli_test(contact_anchor EXIT 0 MATCH "\n0,0,0,[0-9.]+,-753\\.2[0-9]*,0\\.024[0-9]*,459\\.9[0-9]*,753\\.2"
                COMMAND contact --wheel reference/data/profiles/MBench_S1002_v3.prw
                        --rail reference/data/profiles/MBench_UIC60_v3.prr --y -1:1:1 --csv)

@@ -1,6 +1,6 @@
 #pragma once
 // A counting replacement of the global operator new/delete for tests that assert "nothing allocates
-// inside the time loop" (house rule; DESIGN §13). Include it in exactly ONE .cpp of a test program:
+// inside the time loop" (house rule; docs/model.md §13). Include it in exactly ONE .cpp of a test program:
 // the replacement operators are (and must be) non-inline definitions. Read the count only around the
 // calls under test: `const long before = ttdyn::test::allocation_count(); …; EXPECT_EQ(… - before, 0)`.
 #include <atomic>

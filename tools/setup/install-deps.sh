@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs every Debian package ttdyn needs (DESIGN §2). Idempotent and non-interactive:
+# Installs every Debian package ttdyn needs (docs/model.md §2). Idempotent and non-interactive:
 # packages already present are skipped, so a second run is a no-op apart from the check.
 set -euo pipefail
 

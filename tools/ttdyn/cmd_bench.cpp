@@ -1,8 +1,8 @@
-// ttdyn bench CASE [--distance M] [--cars N,N,…] [--json] — whole-run performance (DESIGN §13):
+// ttdyn bench CASE [--distance M] [--cars N,N,…] [--json] — whole-run performance (docs/model.md §13):
 // setup time and, for the time loop alone, wall time, simulated time, steps, steps/s and the
 // real-time factor. --cars repeats the run with formation.cars = each N (a vehicle case; the
 // window must hold the longest train) and adds the loop time per car and its ratio to the first
-// N's (the cost-per-car ratio of DESIGN §13). A benchmark, never a test: nothing here gates.
+// N's (the cost-per-car ratio of docs/model.md §13). A benchmark, never a test: nothing here gates.
 #include <cmath>
 #include <cstdlib>
 #include <iostream>

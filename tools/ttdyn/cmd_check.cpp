@@ -1,5 +1,5 @@
 // ttdyn check CASE… | --all [--tier quick|full] — run cases (each with its variants) and compare
-// them with their golden folders (DESIGN §11). Exit 0 when every check passes, 1 when any fails, 2 on bad input.
+// them with their golden folders (docs/model.md §11). Exit 0 when every check passes, 1 when any fails, 2 on bad input.
 // A failure prints case, channel, norm and the worst sample (abscissa, golden, new) and leaves a
 // diff CSV and an overlay figure under <out>/check/<case-id>/.
 #include <cmath>

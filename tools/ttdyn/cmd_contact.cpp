@@ -1,5 +1,5 @@
 // ttdyn contact — contact geometry table of a wheel/rail profile pair for a rigid wheelset at its
-// equilibrium height and roll (DESIGN §7.1), optionally with the equivalent conicity.
+// equilibrium height and roll (docs/model.md §7.1), optionally with the equivalent conicity.
 //
 // Lengths on the command line and in the table are in mm, angles in rad. y is the wheelset's lateral
 // displacement (positive to the right); contact positions are track coordinates (mm from the track

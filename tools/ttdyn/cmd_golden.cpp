@@ -1,4 +1,4 @@
-// ttdyn golden update CASE… — regenerate golden folders (DESIGN §11). Explicit and separate from
+// ttdyn golden update CASE… — regenerate golden folders (docs/model.md §11). Explicit and separate from
 // `check`: it runs each case and writes golden/<case-id>/ anew (temporary folder, then rename),
 // keeping the hand-edited tolerances of channels that still exist. Review the diff like code; CI
 // never runs this.

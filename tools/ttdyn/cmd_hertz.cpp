@@ -1,5 +1,5 @@
 // ttdyn hertz — Hertz contact ellipse, approach and contact constant for given radii and load
-// (DESIGN §7.2, §10.3). Radii in metres; "inf" for a straight direction; negative = concave.
+// (docs/model.md §7.2, §10.3). Radii in metres; "inf" for a straight direction; negative = concave.
 #include <cstdlib>
 #include <iostream>
 #include <memory>

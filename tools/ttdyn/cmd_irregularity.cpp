@@ -1,12 +1,12 @@
 // ttdyn irregularity — synthesize a random track from a spectrum and write it as CSV, or read a
 // measured irregularity file; either way report its RMS and PSD (third-octave bands), against the
-// target spectrum when one is named (DESIGN §8, §12).
+// target spectrum when one is named (docs/model.md §8, §12).
 //
 //   ttdyn irregularity --spectrum chinese-hsr --length 5000 --seed 7 [--band 2:200] [--ds 0.25] --out FILE
 //   ttdyn irregularity --from FILE [--spectrum NAME] [--band 2:200] [--ds 0.25] [--check] [--json]
 //
 // Output columns: s[m], left_vertical[m], right_vertical[m], left_lateral[m], right_lateral[m],
-// vertical_profile[m], alignment[m], cross_level[m], gauge[m]. Signs (DESIGN §3): vertical + = dip
+// vertical_profile[m], alignment[m], cross_level[m], gauge[m]. Signs (docs/model.md §3): vertical + = dip
 // (z down), lateral + = right; cross_level = z_R − z_L (+ = left rail high), gauge = y_R − y_L
 // (+ = wider). For the German spectra cross_level is the rail-height difference 2b·θ_c (m, b = 0.75 m)
 // of the published cross-level angle θ_c.
@@ -43,7 +43,7 @@ struct Options {
   bool seed_given = false, ds_given = false, json = false, csv = false, check = false;
 };
 
-// Band tolerances of `--check`, the issue's acceptance criteria (issue 8, DESIGN §8).
+// Band tolerances of `--check`, the issue's acceptance criteria (issue 8, docs/model.md §8).
 constexpr double kBandTolerance = 0.20, kRmsTolerance = 0.10;
 constexpr std::size_t kMinBins = 4;
 

@@ -1,4 +1,4 @@
-// `ttdyn modes`: rail and sleeper modal frequencies of the flexible track (DESIGN §6, §12),
+// `ttdyn modes`: rail and sleeper modal frequencies of the flexible track (docs/model.md §6, §12),
 // computed from the model's own modal matrices (the 2×2 Timoshenko systems, the torsion and the
 // free–free sleeper stiffnesses), not from a closed form.
 #include <cmath>

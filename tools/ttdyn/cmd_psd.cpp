@@ -1,4 +1,4 @@
-// `ttdyn psd`: Welch power spectral density of one channel of a CSV file (DESIGN §9, §12;
+// `ttdyn psd`: Welch power spectral density of one channel of a CSV file (docs/model.md §9, §12;
 // model/metrics/spectrum.hpp). Sampled against time (t[s] column or --rate) the density is in
 // unit²/Hz; sampled against distance (an s[m] abscissa and no t[s]) it is in unit² per cycle/m.
 #include <cmath>

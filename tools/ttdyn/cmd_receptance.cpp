@@ -1,5 +1,5 @@
 // `ttdyn receptance`: point receptance of the flexible track from a time-domain simulation with
-// the Zhai integrator (impulse forcing; model/track/receptance.hpp), DESIGN §10.5.
+// the Zhai integrator (impulse forcing; model/track/receptance.hpp), docs/model.md §10.5.
 #include <cmath>
 #include <cstdlib>
 #include <iostream>

@@ -1,4 +1,4 @@
-// `ttdyn sperling`: Sperling ride index of one acceleration channel of a CSV file (DESIGN §9, §12;
+// `ttdyn sperling`: Sperling ride index of one acceleration channel of a CSV file (docs/model.md §9, §12;
 // model/metrics/sperling.hpp). The sample step comes from the time column t[s] or from --rate.
 #include <cmath>
 #include <iostream>

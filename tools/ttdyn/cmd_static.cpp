@@ -1,5 +1,5 @@
 // ttdyn static CASE [--json] — static equilibrium of a vehicle case on undisturbed track
-// (DESIGN §7.3): wheel loads per car, wheelset and side, total weight, largest residual; on the
+// (docs/model.md §7.3): wheel loads per car, wheelset and side, total weight, largest residual; on the
 // flexible / equivalent track also the coupled car↔track alternation count and the rail
 // deflection under each wheel, per car; for trains the largest inter-car connection load.
 #include <iostream>

@@ -1,4 +1,4 @@
-// DESIGN §10.7: a conical wheel (no flange) on a knife-edge rail, through the model's contact
+// docs/model.md §10.7: a conical wheel (no flange) on a knife-edge rail, through the model's contact
 // geometry, against Klingel's closed forms (reference/analytic/conical_wheelset.hpp).
 #include <cmath>
 #include <vector>

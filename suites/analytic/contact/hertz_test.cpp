@@ -1,4 +1,4 @@
-// DESIGN §10.3: the model's Hertz routine (Carlson integrals, model/contact/hertz.hpp) against the
+// docs/model.md §10.3: the model's Hertz routine (Carlson integrals, model/contact/hertz.hpp) against the
 // closed form with std::comp_ellint (reference/analytic/hertz_elliptic.hpp).
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-// Multi-point contact (DESIGN §7.1–7.2): where a wheel of the benchmark pair (S1002 on UIC60, in the
+// Multi-point contact (docs/model.md §7.1–7.2): where a wheel of the benchmark pair (S1002 on UIC60, in the
 // vehicle cases' mounting: 1353 mm, r0 = 0.43 m) carries two patches, each patch's normal force is its own Hertz solution — Johnson's closed form
 // (reference/analytic/hertz_elliptic.hpp) for that patch's curvatures at that patch's normal
 // approach δ_n = −Δz·cos δ_rail — and not a share of one wheel force.

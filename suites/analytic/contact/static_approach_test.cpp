@@ -1,4 +1,4 @@
-// DESIGN §10.3, second half: the model's wheel–rail approach at a static wheel load, through the
+// docs/model.md §10.3, second half: the model's wheel–rail approach at a static wheel load, through the
 // whole per-wheel pipeline (geometry curvatures → Hertz → Eq. (21)), against the closed form
 // δ = G·P^{2/3} of reference/analytic/hertz_elliptic.hpp for the same curvatures.
 #include <algorithm>
@@ -26,7 +26,7 @@ TEST(StaticApproach, VehicleWheelAtItsStaticLoad) {
   const contact::WheelRailPair left(wheel, rail, m, contact::Side::left, mat);
   const contact::WheelRailPair right(wheel, rail, m, contact::Side::right, mat);
   const contact::RigidWheelset ws(left.geometry(), right.geometry());
-  // 1.5 mm off centre: away from the tread's contact jump (DESIGN §7.1 warns against sitting on it).
+  // 1.5 mm off centre: away from the tread's contact jump (docs/model.md §7.1 warns against sitting on it).
   const double y = -1.5e-3;
   const auto st = ws.equilibrium(y, 0.0);
   const double P_static = 7.0e4;  // N, about a CRH380A wheel load

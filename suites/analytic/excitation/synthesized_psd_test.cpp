@@ -1,4 +1,4 @@
-// The synthesized random track's PSD matches its target spectrum (issue 8 must-show, DESIGN §8):
+// The synthesized random track's PSD matches its target spectrum (issue 8 must-show, docs/model.md §8):
 // third-octave band averages of a Welch estimate within 20 % of the target's band mean, and the
 // RMS over the 2–200 m band within 10 % of sqrt(∫_band S dn), for all three spectra and every
 // component. Also: the estimator itself obeys Parseval on a pure harmonic.

@@ -1,4 +1,4 @@
-// DESIGN §10.9: the Welch estimator against closed forms — Parseval on white noise, and the exact
+// docs/model.md §10.9: the Welch estimator against closed forms — Parseval on white noise, and the exact
 // spectrum and variance of a first-order autoregressive (AR(1)) process, sampled against time and
 // against distance (units).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// DESIGN §10.9: Sperling index of pure sinusoids vs the closed forms of
+// docs/model.md §10.9: Sperling index of pure sinusoids vs the closed forms of
 // reference/analytic/sperling_sinusoid.hpp, for every branch of both weightings, both window lengths,
 // integer and non-integer numbers of periods; two sinusoids; filter form vs spectral form.
 #include <gtest/gtest.h>

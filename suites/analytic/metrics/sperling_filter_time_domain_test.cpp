@@ -1,4 +1,4 @@
-// DESIGN §10.9: the time-domain realization of Sperling's weighting B(f) against the closed form of
+// docs/model.md §10.9: the time-domain realization of Sperling's weighting B(f) against the closed form of
 // the filter form for sinusoids, and against the frequency-domain filter form on an in-band multisine.
 #include <gtest/gtest.h>
 

@@ -71,7 +71,7 @@ namespace {
 
 TEST(H0QuarterCar, SperlingOfTheSteadyStateIsThatOfItsSinusoid) {
   // The sprung mass's steady-state acceleration is a sinusoid of amplitude ω²·|Z_s|; a 2 s window
-  // at 4.1667 Hz holds 8.33 periods, so the spectral form reads lower by its leakage (DESIGN §9;
+  // at 4.1667 Hz holds 8.33 periods, so the spectral form reads lower by its leakage (docs/model.md §9;
   // model/metrics/sperling.hpp: at worst 0.941 of the closed form half-way between lines). The
   // closed form (GB 5599, vertical, 0.5–5.9 Hz branch): W = 3.57·(a³·0.325·f²/f)^{0.1}.
   const auto c = load_case(std::string(TTDYN_SOURCE_DIR) + "/suites/cases/H0-quarter-car.toml");

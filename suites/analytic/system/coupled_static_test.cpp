@@ -1,4 +1,4 @@
-// Static state of the car coupled to the track (issue 8, DESIGN §7.3, §6): the V1v-quick case on
+// Static state of the car coupled to the track (issue 8, docs/model.md §7.3, §6): the V1v-quick case on
 // the flexible, equivalent and rigid tracks, through the same coupled system.
 #include <gtest/gtest.h>
 
@@ -103,7 +103,7 @@ TEST(CoupledStatic, RailDeflectionUnderTheWheelsMatchesTheTrackAlone) {
       const double z_alone = alone.rail_motion(2 * k + s, x, v).z;
       // Same static solver and loads: agreement to the iterative solver's tolerance.
       EXPECT_NEAR(z / z_alone, 1.0, 1e-6) << "ws" << k + 1 << " side " << s;
-      // Order of magnitude of DESIGN §10.4 (≈ 1 mm under a 64.7 kN wheel on this track).
+      // Order of magnitude of docs/model.md §10.4 (≈ 1 mm under a 64.7 kN wheel on this track).
       EXPECT_GT(z, 0.5e-3);
       EXPECT_LT(z, 2.0e-3);
       const double z_eq = st.r.wheel_loads[0][k][s] / eq.vertical_stiffness(2 * k + s);

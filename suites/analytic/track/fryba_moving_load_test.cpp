@@ -1,4 +1,4 @@
-// DESIGN §10.6: a constant force moving over the rail alone (hinged ends, no supports) vs Frýba's
+// docs/model.md §10.6: a constant force moving over the rail alone (hinged ends, no supports) vs Frýba's
 // series solution, integrated with the Zhai method as in a run.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// DESIGN §10.5: the track's point receptance from a time-domain simulation shows the
+// docs/model.md §10.5: the track's point receptance from a time-domain simulation shows the
 // pinned–pinned resonance near the Timoshenko frequency of one sleeper span, and the full-track
 // resonance below it.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// DESIGN §6, §10.5: a steady load in the moving window sees the sleepers pass at v/d; once the
+// docs/model.md §6, §10.5: a steady load in the moving window sees the sleepers pass at v/d; once the
 // start transient has decayed the rail deflection under the load is periodic with period d/v.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// DESIGN §10.1, §10.2: the model's modal matrices vs closed forms.
+// docs/model.md §10.1, §10.2: the model's modal matrices vs closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,7 +45,7 @@ TEST(RailModal, TimoshenkoBothBranchesLateralAndVerticalMatchClosedForm) {
 }
 
 TEST(RailModal, PaperMode1000FrequenciesAsInDesign) {
-  // DESIGN §6: 1000th bending modes 1.96 kHz (vertical), 1.05 kHz (lateral), torsion 0.97 kHz,
+  // docs/model.md §6: 1000th bending modes 1.96 kHz (vertical), 1.05 kHz (lateral), torsion 0.97 kHz,
   // shear branches 5.7–14 kHz (quoted to 2–3 digits: 1 % tolerance).
   const RailParameters r;
   const TimoshenkoModalFamily v(r.E, r.G, r.rho, r.A, r.I_vertical, r.kappa_vertical, 420.0, 1000);
@@ -74,7 +74,7 @@ TEST(RailModal, TorsionMatchesStVenantString) {
 }
 
 TEST(RailModal, PinnedPinnedReferenceValues) {
-  // DESIGN §10.5: ≈ 1.13 kHz vertical, ≈ 0.55 kHz lateral at 0.6 m (quoted to 2–3 digits).
+  // docs/model.md §10.5: ≈ 1.13 kHz vertical, ≈ 0.55 kHz lateral at 0.6 m (quoted to 2–3 digits).
   const RailParameters r;
   const double fv = ref::pinned_pinned_frequency_hz(r.E, r.G, r.rho, r.A, r.I_vertical,
                                                     r.kappa_vertical, 0.6);
@@ -99,7 +99,7 @@ TEST(SleeperModal, FreeFreeFrequenciesMatchEulerBeam) {
     // Newton (model) and bisection (reference) roots agree to ~1e-15; 1e-12 leaves margin.
     EXPECT_NEAR(f / r, 1.0, 1e-12) << "elastic mode " << j - 1;
   }
-  // DESIGN §6: first free–free bending mode 169.6 Hz.
+  // docs/model.md §6: first free–free bending mode 169.6 Hz.
   EXPECT_NEAR(m.omega(2) / (2.0 * M_PI), 169.6, 0.1);
 }
 
@@ -135,7 +135,7 @@ TEST(TrackFrequencies, HighestModeIsTheLateralShearBranchAndPaperDtIsStable) {
   d.modes_lateral = d.modes_vertical = d.modes_torsion = 143;  // same density as 1000 on 420 m
   FlexibleTrack t(p, d);
   EXPECT_NE(t.highest_mode_name().find("shear"), std::string::npos) << t.highest_mode_name();
-  // ω·Δt ≈ 1.23 at Δt = 1.4e-5 s (DESIGN §6); must pass, and 2.5e-5 s must be refused.
+  // ω·Δt ≈ 1.23 at Δt = 1.4e-5 s (docs/model.md §6); must pass, and 2.5e-5 s must be refused.
   EXPECT_NEAR(t.highest_omega() * 1.4e-5, 1.23, 0.05);
   EXPECT_NO_THROW(t.check_time_step(1.4e-5));
   EXPECT_THROW(t.check_time_step(2.5e-5), std::invalid_argument);

@@ -1,4 +1,4 @@
-// DESIGN §10.4: static rail deflection under one wheel load per rail vs the Winkler/Zimmermann
+// docs/model.md §10.4: static rail deflection under one wheel load per rail vs the Winkler/Zimmermann
 // beam with the series pad–ballast–subgrade stiffness per spacing as the foundation modulus.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace {
 using namespace ttdyn::track;
 namespace ref = ttdyn::reference;
 
-constexpr double kWheelLoad = 64.7e3;  // N, static wheel load (DESIGN §10.4)
+constexpr double kWheelLoad = 64.7e3;  // N, static wheel load (docs/model.md §10.4)
 
 struct Result {
   double z = 0.0;
@@ -65,7 +65,7 @@ TEST(WinklerStatic, ShearCouplingOffWithinFivePercentBetweenAndOverSleepers) {
             << " mm (" << mid.iterations << " CG it), over sleeper " << over.z * 1e3 << " mm ("
             << over.iterations << " CG it); " << secs << " s for both\n";
   // The discrete support and the flexible sleeper differ from a continuous Winkler foundation by
-  // a few per cent (DESIGN §10.4); the bound is 5 %.
+  // a few per cent (docs/model.md §10.4); the bound is 5 %.
   EXPECT_NEAR(mid.z / w0, 1.0, 0.05);
   EXPECT_NEAR(over.z / w0, 1.0, 0.05);
   // Mid-span is softer than over a sleeper.
@@ -75,7 +75,7 @@ TEST(WinklerStatic, ShearCouplingOffWithinFivePercentBetweenAndOverSleepers) {
 TEST(WinklerStatic, EulerRailOnRigidSleepersAgreesWithinOnePercent) {
   // The Winkler beam is Euler–Bernoulli on a continuous, locally reacting foundation. Taking the
   // model to the same assumptions — rail shear stiffness κGA → ∞ (κ = 1e3) and rigid sleepers
-  // (heave and roll only) — leaves only the discreteness of the supports, which DESIGN §10.4
+  // (heave and roll only) — leaves only the discreteness of the supports, which docs/model.md §10.4
   // puts at ≈ 1 %: assert 1.5 %, with 2000 modes (converged over a sleeper to 0.3 %).
   TrackParameters euler;
   euler.rail.kappa_vertical = 1e3;
@@ -104,7 +104,7 @@ TEST(WinklerStatic, ShearCouplingStiffensTheTrack) {
   std::cout << "[winkler] mid-span, wheelset load: shear off " << off.z * 1e3 << " mm, on "
             << on.z * 1e3 << " mm (" << change * 100.0 << " %); one rail loaded, shear on "
             << one_rail.z * 1e3 << " mm; Winkler " << w0 * 1e3 << " mm\n";
-  // DESIGN §10.4 quotes ≈ −7 %: the shear springs spread the load over more blocks. We assert
+  // docs/model.md §10.4 quotes ≈ −7 %: the shear springs spread the load over more blocks. We assert
   // the sign and a band of −3 … −15 % (the value depends on the block model) and report it.
   EXPECT_LT(change, -0.03);
   EXPECT_GT(change, -0.15);

@@ -51,7 +51,7 @@ TEST(InterCarCurveGeometry, DamperLengthChangeOnR600IsAboutFiftyMillimetres) {
   // (exact to ~1e−12 m here), so 1e−9 m.
   EXPECT_NEAR(L.damper[0].length, closed_form_length(R, -1.2, -0.5 * p.car_body_length, 25.0), 1e-9);
   EXPECT_NEAR(L.damper[1].length, closed_form_length(R, 1.2, -0.5 * p.car_body_length, 25.0), 1e-9);
-  // DESIGN §5's "≈ ±50 mm" is the antisymmetric part, b·2·sin θ ≈ 1.2·25/600 = 50.0 mm; both
+  // docs/model.md §5's "≈ ±50 mm" is the antisymmetric part, b·2·sin θ ≈ 1.2·25/600 = 50.0 mm; both
   // sides also lengthen by ≈ 3.5 mm because the body ends' tangents diverge from the centre line
   // (the closed form above contains both).
   EXPECT_NEAR(0.5 * (dl_left - dl_right), 1.2 * 2.0 * std::sin(12.5 / R), 1e-9);

@@ -1,5 +1,5 @@
-// Integrator order on the full car (DESIGN §10.10, issue 4): the 42-DOF car (with its 14 Maxwell
-// states) at 300 km/h over a single-period vertical sine defect (20 m, 5 mm, both rails; DESIGN §8)
+// Integrator order on the full car (docs/model.md §10.10, issue 4): the 42-DOF car (with its 14 Maxwell
+// states) at 300 km/h over a single-period vertical sine defect (20 m, 5 mm, both rails; docs/model.md §8)
 // on rigid track, integrated by Zhai's method at three Δt; errors against a run at Δt/4 of the
 // finest fall by ≈ 4 per halving.
 #include <gtest/gtest.h>
@@ -78,7 +78,7 @@ void check_second_order(bool sine, double amplitude) {
   std::printf("%s %.0f mm: min wheel load %.1f N\n", sine ? "sine" : "versine", amplitude * 1e3,
               ref.P_min);
   // Second order needs smooth dynamics: a wheel that lifts off (P = 0) makes the force
-  // non-smooth and the order drops (the 5 mm sine does that at its entry kink, DESIGN §8).
+  // non-smooth and the order drops (the 5 mm sine does that at its entry kink, docs/model.md §8).
   ASSERT_GT(ref.P_min, 0.0);
   double e[3][3];
   for (int i = 0; i < 3; ++i) {

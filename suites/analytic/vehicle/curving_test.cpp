@@ -1,4 +1,4 @@
-// Quasi-static curving (DESIGN §4, §10.8): R = 9000 m, 125 mm cant, half-cosine transition; the
+// Quasi-static curving (docs/model.md §4, §10.8): R = 9000 m, 125 mm cant, half-cosine transition; the
 // 42-DOF car run through the transition into the circle on rigid track with the linearised conical
 // contact. At the balance speed v_b = sqrt(g·R·tan φ_se) ≈ 309 km/h the left/right wheel-load
 // difference in the circle is below 1 % of P0 and the car body stays centred on the track; below

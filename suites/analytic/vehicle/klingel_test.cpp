@@ -1,4 +1,4 @@
-// Klingel's kinematic oscillation (DESIGN §10.7): a free wheelset with conical wheels (conicity λ)
+// Klingel's kinematic oscillation (docs/model.md §10.7): a free wheelset with conical wheels (conicity λ)
 // on rigid track, released with a lateral offset at low speed, oscillates along the track with
 // wavelength 2π·sqrt(r0·b0/λ) (issue 4: within 3 %). The wheelset carries its axle load through the
 // linearised conical contact and has the gyroscopic terms of the car's wheelsets.

@@ -1,5 +1,5 @@
 // The car on the profile contact (S1002/UIC60, vehicle mounting) at static equilibrium on rigid
-// tangent track (issue 4, DESIGN §7.3, §10.11): wheel loads sum to the weight and each is P0.
+// tangent track (issue 4, docs/model.md §7.3, §10.11): wheel loads sum to the weight and each is P0.
 #include <gtest/gtest.h>
 
 #include "tools/harness/case/case_file.hpp"
@@ -12,7 +12,7 @@ using namespace ttdyn::harness;
 TEST(VtmRigidStatic, WheelLoadsSumToTheWeightAndEachIsP0) {
   const auto c = load_case(std::string(TTDYN_SOURCE_DIR) + "/suites/cases/VTM-rigid-tangent-quick.toml");
   const auto r = static_vehicle_case(c);
-  // P0 = (Mc + 2Mb + 4Mw)·g/8 from the parameter set (≈ 64.7 kN, DESIGN §4.1).
+  // P0 = (Mc + 2Mb + 4Mw)·g/8 from the parameter set (≈ 64.7 kN, docs/model.md §4.1).
   const double mc = c.tree.number("vehicle.carbody.mass"), mb = c.tree.number("vehicle.bogie.mass"),
                mw = c.tree.number("vehicle.wheelset.mass");
   const double g = 9.81;  // VehicleParameters::gravity default (the set has no gravity key)

@@ -1,5 +1,5 @@
 #pragma once
-// Shared set-ups for the contact tests: the Manchester benchmark mounting of DESIGN §7.1.
+// Shared set-ups for the contact tests: the Manchester benchmark mounting of docs/model.md §7.1.
 #include <string>
 
 #include "model/contact/contact_geometry.hpp"

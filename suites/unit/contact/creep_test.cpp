@@ -1,4 +1,4 @@
-// Kalker coefficients and Shen–Hedrick–Elkins saturation (DESIGN §7.2).
+// Kalker coefficients and Shen–Hedrick–Elkins saturation (docs/model.md §7.2).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@ TEST(Kalker, TableNodesAndInterpolation) {
   EXPECT_NEAR(kalker_coefficients(1.0 / 0.9, 0.25).c23, 1.59, 1e-12);
   EXPECT_NEAR(kalker_coefficients(10.0, 0.5).c33, 0.228, 1e-12);
   EXPECT_NEAR(kalker_coefficients(0.1, 0.25).c33, 8.28, 1e-12);
-  // ν = 0.3 is 0.8·(ν = 0.25) + 0.2·(ν = 0.5) at every node (the cross-check quoted in DESIGN §7.2).
+  // ν = 0.3 is 0.8·(ν = 0.25) + 0.2·(ν = 0.5) at every node (the cross-check quoted in docs/model.md §7.2).
   const auto k = kalker_coefficients(0.3, 0.3);
   EXPECT_NEAR(k.c11, 0.8 * 3.44 + 0.2 * 4.80, 1e-12);
   EXPECT_NEAR(k.c33, 0.8 * 2.96 + 0.2 * 3.72, 1e-12);

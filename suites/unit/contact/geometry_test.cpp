@@ -1,4 +1,4 @@
-// Contact geometry on the Manchester benchmark set-up (DESIGN §7.1): the sanity anchor, the contact
+// Contact geometry on the Manchester benchmark set-up (docs/model.md §7.1): the sanity anchor, the contact
 // jumps, mirror symmetry, displaced and rolled rails, and the coarse search against a brute-force
 // direct scan.
 #include <cmath>
@@ -18,7 +18,7 @@ TEST(ContactGeometry, BenchmarkSanityAnchorCentred) {
   const auto st = ws.equilibrium(0.0, 0.0);
   for (const ContactGeometry* g : {&st.left, &st.right}) {
     ASSERT_TRUE(g->found);
-    // DESIGN §7.1 anchor: "near ±753 mm", "≈ 0.024 rad", "≈ 459.9 mm": one unit of the last quoted
+    // docs/model.md §7.1 anchor: "near ±753 mm", "≈ 0.024 rad", "≈ 459.9 mm": one unit of the last quoted
     // digit (1 mm, 0.001 rad) and half of it for the radius (0.05 mm). Seen: 753.24 mm, 0.02432 rad,
     // 459.907 mm.
     EXPECT_NEAR(g->y, 0.753, 1e-3);
@@ -37,7 +37,7 @@ TEST(ContactGeometry, BenchmarkSanityAnchorCentred) {
 TEST(ContactGeometry, TreadContactJumpsNearTwoTenthsOfAMillimetre) {
   fixtures::BenchmarkPair p;
   const RigidWheelset ws(p.left, p.right);
-  // Shifting the wheelset right, the right wheel's contact jumps from ≈ 753 mm to ≈ 742 mm; DESIGN
+  // Shifting the wheelset right, the right wheel's contact jumps from ≈ 753 mm to ≈ 742 mm; docs/model.md
   // §7.1 places the jump at ≈ 0.2 mm. Locate it to 0.01 mm and accept 0.1…0.3 mm.
   double jump = std::numeric_limits<double>::quiet_NaN();
   for (double y = 0.0; y <= 0.5e-3; y += 1e-5) {
@@ -55,7 +55,7 @@ TEST(ContactGeometry, FlangeTakesOverBetweenSixAndSevenMillimetres) {
   fixtures::BenchmarkPair p;
   const RigidWheelset ws(p.left, p.right);
   // With increasing y the right contact moves toward the flange (its track y decreases, the angle
-  // grows) and jumps onto the flange (δ > 1 rad, DESIGN: δ ≈ 1.2 rad in flange contact).
+  // grows) and jumps onto the flange (δ > 1 rad, docs/model.md §7.2: δ ≈ 1.2 rad in flange contact).
   double previous_y = 1.0, flange_at = std::numeric_limits<double>::quiet_NaN();
   for (double y = 0.5e-3; y <= 8e-3; y += 0.05e-3) {
     const auto st = ws.equilibrium(y, 0.0);
@@ -67,7 +67,7 @@ TEST(ContactGeometry, FlangeTakesOverBetweenSixAndSevenMillimetres) {
     EXPECT_LE(st.right.y, previous_y + 1e-9) << "y = " << y;
     previous_y = st.right.y;
   }
-  // DESIGN §7.1: "the flange takes over at a lateral shift of ≈ 6.5–7 mm". Seen: 6.25 mm, which the
+  // docs/model.md §7.1: "the flange takes over at a lateral shift of ≈ 6.5–7 mm". Seen: 6.25 mm, which the
   // profiles themselves explain: flange face 32.5 mm from the flange back at 10 mm below the taping
   // line (EN 13715) → 712.5 mm, gauge face 10 mm below the rail top → ≈ 718.6 mm: ≈ 6.1 mm of
   // clearance. Accept 6.0–7.0 mm.
@@ -199,7 +199,7 @@ TEST(ContactGeometry, ResultDoesNotDependOnTheCoarseSampling) {
 }
 
 TEST(ContactGeometry, VehicleMountingHasMoreFlangeClearance) {
-  // Vehicle cases: 1353 mm back-to-back and r0 = 0.43 m (DESIGN §7.1, §4.1) leave ≈ 3.5 mm more
+  // Vehicle cases: 1353 mm back-to-back and r0 = 0.43 m (docs/model.md §7.1, §4.1) leave ≈ 3.5 mm more
   // clearance per side than the 1360 mm benchmark set-up.
   Mounting m = fixtures::benchmark_mounting();
   m.flange_back_distance = 1.353;

@@ -1,4 +1,4 @@
-// Multi-point wheel–rail contact on the benchmark profile pair (S1002 on UIC60, DESIGN §7.1), in the
+// Multi-point wheel–rail contact on the benchmark profile pair (S1002 on UIC60, docs/model.md §7.1), in the
 // benchmark mounting (1360 mm) and the vehicle's (1353 mm, r0 = 0.43 m): every penetrating local
 // minimum of the wheel–rail distance is a patch of its own, so the normal force moves continuously
 // across the tread's contact jumps; a wheel carries one patch per penetration the distance shows
@@ -31,7 +31,7 @@ constexpr double kP0 = 64.7e3;
 constexpr double kMaxStep = 0.01 * kP0;
 constexpr double kShiftStep = 1e-5;  // [m] the 0.01 mm of lateral shift
 
-// The vehicle cases' mounting of the same profiles (DESIGN §7.1, §4.1).
+// The vehicle cases' mounting of the same profiles (docs/model.md §7.1, §4.1).
 Mounting vehicle_mounting() {
   Mounting m = fixtures::benchmark_mounting();
   m.flange_back_distance = 1.353;

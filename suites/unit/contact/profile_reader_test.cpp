@@ -1,4 +1,4 @@
-// Profile readers (DESIGN §7.1): the shipped SIMPACK files with their flags applied, the CSV
+// Profile readers (docs/model.md §7.1): the shipped SIMPACK files with their flags applied, the CSV
 // convention header, and bad files refused with file:line and the reason.
 #include <cstdio>
 #include <filesystem>

@@ -1,4 +1,4 @@
-// One wheel on its rail (DESIGN §7.2): normal force, creepages from the relative velocities, force
+// One wheel on its rail (docs/model.md §7.2): normal force, creepages from the relative velocities, force
 // resolution for wheelset and rail, mirror symmetry and displaced-rail equivalences.
 #include <cmath>
 

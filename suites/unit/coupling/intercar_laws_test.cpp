@@ -1,4 +1,4 @@
-// Inter-vehicle connection laws (paper Eqs. (8)–(9), DESIGN §5, §14) and the axial element's
+// Inter-vehicle connection laws (paper Eqs. (8)–(9), docs/model.md §5, §14) and the axial element's
 // force resolution on a two-car geometry with a known lateral offset.
 #include <gtest/gtest.h>
 
@@ -41,7 +41,7 @@ TEST(InterCarDamperLaw, BilinearDampingAndStopWithDampingKeptBeyondTheStop) {
   EXPECT_DOUBLE_EQ(intercar_damper_force(0.0, -0.2, p), -(1.0e5 * 0.1 + 2.0e4 * 0.1));  // high
   EXPECT_DOUBLE_EQ(intercar_damper_force(0.079, 0.0, p), 0.0);                   // inside the stop
   EXPECT_DOUBLE_EQ(intercar_damper_force(-0.090, 0.0, p), -1.0e7 * 0.010);       // on the stop
-  // Eq. (9) as printed drops the damping on the stop; DESIGN §14 keeps it:
+  // Eq. (9) as printed drops the damping on the stop; docs/model.md §14 keeps it:
   EXPECT_DOUBLE_EQ(intercar_damper_force(0.090, 0.05, p), 1.0e7 * 0.010 + 1.0e5 * 0.05);
 }
 

@@ -1,4 +1,4 @@
-// Local defects (DESIGN §8): shape, exact derivative vs finite differences, the slope jump of the
+// Local defects (docs/model.md §8): shape, exact derivative vs finite differences, the slope jump of the
 // single-period sine at its ends, zero outside, both rails, direction.
 #include <gtest/gtest.h>
 
@@ -48,11 +48,11 @@ TEST(LocalDefect, ExactDerivativeMatchesCentralDifference) {
 
 TEST(LocalDefect, SineHasTheSlopeJumpOfDesign8AtBothEnds) {
   const ex::LocalDefect d(v1(ex::DefectShape::sine));
-  const double jump = 2.0 * M_PI * 0.010 / 20.0;  // 2πA/L = 3.14 mrad (DESIGN §8)
+  const double jump = 2.0 * M_PI * 0.010 / 20.0;  // 2πA/L = 3.14 mrad (docs/model.md §8)
   EXPECT_NEAR(jump, 3.1416e-3, 1e-7);
   EXPECT_NEAR(d.dz_ds(100.0) - d.dz_ds(100.0 - 1e-9), jump, 1e-12);  // entry: 0 → +2πA/L
   EXPECT_NEAR(d.dz_ds(120.0) - d.dz_ds(120.0 + 1e-9), jump, 1e-12);  // exit: +2πA/L → 0
-  // At 300 km/h that is the vertical velocity step of DESIGN §8: 0.26 m/s.
+  // At 300 km/h that is the vertical velocity step of docs/model.md §8: 0.26 m/s.
   EXPECT_NEAR(jump * 300.0 / 3.6, 0.26, 0.005);
 }
 

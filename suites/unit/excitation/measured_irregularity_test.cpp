@@ -1,4 +1,4 @@
-// Measured irregularity files (DESIGN §8): units, conversion from mm, and every malformed file
+// Measured irregularity files (docs/model.md §8): units, conversion from mm, and every malformed file
 // refused with an InputError naming file:line and the column; the in-memory data's Hermite table.
 #include <gtest/gtest.h>
 

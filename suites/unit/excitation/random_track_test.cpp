@@ -1,4 +1,4 @@
-// Random-track synthesis (DESIGN §8): seeded phases fixed by the standard's generator, the table
+// Random-track synthesis (docs/model.md §8): seeded phases fixed by the standard's generator, the table
 // against the direct trigonometric series (at nodes and between them, with the Hermite error
 // bound), determinism, the per-rail sign convention, periodicity, and parameter checks.
 #include <gtest/gtest.h>

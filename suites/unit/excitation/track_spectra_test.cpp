@@ -1,4 +1,4 @@
-// Spectra (DESIGN §8): units (published → SI in one place), continuity of the Chinese piecewise
+// Spectra (docs/model.md §8): units (published → SI in one place), continuity of the Chinese piecewise
 // fits at their break points within the published rounding, band integrals against closed forms
 // computed here independently of the model's quadrature, the German Ω → n conversion and the
 // cross-level angle → rail-height factor.

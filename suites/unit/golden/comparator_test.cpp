@@ -1,4 +1,4 @@
-// Golden comparator on synthetic signals (DESIGN §11, issue 2): every norm passes an identical
+// Golden comparator on synthetic signals (docs/model.md §11, issue 2): every norm passes an identical
 // signal and fails the defect it exists to catch, with a message that names the case, channel,
 // norm and the worst sample.
 #include <gmock/gmock.h>

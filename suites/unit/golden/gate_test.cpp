@@ -1,4 +1,4 @@
-// The gate end to end on the harness's smoke case H0-quarter-car (DESIGN §11 "the gate must be
+// The gate end to end on the harness's smoke case H0-quarter-car (docs/model.md §11 "the gate must be
 // shown to work"): a golden folder written from a run passes a rerun (bit-identical by the house
 // determinism rule), and a 1 % change of a stiffness or a mass fails it, leaving a diff CSV and an
 // overlay figure. Uses a scratch golden root, never the committed golden/ folder.

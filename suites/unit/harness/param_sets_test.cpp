@@ -16,7 +16,7 @@ TEST(ParamSets, IntercarLoadsWithEveryKeyReadAndItsEstimateFlag) {
   const auto tree = ParamTree::from_file(params_dir + "crh380a-intercar.toml", "intercar");
   const auto p = load_intercar_parameters(tree);
   EXPECT_NO_THROW(tree.require_all_used());
-  // DESIGN §5: pivots 0.6 m inside each end, 0.5 m gap → 1.7 m between pivots.
+  // docs/model.md §5: pivots 0.6 m inside each end, 0.5 m gap → 1.7 m between pivots.
   EXPECT_NEAR(p.car_centre_spacing - p.car_body_length + 2.0 * p.coupler.pivot_inset, 1.7, 1e-12);
   EXPECT_NE(tree.entries().at("intercar.coupler.slack").provenance.find("ESTIMATES"),
             std::string::npos);

@@ -1,4 +1,4 @@
-// Zhai explicit integrator (DESIGN §8, §10.10): order, energy, stability limit.
+// Zhai explicit integrator (docs/model.md §8, §10.10): order, energy, stability limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,7 +66,7 @@ TEST(ZhaiStability, LimitIsTwoUndampedAndLowerWithDamping) {
   EXPECT_NEAR(stability_limit_omega_dt(0.0), 2.0, 1e-6);
   const double l2 = stability_limit_omega_dt(0.02);
   EXPECT_LT(l2, 2.0);
-  EXPECT_NEAR(l2, 1.92, 0.02);  // DESIGN §8: 1.92 with 2 % damping
+  EXPECT_NEAR(l2, 1.92, 0.02);  // docs/model.md §8: 1.92 with 2 % damping
   EXPECT_LT(stability_limit_omega_dt(0.1), l2);
 }
 

@@ -1,4 +1,4 @@
-// Zero-phase Butterworth low-pass (DESIGN §9: forces filtered at 20 Hz before Q/P and ΔP/P̄).
+// Zero-phase Butterworth low-pass (docs/model.md §9: forces filtered at 20 Hz before Q/P and ΔP/P̄).
 #include <gtest/gtest.h>
 
 #include <algorithm>

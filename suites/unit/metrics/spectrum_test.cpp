@@ -1,4 +1,4 @@
-// Amplitude spectrum convention and Welch PSD (DESIGN §9, §10.9): what the numbers mean.
+// Amplitude spectrum convention and Welch PSD (docs/model.md §9, §10.9): what the numbers mean.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -133,7 +133,7 @@ TEST(WelchPsd, SegmentLengthFromSeconds) {
   EXPECT_THROW(segment_samples_for(0.0, 0.005, 500), std::invalid_argument);
 }
 
-// Same input, same bits (DESIGN: determinism).
+// Same input, same bits (docs/model.md §8, determinism).
 TEST(WelchPsd, Deterministic) {
   const auto x = white_noise(1.0, 5000, 3);
   const auto a = welch_psd(x, 0.01, {512, 0.5});

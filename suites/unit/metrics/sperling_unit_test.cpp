@@ -1,4 +1,4 @@
-// Sperling index: band, branch edges, windows and argument checks (DESIGN §9). The closed-form
+// Sperling index: band, branch edges, windows and argument checks (docs/model.md §9). The closed-form
 // comparisons are in suites/analytic/metrics.
 #include <gtest/gtest.h>
 

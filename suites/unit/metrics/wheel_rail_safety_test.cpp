@@ -1,4 +1,4 @@
-// Derailment coefficient Q/P and wheel-load reduction ΔP/P̄ (DESIGN §9) on synthetic force histories
+// Derailment coefficient Q/P and wheel-load reduction ΔP/P̄ (docs/model.md §9) on synthetic force histories
 // whose maxima are known by construction.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The coupled car–track system (model/system/coupled_train_track.hpp; VTM = its one-car formation): no allocation per
 // integrator step, bit-identical repeated runs, the rigid track reproducing the car alone, and the
-// load points placed in the window as DESIGN §6 asks. This file replaces the global operator new
+// load points placed in the window as docs/model.md §6 asks. This file replaces the global operator new
 // of unit_system with a counting one (read only around the calls under test).
 #include <vector>
 #include <atomic>
@@ -96,7 +96,7 @@ TEST(CoupledSystem, RigidTrackReproducesTheCarAlone) {
   for (Eigen::Index i = 0; i < coupled.size(); ++i) EXPECT_EQ(coupled[i], integ.x()[i]) << i;
 }
 
-// Placement (DESIGN §6): the leading wheelset front_clearance behind the window front, the
+// Placement (docs/model.md §6): the leading wheelset front_clearance behind the window front, the
 // wheelsets at the car's axle spacing, and a window too short for 60 m at the rear refused.
 TEST(CoupledSystem, LoadPointsFollowThePlacementRule) {
   auto s = setup("flexible", "V1v-quick.toml");

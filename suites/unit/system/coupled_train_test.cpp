@@ -173,7 +173,7 @@ TEST(CoupledTrain, ThreadCountDoesNotChangeABit) {
   EXPECT_GT(x1.cwiseAbs().maxCoeff(), 1e-4);  // the defect moved the train (mm)
 }
 
-// The window must hold the train and both clearances (DESIGN §6); the message says how long.
+// The window must hold the train and both clearances (docs/model.md §6); the message says how long.
 TEST(CoupledTrain, WindowTooShortForTheTrainIsRefused) {
   auto c = ttm_case();
   c.tree.set("track.window_length", "300.0");

@@ -1,5 +1,5 @@
 // The flexible track as a dynamic system: static equilibrium, load mapping, the convective pad
-// rate, the moving window with its ring, and allocation-free stepping (DESIGN §6, §13).
+// rate, the moving window with its ring, and allocation-free stepping (docs/model.md §6, §13).
 #include <vector>
 #include <gtest/gtest.h>
 
@@ -46,7 +46,7 @@ TEST(FlexibleTrack, StaticEquilibriumHasZeroAccelerations) {
   EXPECT_GT(m.z, 0.0);
   EXPECT_GT(m.y, 0.0);
   // A lateral force at the torsion centre, resisted at the foot 0.082 m below, tilts the head
-  // toward the force: φ > 0 about x (axes of DESIGN §3; the right rail is pushed the other way).
+  // toward the force: φ > 0 about x (axes of docs/model.md §3; the right rail is pushed the other way).
   EXPECT_GT(m.phi, 0.0);
   EXPECT_LT(t.rail_motion(1, x, v).phi, 0.0);
   // Total vertical pad force on the left rail balances the two left loads (114.7 kN). The sum
@@ -78,7 +78,7 @@ TEST(FlexibleTrack, RailAloneMatchesSimplySupportedTimoshenkoBeam) {
 }
 
 TEST(FlexibleTrack, ConvectivePadRateIsMinusSpeedTimesSlope) {
-  // DESIGN §6: at 350 km/h under a static wheel the convective rate is ≈ 0.05 m/s, ≈ 2.7 kN per
+  // docs/model.md §6: at 350 km/h under a static wheel the convective rate is ≈ 0.05 m/s, ≈ 2.7 kN per
   // seat through C_pv = 50 kN·s/m. Compare the pad forces with and without the train speed.
   TrackParameters p;
   TrackDiscretization d = small_window();

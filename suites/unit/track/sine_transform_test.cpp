@@ -1,4 +1,4 @@
-// Fast (FFT) vs direct shifted sine transforms (DESIGN §6): random inputs, any offset, mode counts
+// Fast (FFT) vs direct shifted sine transforms (docs/model.md §6): random inputs, any offset, mode counts
 // below, at and above the sleeper count (aliasing), N = 250…2000.
 #include <gtest/gtest.h>
 

@@ -25,7 +25,7 @@ TEST(EquivalentTrack, StaticStiffnessEqualsTheFlexibleTracksAndMassIs155kg) {
   auto eq = make_track(TrackOption::equivalent, p, d);
   eq->set_load_points({{Rail::left, 60.0}, {Rail::right, 60.0}});
   auto& e = static_cast<EquivalentTrack&>(*eq);
-  EXPECT_NEAR(e.mass(), 155.0, 1.0);  // DESIGN §6: ≈ 155 kg
+  EXPECT_NEAR(e.mass(), 155.0, 1.0);  // docs/model.md §6: ≈ 155 kg
   // Flexible compliance under unit vertical loads on both rails (a wheelset), over a sleeper and
   // mid-span.
   double c = 0.0;

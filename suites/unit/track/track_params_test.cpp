@@ -1,4 +1,4 @@
-// The ballast-track-chn60 parameter set and its loader (DESIGN §6).
+// The ballast-track-chn60 parameter set and its loader (docs/model.md §6).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -15,7 +15,7 @@ TEST(TrackParams, SetLoadsCompletelyAndEqualsTheDesignValues) {
       harness::track_parameter_set_path("ballast-track-chn60"), "track_structure");
   const track::TrackParameters p = harness::load_track_parameters(tree);
   EXPECT_NO_THROW(tree.require_all_used());
-  // The struct's defaults are DESIGN §6 too; the file must agree with them exactly.
+  // The struct's defaults are docs/model.md §6 too; the file must agree with them exactly.
   const track::TrackParameters d;
   EXPECT_EQ(p.rail.E, d.rail.E);
   EXPECT_EQ(p.rail.I_vertical, 3.217e-5);

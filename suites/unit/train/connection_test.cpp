@@ -1,4 +1,4 @@
-// The inter-car connection set (DESIGN §5): coupler + L/R inter-vehicle dampers + diaphragm
+// The inter-car connection set (docs/model.md §5): coupler + L/R inter-vehicle dampers + diaphragm
 // between two car bodies, evaluated in the front body's frame.
 #include <gtest/gtest.h>
 

@@ -29,7 +29,7 @@ inline coupling::InterCarParameters inert_intercar() {
   return p;
 }
 
-// One period of a sine, z or y = A·sin(2π(s − s0)/L) on [s0, s0 + L], on both rails (DESIGN §8).
+// One period of a sine, z or y = A·sin(2π(s − s0)/L) on [s0, s0 + L], on both rails (docs/model.md §8).
 class SineDefect final : public vehicle::RailIrregularity {
  public:
   SineDefect(double s0, double length, double vertical, double lateral)

@@ -1,4 +1,4 @@
-// The train (DESIGN §5, §9): N cars in one state, connections applied via external loads;
+// The train (docs/model.md §5, §9): N cars in one state, connections applied via external loads;
 // static equilibrium, VTM reproduction with inert connections, mirror symmetry.
 #include <gtest/gtest.h>
 
@@ -42,7 +42,7 @@ TEST(Train, AtRestOnLevelTangentTheConnectionsCarryNothingAndWheelLoadsAreSingle
   const TrainStaticResult r = solve_train_static(train);
   ASSERT_TRUE(r.converged);
   const double W = train.car(0).weight();
-  // DESIGN §5 must-show: below 1e−6 of a car's weight.
+  // docs/model.md §5 must-show: below 1e−6 of a car's weight.
   EXPECT_LE(r.max_connection_force, 1e-6 * W);
   EXPECT_LE(r.max_relative_residual, 1e-9);
   for (int k = 0; k < train.connections(); ++k) {

@@ -1,4 +1,4 @@
-// Track alignment (DESIGN §3, §4): curvature and cant of tangent / transition / circle, signs,
+// Track alignment (docs/model.md §3, §4): curvature and cant of tangent / transition / circle, signs,
 // derivatives, heading, relative frames, the linear-ramp cant-rate jumps.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@ namespace {
 
 using namespace ttdyn::track;
 
-// DESIGN §9 V4: 200 m tangent, 490 m transition, R = 9000 m × 400 m with 125 mm cant, 490 m, 200 m.
+// docs/model.md §9 V4: 200 m tangent, 490 m transition, R = 9000 m × 400 m with 125 mm cant, 490 m, 200 m.
 Alignment v4(RampShape ramp = RampShape::half_cosine, CurveHand hand = CurveHand::right) {
   return Alignment({{SegmentKind::tangent, 200.0},
                     {SegmentKind::transition, 490.0},
@@ -68,7 +68,7 @@ TEST(Alignment, HeadingThroughTheCurve) {
 }
 
 TEST(Alignment, RelativeFrameOfABogieOnATightCurve) {
-  // DESIGN §4: 8.75 m ahead on R = 600 m the frame is ≈ 64 mm to the side and yawed 14.6 mrad.
+  // docs/model.md §4: 8.75 m ahead on R = 600 m the frame is ≈ 64 mm to the side and yawed 14.6 mrad.
   const Alignment a({{SegmentKind::tangent, 100.0}, {SegmentKind::circle, 300.0, 600.0, 0.1}});
   const auto r = a.relative(200.0, 208.75);
   EXPECT_NEAR(r.yaw, 8.75 / 600.0, 1e-12);

@@ -1,5 +1,5 @@
-// The assembled car (DESIGN §4): 42 DOF + Maxwell states, static equilibrium (§7.3, §10.11),
-// the Zhai time-step limit of the linearised car (§8).
+// The assembled car (docs/model.md §4): 42 DOF + Maxwell states, static equilibrium (docs/model.md §7.3, §10.11),
+// the Zhai time-step limit of the linearised car (docs/model.md §8).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,7 +111,7 @@ TEST(Car, StaticEquilibriumOnTheCantedCurveAtTheBalanceSpeed) {
 }
 
 TEST(Car, ZhaiStepLimitOfTheLinearisedCarIsSharp) {
-  // The limit from the linearised car's amplification matrix (DESIGN §8): 0.9× the limit stays
+  // The limit from the linearised car's amplification matrix (docs/model.md §8): 0.9× the limit stays
   // bounded, 1.1× diverges — shown by integrating the full (nonlinear) car from a small offset.
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));

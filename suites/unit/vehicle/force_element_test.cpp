@@ -1,4 +1,4 @@
-// Force elements between two free bodies (DESIGN §4): equal and opposite forces, moments ρ′ × f at
+// Force elements between two free bodies (docs/model.md §4): equal and opposite forces, moments ρ′ × f at
 // the rotated attachment points, conservation of momentum, geometric stiffness of a preload, and
 // the frame rotation between bodies at different track positions.
 #include <gtest/gtest.h>
@@ -110,7 +110,7 @@ TEST(ForceElement, FreeBodiesKeepTheirLinearMomentum) {
 TEST(ForceElement, PreloadAtTheRotatedPointGivesTheGeometricStiffness) {
   // A body carried by a spring whose top is h below its CG (z down: ρ_z = +h) with preload W:
   // rolling by φ moves the point laterally by −h·φ, so the preload's moment is +W·h·φ
-  // (destabilising, the inverted-pendulum term M·g·h of DESIGN §4, ≈ 0.2 MN·m/rad for the car
+  // (destabilising, the inverted-pendulum term M·g·h of docs/model.md §4, ≈ 0.2 MN·m/rad for the car
   // body on its air springs).
   const double W = 1e5, h = 0.52, phi = 1e-3;
   SpringDamper s;

@@ -1,5 +1,5 @@
 // Bilinear damper (paper Eqs. (4), (6), (7)) and bump-stop (Eq. (5), table form) laws on both
-// sides of their break points (DESIGN §4).
+// sides of their break points (docs/model.md §4).
 #include <gtest/gtest.h>
 
 #include "model/vehicle/force_laws.hpp"

@@ -1,4 +1,4 @@
-// The crh380a parameter set and its loader (DESIGN §4.1).
+// The crh380a parameter set and its loader (docs/model.md §4.1).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -32,9 +32,9 @@ TEST(VehicleParams, Crh380aValuesOfDesign41) {
   ASSERT_EQ(p.bump_stop.deflection_beyond.size(), 5u);
   EXPECT_NEAR(p.bump_stop.deflection_beyond.back(), 0.028, 1e-15);  // 48 mm − 20 mm
   EXPECT_TRUE(p.maxwell_dampers);
-  // P0 = (Mc + 2Mb + 4Mw)·g/8 = 64.7 kN (DESIGN §4.1), to the 3 digits given.
+  // P0 = (Mc + 2Mb + 4Mw)·g/8 = 64.7 kN (docs/model.md §4.1), to the 3 digits given.
   EXPECT_NEAR(p.static_wheel_load(), 64.7e3, 0.05e3);
-  // The yaw damper's relaxation time C1/K_s = 0.28 s quoted in DESIGN §4.
+  // The yaw damper's relaxation time C1/K_s = 0.28 s quoted in docs/model.md §4.
   EXPECT_NEAR(p.yaw_damper.c1 / p.yaw_damper.series_stiffness, 0.278, 0.001);
 }
 

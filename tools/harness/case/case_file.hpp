@@ -5,7 +5,7 @@
 // slot name overriding single keys of the set. Then the variant's settings (if one is asked for)
 // and the --set / --scale overrides are applied, in that order.
 //
-// Variants (DESIGN §11 "one folder per case variant"): a case file may declare
+// Variants (docs/model.md §11 "one folder per case variant"): a case file may declare
 //   [variants.<name>]
 //   description = "…"
 //   set = ["track.model=equivalent", …]   # the same key=value form as --set

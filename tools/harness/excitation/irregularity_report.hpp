@@ -2,7 +2,7 @@
 // The spectral audit of an irregularity sample (synthesized or measured): RMS of each component,
 // Welch PSD (welch_psd.hpp) averaged in third-octave bands, and — given a target spectrum — the
 // ratio estimate/target per band and the RMS against sqrt(∫_band S dn). Used by
-// `ttdyn irregularity` and by the excitation tests (DESIGN §8: "the synthesized sample's PSD must
+// `ttdyn irregularity` and by the excitation tests (docs/model.md §8: "the synthesized sample's PSD must
 // match the target within a stated tolerance").
 #include <array>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Reading measured irregularity files (DESIGN §8) into model::excitation data.
+// Reading measured irregularity files (docs/model.md §8) into model::excitation data.
 //
 // Format: CSV, '#' lines are comments, first other line is the header, one column per field as
 // name[unit]. Required columns (any order, each exactly once):
@@ -9,7 +9,7 @@
 // m (or mm for the irregularity columns, converted ×1e-3), a row with the wrong number of fields,
 // a value that is not a finite number, or a distance that does not increase strictly is refused
 // with an InputError "file:line: column: what".
-// Signs as in DESIGN §3: vertical + = dip (z down), lateral + = to the right.
+// Signs as in docs/model.md §3: vertical + = dip (z down), lateral + = to the right.
 #include <string>
 
 #include "model/excitation/measured_irregularity.hpp"

@@ -41,7 +41,7 @@ std::string random_track_csv_text(const ex::RandomTrack& track, const std::strin
       "(period {:g} m)\n"
       "# z down: vertical + = dip; y right: lateral + = right. cross_level = z_R − z_L (+ = left "
       "rail high){}; gauge = y_R − y_L (+ = wider)\n"
-      "# rails: z_L/R = vertical_profile ∓ cross_level/2, y_L/R = alignment ∓ gauge/2 (DESIGN §8)\n",
+      "# rails: z_L/R = vertical_profile ∓ cross_level/2, y_L/R = alignment ∓ gauge/2 (docs/model.md §8)\n",
       spectrum_name, st.seed, st.min_wavelength, st.max_wavelength, st.ds, st.length, track.period(),
       german ? ", = 2b·θ_c with b = 0.75 m of the German cross-level angle θ_c" : "");
   return header + channel_csv_text(t);

@@ -1,5 +1,5 @@
 #pragma once
-// The gate for one case (DESIGN §11): load it (with --set/--scale overrides), run it, compare with
+// The gate for one case (docs/model.md §11): load it (with --set/--scale overrides), run it, compare with
 // golden/<case-id>/, and on failure write under <out>/check/<case-id>/ a diff CSV
 // (<channel>.diff.csv: abscissa, golden, new, diff) and an overlay figure (<channel>.overlay.*)
 // for every failed channel. Shared by `ttdyn check`, `ttdyn report` and the Boost.Test

@@ -1,5 +1,5 @@
 #pragma once
-// A golden folder golden/<case-id>/ = manifest.toml + series.csv + metrics.csv (DESIGN §11):
+// A golden folder golden/<case-id>/ = manifest.toml + series.csv + metrics.csv (docs/model.md §11):
 // reading it, comparing a new run against it, and writing it (`ttdyn golden update`).
 //
 // Default tolerances written for a channel that has none yet (decided here, justified):

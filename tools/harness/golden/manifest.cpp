@@ -218,7 +218,7 @@ GoldenManifest read_manifest(const std::string& path) {
 std::string manifest_text(const GoldenManifest& m) {
   const auto& i = m.info;
   std::string s;
-  s += "# Golden outputs of one verification case (DESIGN §11). Written by `ttdyn golden update`;\n"
+  s += "# Golden outputs of one verification case (docs/model.md §11). Written by `ttdyn golden update`;\n"
        "# tolerances may be edited by hand and are kept by the next update for channels that\n"
        "# still exist. Review changes to this folder like code.\n";
   s += "[golden]\n";

@@ -1,6 +1,6 @@
 #pragma once
 // golden/<case-id>/manifest.toml: provenance of a golden folder and the tolerance of every
-// channel and metric it gates (DESIGN §11). Example:
+// channel and metric it gates (docs/model.md §11). Example:
 //
 //   [golden]
 //   case = "H0-quarter-car"

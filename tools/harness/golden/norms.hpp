@@ -1,5 +1,5 @@
 #pragma once
-// Comparison norms of the golden gate (DESIGN §11) and the result of one check.
+// Comparison norms of the golden gate (docs/model.md §11) and the result of one check.
 //
 // Each channel of a golden folder carries one or more (norm, tolerance) pairs in its manifest.
 // With g = golden samples, n = new samples, d = n − g:

@@ -1,5 +1,5 @@
 #pragma once
-// Channel tables as CSV: a header of name[unit] fields, values as %.10e (DESIGN §11).
+// Channel tables as CSV: a header of name[unit] fields, values as %.10e (docs/model.md §11).
 // Reading uses fast-cpp-csv-parser's line reader; a malformed file is refused with file:line.
 #include <string>
 

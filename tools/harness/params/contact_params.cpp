@@ -43,7 +43,7 @@ contact::ContactParameters load_contact_parameters(const ParamTree& t, const std
   s.search.wheel_sample_spacing = num("search.wheel_sample_spacing", Range::between(1e-7, 1e-3));
   s.search.rail_sample_spacing = num("search.rail_sample_spacing", Range::between(1e-7, 1e-3));
 
-  // G_m is an input of its own (DESIGN §7.2) but must be the shear modulus of E and ν.
+  // G_m is an input of its own (docs/model.md §7.2) but must be the shear modulus of E and ν.
   const double g_from_e = s.material.youngs_modulus / (2.0 * (1.0 + s.material.poisson_ratio));
   if (std::abs(s.material.shear_modulus / g_from_e - 1.0) > 0.02)
     throw InputError(fmt::format("{}: {}: G_m = {} Pa differs from E/(2(1+nu)) = {} Pa by more "

@@ -1,5 +1,5 @@
 #pragma once
-// Loads the inter-vehicle connection set (slot `intercar`, DESIGN §5) from a resolved tree.
+// Loads the inter-vehicle connection set (slot `intercar`, docs/model.md §5) from a resolved tree.
 #include <string>
 
 #include "model/coupling/intercar_parameters.hpp"

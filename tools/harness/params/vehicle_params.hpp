@@ -1,5 +1,5 @@
 #pragma once
-// Loader of the vehicle parameter set (DESIGN §4.1) from the resolved parameter tree. Keys are
+// Loader of the vehicle parameter set (docs/model.md §4.1) from the resolved parameter tree. Keys are
 // read under `prefix` (the case slot, "vehicle"); every key of the set is read, so ParamTree's
 // unknown-key check catches typos.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Profile file readers (DESIGN §7.1). File I/O is the harness's job; the model gets the points.
+// Profile file readers (docs/model.md §7.1). File I/O is the harness's job; the model gets the points.
 //
 // Supported formats:
 //  * SIMPACK .prw (wheel) / .prr (rail): the `spline.begin … point.begin … point.end` block. The

@@ -1,6 +1,6 @@
 #pragma once
 // Reads the JUnit XML that `ctest --output-junit FILE` writes, so the quick audit's report lists the
-// unit and analytic checks (closed-form sub-checks of DESIGN §10) beside the golden-case checks.
+// unit and analytic checks (closed-form sub-checks of docs/model.md §10) beside the golden-case checks.
 #include <string>
 #include <vector>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The HTML report (reports/out/index.html): every check with its value, tolerance and verdict,
 // every figure (PNG inline, SVG linked, paths relative to the index), notes, and "paper claims"
-// tables (claim, paper value, our value, holds / does not hold — DESIGN §9: a claim that fails is
+// tables (claim, paper value, our value, holds / does not hold — docs/model.md §9: a claim that fails is
 // shown, never hidden). The caller collects the content; this only lays it out.
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Figure builders for the evaluation metrics (DESIGN §9; Figs. 11–15 of the paper): a PSD on log–log
+// Figure builders for the evaluation metrics (docs/model.md §9; Figs. 11–15 of the paper): a PSD on log–log
 // axes, and a metric (Sperling index, Q/P, ΔP/P̄) against speed with an optional limit line. They
 // only build ttdyn::harness::Figure values; write_figure() (figure.hpp) draws them.
 #include <optional>

@@ -55,7 +55,7 @@ Report track_receptance_section(const std::string& out_dir) {
     }
     fig.series.push_back(s);
     if (v.pos != track::ReceptancePosition::midspan) continue;
-    // DESIGN §10.5: the mid-span receptance peaks slightly above the Timoshenko pinned–pinned
+    // docs/model.md §10.5: the mid-span receptance peaks slightly above the Timoshenko pinned–pinned
     // frequency over the spacing; the check allows +0 … +10 % (−2 % for the 5 Hz frequency grid).
     const bool vert = v.dir == track::ReceptanceDirection::vertical;
     const double fpp = reference::pinned_pinned_frequency_hz(
@@ -74,7 +74,7 @@ Report track_receptance_section(const std::string& out_dir) {
   const auto files = write_figure(fig, out_dir + "/track");
   r.figures.push_back(FigureRef{fig.title, files.png, files.svg,
                                 "60 m window, two rail modes per sleeper spacing, Δt = 1.4e-5 s; "
-                                "the mid-span curve shows the pinned–pinned resonance (DESIGN §10.5)"});
+                                "the mid-span curve shows the pinned–pinned resonance (docs/model.md §10.5)"});
   return r;
 }
 

@@ -162,7 +162,7 @@ Report v1_track_comparison_section(const std::string& out_dir, const std::string
       "Ling et al. §3: \"the vertical displacement calculated by HSTTSD is a little larger\", "
       "\"the relative errors [of the wheel/rail forces] are approximately 10 %\" — HSTTSD's flexible "
       "track against SIMPACK's simplified one; here the same model on the flexible vs the "
-      "equivalent single-layer track (DESIGN §6), from the golden series";
+      "equivalent single-layer track (docs/model.md §6), from the golden series";
   const std::string figure_dir = (fs::path(out_dir) / "v1").string();
   // The figures show the longest tier whose four sine-defect golden series all exist.
   auto sine_pair_exists = [&](const std::string& tier) {

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's verification case V1 in the report (paper §3, Figs. 9–10; DESIGN §9): the car over
+// The paper's verification case V1 in the report (paper §3, Figs. 9–10; docs/model.md §9): the car over
 // the 20 m / 10 mm sine defect at 300 km/h on the flexible three-layer track against the equivalent
 // single-layer track, drawn from the reviewed golden series of V1v-<tier>, V1l-<tier> and their
 // `@equivalent` variants (the quick check asserts that a new run reproduces those series within
@@ -8,7 +8,7 @@
 //   Figs. 9a/10a: the flexible track's wheelset displacements are slightly larger;
 //   Figs. 9b/10b: its wheel–rail forces are larger by about 10 %.
 // Forces are compared raw and 30 Hz low-passed (zero-phase): the raw peaks of the single-period
-// sine come from its slope jumps at both ends (DESIGN §8) and are Δt-sensitive.
+// sine come from its slope jumps at both ends (docs/model.md §8) and are Δt-sensitive.
 #include <string>
 #include <vector>
 

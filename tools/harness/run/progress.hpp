@@ -1,5 +1,5 @@
 #pragma once
-// Progress display of long runs (DESIGN §12): on a terminal (stderr is a tty) one line, rewritten
+// Progress display of long runs (docs/model.md §12): on a terminal (stderr is a tty) one line, rewritten
 // in place with '\r' at most ~4 times a second — simulated distance, steps/s, ETA; silent when
 // stderr is not a terminal (CI, pipes, files), so logs and golden runs stay clean. update() is
 // called every step: it reads the clock only every `check_every` steps and formats into a fixed

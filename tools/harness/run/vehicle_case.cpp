@@ -80,7 +80,7 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   const std::string track_model = t.text("track.model", {"rigid", "equivalent", "flexible"});
   s->track_option = track::parse_track_option(track_model, "track.model");
   // Track keys are read whatever the model, so that `--set track.model=rigid` on a flexible case
-  // does not leave them unread. Defaults: DESIGN §6 (paper window and modes, placement).
+  // does not leave them unread. Defaults: docs/model.md §6 (paper window and modes, placement).
   track::TrackDiscretization disc;
   disc.window_length = t.number_or("track.window_length", disc.window_length, Range::positive());
   disc.modes_lateral = static_cast<int>(t.integer_or("track.modes_lateral", disc.modes_lateral, Range::positive()));
@@ -125,7 +125,7 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
                                  "intercar = \"crh380a-intercar\" to [parameter_sets]",
                                  t.where("formation.cars"), s->cars));
   // Car-loop threads (OpenMP; results do not depend on it): run.threads, else OMP_NUM_THREADS,
-  // else 1 (the machine may be shared; DESIGN §13 asks for one-core numbers).
+  // else 1 (the machine may be shared; docs/model.md §13 asks for one-core numbers).
   if (t.has("run.threads")) {
     s->threads = static_cast<int>(t.integer("run.threads", Range::between(1, 256)));
   } else if (const char* env = std::getenv("OMP_NUM_THREADS"); env && std::atoi(env) > 0) {
@@ -267,7 +267,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
 
   const long steps = std::lround(s->distance / s->speed / s->dt);
   const long every = std::max(1L, std::lround(1.0 / (s->rate * s->dt)));
-  // Channels: car1 … carN with the car's own names (DESIGN §3), then the rail motion under every
+  // Channels: car1 … carN with the car's own names (docs/model.md §3), then the rail motion under every
   // wheelset (numbered over the train: car k's wheelset j is ws 4(k−1)+j), then the inter-car
   // connections k = 1 … N−1 (between car k and car k+1).
   std::vector<vehicle::CarChannels> channels;

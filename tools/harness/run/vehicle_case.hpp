@@ -1,8 +1,8 @@
 #pragma once
 // case.kind = "vehicle": a formation of N cars of the `vehicle` set (formation.cars; 1 = VTM, the
 // default; 8 = the paper's TTM) joined by the `intercar` connection set, on the profile-based
-// wheel–rail contact (DESIGN §4, §5, §7), coupled to the rigid, equivalent or flexible track
-// (track.model; DESIGN §6) by model/system/coupled_train_track.hpp — one code path for VTM and
+// wheel–rail contact (docs/model.md §4, §5, §7), coupled to the rigid, equivalent or flexible track
+// (track.model; docs/model.md §6) by model/system/coupled_train_track.hpp — one code path for VTM and
 // TTM. Keys: suites/cases/README.md, sections "vehicle" and "formation".
 #include <array>
 #include <memory>
@@ -74,7 +74,7 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c);
 // The coupled static options the runner uses for this setup (the same for every formation).
 system::CoupledStaticOptions static_options(const VehicleSetup& s);
 
-// Static equilibrium of the case's train on undisturbed track (DESIGN §7.3).
+// Static equilibrium of the case's train on undisturbed track (docs/model.md §7.3).
 VehicleStaticReport static_vehicle_case(const LoadedCase& c);
 
 }  // namespace ttdyn::harness
