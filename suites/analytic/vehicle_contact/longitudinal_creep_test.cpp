@@ -109,10 +109,30 @@ double profile_f11_sum(system::ProfileWheelsetContact& pc, double speed,
   double f = 0.0;
   for (int side = 0; side < 2; ++side) {
     const auto& r = pc.result(0, side);
-    f += contact::kalker_linear(r.hertz.a, r.hertz.b, mat.shear_modulus, mat.poisson_ratio).f11;
+    // Every loaded patch of the wheel contributes its own ellipse's f11 (multi-point contact).
+    for (std::size_t k = 0; k < r.patch_count; ++k)
+      f += contact::kalker_linear(r.patches[k].hertz.a, r.patches[k].hertz.b, mat.shear_modulus,
+                                  mat.poisson_ratio).f11;
     EXPECT_TRUE(r.in_contact);
   }
   return f;
+}
+
+// The f11-weighted mean of the patches' Shen–Hedrick–Elkins factors: the factor by which the
+// saturated longitudinal creep force of the wheelset falls short of the linear one.
+double mean_saturation(system::ProfileWheelsetContact& pc, const contact::ContactMaterial& mat) {
+  double weighted = 0.0, total = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    const auto& r = pc.result(0, side);
+    for (std::size_t k = 0; k < r.patch_count; ++k) {
+      const auto& h = r.patches[k].hertz;
+      const double f11 =
+          contact::kalker_linear(h.a, h.b, mat.shear_modulus, mat.poisson_ratio).f11;
+      weighted += f11 * r.patches[k].creep.saturation;
+      total += f11;
+    }
+  }
+  return weighted / total;
 }
 
 // Tolerance of the issue (2 %) on the decay rate; the damped frequency is resolved far better
@@ -205,7 +225,7 @@ TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
     EXPECT_NEAR(fl.force[0], ref, 1e-9 * std::abs(ref));
     EXPECT_NEAR(fp.force[0], fl.force[0], kAgreement * std::abs(fl.force[0]));
     // The difference is the saturation: with each wheel's SHE factor the two agree to 0.1 %.
-    const double eps = 0.5 * (pc.result(0, 0).creep.saturation + pc.result(0, 1).creep.saturation);
+    const double eps = mean_saturation(pc, s->contact.material);
     std::printf("  SHE factor of the profile contact %.5f, Fx profile / (factor·conical) − 1 = %.2e\n",
                 eps, fp.force[0] / (eps * fl.force[0]) - 1.0);
     EXPECT_LT(eps, 1.0);
