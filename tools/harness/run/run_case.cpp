@@ -39,9 +39,11 @@ std::string git_revision() {
     const std::string head = command_line_output(git + " rev-parse --short=12 HEAD 2>/dev/null");
     if (head.empty()) return std::string("unknown");
     // Outputs made from a working tree with uncommitted changes to tracked files say so, the way
-    // `git describe --dirty` does: the revision alone would not reproduce them.
-    const std::string changed =
-        command_line_output(git + " status --porcelain --untracked-files=no 2>/dev/null");
+    // `git describe --dirty` does: the revision alone would not reproduce them. The golden and
+    // report folders are outputs, not inputs: a `golden update` that has written some folders
+    // does not make the next case's outputs dirty.
+    const std::string changed = command_line_output(
+        git + " status --porcelain --untracked-files=no -- . ':!golden' ':!reports' 2>/dev/null");
     return changed.empty() ? head : head + "-dirty";
   }();
   return rev;
