@@ -8,8 +8,11 @@
 
 #include <fmt/format.h>
 // fast-cpp-csv-parser triggers a GCC 12 -Wstringop-truncation false positive in its own code.
+// (clang, which builds the fuzz preset, has no such warning and would warn about the name.)
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wstringop-truncation"
+#endif
 #include <libfccp/csv.h>
 #pragma GCC diagnostic pop
 
