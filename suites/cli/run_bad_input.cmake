@@ -9,6 +9,7 @@
 # then runs EXE with ARGS (@WORK@ = HOME_DIR) from SOURCE_DIR and checks the exit code, that
 # stdout+stderr match MATCH, and that nothing was written: no file under HOME_DIR appeared or
 # changed (a refused input leaves no half-written output).
+include("${CMAKE_CURRENT_LIST_DIR}/expect_exit_and_output.cmake")
 file(REMOVE_RECURSE "${HOME_DIR}")
 file(MAKE_DIRECTORY "${HOME_DIR}")
 if(DATA)
@@ -80,13 +81,7 @@ foreach(f IN LISTS before)
 endforeach()
 execute_process(COMMAND ${EXE} ${ARGS} WORKING_DIRECTORY "${SOURCE_DIR}" TIMEOUT 120
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-set(all "${out}${err}")
-if(NOT rc STREQUAL "${EXPECT_EXIT}")
-  message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT_EXIT}\n--- output ---\n${all}")
-endif()
-if(MATCH AND NOT all MATCHES "${MATCH}")
-  message(FATAL_ERROR "output does not match /${MATCH}/\n--- output ---\n${all}")
-endif()
+ttdyn_expect_exit_and_output("${rc}" "${out}" "${err}")
 file(GLOB_RECURSE after LIST_DIRECTORIES false "${HOME_DIR}/*")
 set(stamps_after "")
 foreach(f IN LISTS after)
