@@ -17,20 +17,11 @@
 #include "tools/harness/run/run_case.hpp"
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
+#include "tools/ttdyn/positive_finite_option.hpp"
 
 namespace {
 
-// A finite number > 0, with a message naming the value (CLI::PositiveNumber's prints the whole
-// double range).
-const CLI::Validator kPositiveFinite(
-    [](std::string& v) -> std::string {
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0.0))
-        return "must be a finite number > 0, got '" + v + "'";
-      return {};
-    },
-    "> 0");
+using ttdyn::cli::kPositiveFinite;
 
 struct Options {
   std::string case_path;
