@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "model/integrator/stability.hpp"
+#include "model/system/contact_on_rail.hpp"
 #include "model/system/dof_names.hpp"
 
 namespace ttdyn::system {
@@ -101,14 +103,53 @@ CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static) {
   lim.track_dt_limit =
       w > 0.0 ? integrator::stability_limit_omega_dt(track_.highest_mode_damping_ratio()) / w
               : std::numeric_limits<double>::infinity();
-  if (!(lim.car_dt_limit > lim.track_dt_limit)) {
+  contact_on_rail_step_limit(x_static, lim);
+  if (!(lim.car_dt_limit > std::min(lim.track_dt_limit, lim.contact_dt_limit))) {
     lim.dt_limit = lim.car_dt_limit;
     lim.governed_by = "car: " + car_governed;
-  } else {
+  } else if (lim.track_dt_limit <= lim.contact_dt_limit) {
     lim.dt_limit = lim.track_dt_limit;
     lim.governed_by = "track: " + track_.highest_mode_name();
+  } else {
+    lim.dt_limit = lim.contact_dt_limit;
+    lim.governed_by = "contact on the rail: " + lim.contact_governed_by;
   }
   return lim;
+}
+
+void CoupledTrainTrack::contact_on_rail_step_limit(const Vec& x_static, CoupledStepLimit& lim) {
+  // Per car and rail, its four wheels together: they share the rail's modes, and the transfer
+  // inverse mass between a bogie's two wheels (2.5 m) is ~5–15 % of the point's own; the next
+  // car's wheels (≥ 5 m away) add less and are left out.
+  lim.contact_dt_limit = std::numeric_limits<double>::infinity();
+  const Vec v0 = Vec::Zero(nc_);
+  for (int c = 0; c < cars(); ++c) {
+    vehicle::Car& car = train_.car(c);
+    const auto xc = x_static.segment(train_.offset(c), car.size());
+    const auto vc = v0.segment(train_.offset(c), car.size());
+    for (int s = 0; s < 2; ++s) {
+      std::vector<ContactOnRail> wheels(4);
+      Eigen::MatrixXd W(12, 12);
+      for (int i = 0; i < 4; ++i) {
+        const vehicle::WheelsetMotion m = car.wheelset_motion(i, 0.0, xc, vc);
+        wheels[i] = linearise_contact_on_rail(contact_, 0.0, m, s);
+        for (int l = 0; l < 4; ++l)
+          W.block<3, 3>(3 * i, 3 * l) = track_.point_inverse_mass(point_of(4 * c + i, s), point_of(4 * c + l, s));
+      }
+      if (W.isZero(0.0)) continue;  // the rigid track: nothing moves under the contact
+      const ContactOnRailLimit l = contact_on_rail_limit(wheels, W);
+      if (!(l.dt_limit >= lim.contact_dt_limit)) {
+        lim.contact_dt_limit = l.dt_limit;
+        lim.contact_model_limit = l.model_limit;
+        char tail[96];
+        std::snprintf(tail, sizeof tail, " (the car's 4 wheels on that rail: %.4g s, guard %.2g× it)",
+                      l.model_limit, kContactGuardMargin);
+        lim.contact_governed_by = "car" + std::to_string(c + 1) + " ws" +
+                                  std::to_string(l.dominant_wheel + 1) +
+                                  (s == vehicle::kLeft ? " L: " : " R: ") + l.dominant + tail;
+      }
+    }
+  }
 }
 
 }  // namespace ttdyn::system
@@ -130,7 +171,8 @@ std::string describe_step_limit_violation(const CoupledStepLimit& lim) {
   if (lim.dt_limit > 0.0 && std::isfinite(lim.dt_limit))
     return "is beyond the stability limit of the explicit Zhai method (" + lim.governed_by +
            "); use dt <= " + g(lim.dt_limit) + " s (car " + g(lim.car_dt_limit) + " s, track " +
-           g(lim.track_dt_limit) + " s)" + (unstable.empty() ? "" : "; note: " + unstable);
+           g(lim.track_dt_limit) + " s, contact on the rail " + g(lim.contact_dt_limit) + " s)" +
+           (unstable.empty() ? "" : "; note: " + unstable);
   // No Δt > 0 passed (or the estimate is not a number).
   std::string why = !unstable.empty()
                         ? unstable

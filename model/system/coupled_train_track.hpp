@@ -38,6 +38,12 @@ struct CoupledStepLimit {
   double dt_limit = 0.0;         // the smaller of the two limits
   double car_dt_limit = 0.0;     // the cars' (rails fixed), smallest Car::step_limit
   double track_dt_limit = 0.0;   // the track's highest mode (∞ for the rigid track)
+  // The contact's stiffness and creep damping on the rail point under each wheel
+  // (model/system/contact_on_rail.hpp; ∞ for the rigid track), the smallest over the wheels,
+  // and what sets it ("car1 ws1 L: lateral creep damping … on a … kg rail point").
+  double contact_dt_limit = 0.0;
+  double contact_model_limit = 0.0;  // the linear model's limit before the guard's margin
+  std::string contact_governed_by;
   std::string governed_by;
   // The linearised cars' fastest-growing pole: rate (1/s), frequency (Hz) and the state entry
   // dominating its mode ("car1 ws2 yaw"); car_growing is empty unless the growth exceeds
@@ -77,7 +83,8 @@ class CoupledTrainTrack {
   // residuals per body) when it does not converge.
   CoupledStaticResult static_equilibrium(const CoupledStaticOptions& opt = {});
 
-  // Largest stable Δt: min of the cars' (at the static state) and the track's highest mode.
+  // Largest stable Δt: min of the cars' (at the static state, rails held), the track's highest
+  // mode, and the contact acting on the rail point under each wheel.
   CoupledStepLimit step_limit(const Vec& x_static);
 
   // Window coordinate of wheelset w (0-based over the train: car c's wheelset k is 4c + k).
@@ -94,6 +101,8 @@ class CoupledTrainTrack {
   void push_rails(const Eigen::Ref<const Vec>& xt, const Eigen::Ref<const Vec>& vt);
   // Rail loads from the contact into the track.
   void push_loads();
+  // CoupledStepLimit::contact_dt_limit and contact_governed_by, rails pushed at the static state.
+  void contact_on_rail_step_limit(const Vec& x_static, CoupledStepLimit& lim);
   friend class CoupledStaticSolver;  // the static solution's steps (coupled_static.cpp)
 
   Train& train_;

@@ -56,6 +56,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   double vertical_stiffness_bound() const override { return stiffness_bound_; }
 
   void set_rail_motion(int wheelset, int side, const RailAtWheel& r) { rails_[wheelset][side] = r; }
+  const RailAtWheel& rail_motion(int wheelset, int side) const { return rails_[wheelset][side]; }
   const RailLoad& rail_load(int wheelset, int side) const { return loads_[wheelset][side]; }
   const contact::WheelRailContactResult& result(int wheelset, int side) const {
     return results_[wheelset][side];

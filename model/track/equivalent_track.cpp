@@ -99,6 +99,16 @@ void EquivalentTrack::accelerations(double, const ConstVecRef& x, const ConstVec
   }
 }
 
+Eigen::Matrix3d EquivalentTrack::point_inverse_mass(int j, int l) const {
+  const double beta = moment_coupling_[j], h = p_.rail.torsion_centre_to_top;
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  if (j != l) return m;
+  m(0, 0) = (1.0 - beta * h) / mass_;  // head_force() per unit F_y
+  m(0, 2) = beta / mass_;              // … per unit M_x
+  m(1, 1) = 1.0 / mass_;
+  return m;
+}
+
 double EquivalentTrack::highest_omega() const {
   double k = 0.0;
   for (std::size_t j = 0; j < points_.size(); ++j) k = std::max({k, kz_[j], ky_[j]});

@@ -44,6 +44,9 @@ class EquivalentTrack final : public TrackModel {
   void set_load(int j, const PointLoad& load) override { loads_[j] = load; }
   RailMotion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const override;
   void accelerations(double t, const ConstVecRef& x, const ConstVecRef& v, VecRef a) override;
+  // The co-moving mass under the head force F_y + β·(M_x − h·F_y); φ does not move; each load
+  // point has its own mass (zero for j ≠ l).
+  Eigen::Matrix3d point_inverse_mass(int j, int l) const override;
   double highest_omega() const override;
   std::string highest_mode_name() const override { return "equivalent rail mass on its spring"; }
   double highest_mode_damping_ratio() const override;
@@ -76,6 +79,7 @@ class RigidTrack final : public TrackModel {
   void set_load(int, const PointLoad&) override {}
   RailMotion rail_motion(int, const ConstVecRef&, const ConstVecRef&) const override { return {}; }
   void accelerations(double, const ConstVecRef&, const ConstVecRef&, VecRef) override {}
+  Eigen::Matrix3d point_inverse_mass(int, int) const override { return Eigen::Matrix3d::Zero(); }
   double highest_omega() const override { return 0.0; }
   std::string highest_mode_name() const override { return "rigid track (no modes)"; }
   double highest_mode_damping_ratio() const override { return 0.0; }

@@ -128,6 +128,15 @@ RailMotion FlexibleTrack::rail_motion(int j, const ConstVecRef& x, const ConstVe
   return m;
 }
 
+Eigen::Matrix3d FlexibleTrack::point_inverse_mass(int j, int l) const {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  if (points_[j].rail != points_[l].rail) return m;
+  m(0, 0) = shape_lat_.col(j).dot(shape_lat_.col(l));
+  m(1, 1) = shape_ver_.col(j).dot(shape_ver_.col(l));
+  m(2, 2) = shape_tor_.col(j).dot(shape_tor_.col(l));
+  return m;
+}
+
 RailMotion FlexibleTrack::rail_motion_at(Rail r, double xi, const ConstVecRef& x,
                                          const ConstVecRef& v) const {
   const double L = window_.length();

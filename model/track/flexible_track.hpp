@@ -68,6 +68,10 @@ class FlexibleTrack final : public TrackModel {
   // Re-synchronizes the re-entry bookkeeping with time t (call when starting at t ≠ 0).
   void sync_window(double t) { last_wraps_ = window_.at(t).wraps; }
 
+  // Diagonal: Σ_k Y_k(ξ_j)·Y_k(ξ_l), the same with Z_k and Φ_k, over the modes kept (the shapes
+  // of the paper's Eqs. (13)–(15)); the section rotations and the sleepers carry no point load, so
+  // they do not enter; zero when j and l are on different rails.
+  Eigen::Matrix3d point_inverse_mass(int j, int l) const override;
   double highest_omega() const override;
   std::string highest_mode_name() const override;
   double highest_mode_damping_ratio() const override;

@@ -64,6 +64,14 @@ class TrackModel {
   // front in their static state). Default: none.
   virtual void after_step(double /*t*/, VecRef /*x*/, VecRef /*v*/) {}
 
+  // The rail's instantaneous response at load point j to a load at point l: d(ÿ, z̈, φ̈)_j /
+  // d(F_y, F_z, M_x)_l, the accelerations of RailMotion's (y, z, φ) per unit PointLoad before any
+  // spring or damper of the track reacts — the high-frequency limit of the (transfer) mobility
+  // (×iω). For modal rails the sum over the modes of the mass-normalised shapes at the two points;
+  // zero for points on different rails and where the rail does not move (rigid). The time-step
+  // guard puts the contact's stiffness and creep damping on it (docs/model.md §8).
+  virtual Eigen::Matrix3d point_inverse_mass(int j, int l) const = 0;
+
   // Highest natural angular frequency [rad/s] (a safe estimate), what it belongs to, and an upper
   // estimate of its damping ratio, for integrator::require_stable_time_step.
   virtual double highest_omega() const = 0;

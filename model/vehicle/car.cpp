@@ -257,26 +257,9 @@ void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec>
   }
   // Wheel–rail contact.
   for (int k = 0; k < 4; ++k) {
-    const int W = wheelset(k), o = dof(W, 0);
-    WheelsetMotion m;
-    m.index = run_.first_wheelset_index + k;
-    m.s = body_track_position(W, t);
-    m.speed = speed;
-    m.curvature = frame_[W].curvature;
-    m.cant_angle = frame_[W].cant_angle;
-    m.x = x[o];
-    m.y = x[o + 1];
-    m.z = x[o + 2];
-    m.roll = x[o + 3];
-    m.yaw = x[o + 5];
-    m.dx = v[o];
-    m.dy = v[o + 1];
-    m.dz = v[o + 2];
-    m.droll = v[o + 3];
-    m.dyaw = v[o + 5];
-    m.spin_rate_perturbation = v[o + 4];
+    const int W = wheelset(k);
     WheelsetContactForces& c = contact_out_[k];
-    contact_.evaluate(t, m, c);
+    contact_.evaluate(t, wheelset_motion(k, t, x, v), c);
     loads_[W].force += Vec3(c.force[0], c.force[1], c.force[2]);
     loads_[W].moment += Vec3(c.moment[0], c.moment[1], c.moment[2]);
   }
@@ -307,6 +290,30 @@ void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec>
     a[o + kPitch] = my / b.inertia.Iy;
     a[o + kYaw] = mz / b.inertia.Iz;
   }
+}
+
+WheelsetMotion Car::wheelset_motion(int k, double t, Eigen::Ref<const Vec> x,
+                                    Eigen::Ref<const Vec> v) {
+  update_frames(t);
+  const int W = wheelset(k), o = dof(W, 0);
+  WheelsetMotion m;
+  m.index = run_.first_wheelset_index + k;
+  m.s = body_track_position(W, t);
+  m.speed = run_.speed;
+  m.curvature = frame_[W].curvature;
+  m.cant_angle = frame_[W].cant_angle;
+  m.x = x[o];
+  m.y = x[o + kY];
+  m.z = x[o + kZ];
+  m.roll = x[o + kRoll];
+  m.yaw = x[o + kYaw];
+  m.dx = v[o];
+  m.dy = v[o + kY];
+  m.dz = v[o + kZ];
+  m.droll = v[o + kRoll];
+  m.dyaw = v[o + kYaw];
+  m.spin_rate_perturbation = v[o + kPitch];
+  return m;
 }
 
 void Car::apply_frame_velocity_jumps(double t0, double t1, Eigen::Ref<Vec> v) const {

@@ -71,6 +71,14 @@ ttdyn_cli_test(run_runaway EXIT 3
                FILE_MATCH run.toml "complete = false\nstopped = \"run-away at t = [0-9.e-]+ s: car1 "
                MIN_ROWS series.csv 5
                COMMAND run suites/cli/runaway/dt-beyond-limit.toml --out @OUT_DIR@)
+# The time-step guard with the contact on the rail (issue 15 item 4, docs/model.md §8): at 40 km/h
+# the lateral creep damping f22/v on the rail head's few-kg point bounds Δt below the track's own
+# shear-branch limit (2.33e-5 s); 1.3e-5 s is just above the guard (1.254e-5 s) and is refused,
+# naming the wheel and the term.
+ttdyn_cli_test(run_dt_beyond_contact_guard EXIT 2
+               MATCH "run.dt: dt = 1.3e-05 s is beyond the stability limit of the explicit Zhai method \\(contact on the rail: car1 ws[1-4] [LR]: lateral creep damping [0-9.e+]+ N.+ at the rail head .*use dt <= 1.25[0-9]*e-05 s"
+               OUT_DIR contact-guard
+               COMMAND run suites/cases/V1l-quick.toml --set run.speed_kmh=40 run.dt=1.3e-5 --out @OUT_DIR@)
 ttdyn_cli_test(run_complete_marks_complete EXIT 0 OUT_DIR quarter-car
                FILE_MATCH run.toml "complete = true\n"
                COMMAND run ${H0} --out @OUT_DIR@)

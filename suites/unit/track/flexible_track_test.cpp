@@ -59,6 +59,39 @@ TEST(FlexibleTrack, StaticEquilibriumHasZeroAccelerations) {
   EXPECT_NEAR(sum / 114.7e3, 1.0, 5e-3);
 }
 
+// The time-step guard's rail point (TrackModel::point_inverse_mass): Σ_k Y_k(ξ)² with the
+// mass-normalised sines of the paper's Eqs. (13)–(15), against the closed form of the sum (Lagrange's
+// trigonometric identity) Σ_{k=1}^{N} sin²(kθ) = N/2 + 1/4 − sin((2N+1)θ)/(4·sin θ), θ = πξ/l_r,
+// times the squared amplitudes 2/(ρA·l_r) (bending) and 2/(ρI_0·l_r) (torsion).
+TEST(FlexibleTrack, PointInverseMassIsTheClosedFormSumOfTheSquaredShapes) {
+  TrackParameters p;
+  const double L = 60.0;
+  const int N = 143;
+  FlexibleTrack t(p, small_window(L, N));
+  const double xi[] = {0.37, 21.5, 30.0, 44.44};
+  t.set_load_points({{Rail::left, xi[0]}, {Rail::right, xi[1]}, {Rail::left, xi[2]}, {Rail::right, xi[3]}});
+  const double rA = p.rail.rho * p.rail.A, rI = p.rail.rho * p.rail.I_polar;
+  for (int j = 0; j < 4; ++j) {
+    const double th = M_PI * xi[j] / L;
+    const double sum = N / 2.0 + 0.25 - std::sin((2 * N + 1) * th) / (4.0 * std::sin(th));
+    const Eigen::Matrix3d W = t.point_inverse_mass(j, j);
+    // Round-off of 143 terms of O(1) against a closed form: 1e-12 relative.
+    EXPECT_NEAR(W(0, 0), 2.0 / (rA * L) * sum, 1e-12 * W(0, 0)) << "lateral, point " << j;
+    EXPECT_NEAR(W(1, 1), 2.0 / (rA * L) * sum, 1e-12 * W(1, 1)) << "vertical, point " << j;
+    EXPECT_NEAR(W(2, 2), 2.0 / (rI * L) * sum, 1e-12 * W(2, 2)) << "torsion, point " << j;
+    EXPECT_EQ(W(0, 1), 0.0);  // the families are independent coordinates
+    EXPECT_EQ(W(0, 2), 0.0);
+  }
+  // Transfer term between points 0 and 2 (same rail): Σ sin(kα)·sin(kβ) = ½·[D(α−β) − D(α+β)]
+  // with D(x) = Σ_{k=1}^{N} cos(kx) = sin((N+½)x)/(2·sin(x/2)) − ½ (Dirichlet's kernel).
+  auto D = [&](double x) { return std::sin((N + 0.5) * x) / (2.0 * std::sin(0.5 * x)) - 0.5; };
+  const double a = M_PI * xi[0] / L, b = M_PI * xi[2] / L;
+  const double cross = 0.5 * (D(a - b) - D(a + b));
+  EXPECT_NEAR(t.point_inverse_mass(0, 2)(0, 0), 2.0 / (rA * L) * cross, 1e-12 * t.point_inverse_mass(0, 0)(0, 0));
+  EXPECT_NEAR(t.point_inverse_mass(2, 0)(2, 2), 2.0 / (rI * L) * cross, 1e-12 * t.point_inverse_mass(0, 0)(2, 2));
+  EXPECT_TRUE(t.point_inverse_mass(0, 1).isZero(0.0));  // different rails
+}
+
 TEST(FlexibleTrack, RailAloneMatchesSimplySupportedTimoshenkoBeam) {
   // Central point load on a hinged rail: w = P·l³/(48EI) + P·l/(4κGA) (bending + shear).
   TrackParameters p;
