@@ -31,7 +31,12 @@ for t in "${targets[@]}"; do
     if [ -d "$s" ]; then cp -n "$s"/* "$work"/ 2>/dev/null || true; else cp -n "$s" "$work"/; fi
   done
   echo "== fuzz_$t for ${seconds} s"
+  # A crash stops this target's run (libFuzzer's rule) but not the campaign: the next target runs.
   "build/fuzz/suites/fuzz/fuzz_$t" "$work" \
     -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 \
-    -artifact_prefix="$root/build/fuzz/artifacts/$t-" 2>&1 | tee "build/fuzz/$t.log" | grep -E "^#|Done|stat::|ERROR|crash" | tail -12
+    -artifact_prefix="$root/build/fuzz/artifacts/$t-" > "build/fuzz/$t.log" 2>&1 || status=1
+  grep -E "^#|Done|stat::|ERROR|crash" "build/fuzz/$t.log" | tail -12
 done
+crashes=$(find build/fuzz/artifacts -name '*-crash-*' -o -name '*-leak-*' -o -name '*-timeout-*' -o -name '*-oom-*' | wc -l)
+echo "== artifacts in build/fuzz/artifacts: $crashes"
+exit "${status:-0}"

@@ -28,6 +28,9 @@ endfunction()
 ttdyn_bad_input_test(case_toml_syntax
   MATCH "toml-syntax.toml:[0-9]+: TOML syntax error"
   COMMAND validate ${BI}/case/toml-syntax.toml)
+ttdyn_bad_input_test(case_not_utf8
+  MATCH "latin1.toml:[0-9]+: not UTF-8 \\(byte 0xE9 at column [0-9]+\\): TOML files must be UTF-8"
+  COMMAND validate ${BI}/case/latin1.toml)
 ttdyn_bad_input_test(case_missing_key
   MATCH "missing-key.toml: run.speed_kmh: missing key \\(required; the \\[run\\] table from line [0-9]+"
   COMMAND run ${BI}/case/missing-key.toml --out @WORK@/out)

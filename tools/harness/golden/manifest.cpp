@@ -8,6 +8,7 @@
 #include <toml.hpp>
 
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/io/utf8_text.hpp"
 
 namespace ttdyn::harness::golden {
 namespace {
@@ -118,6 +119,7 @@ const MetricTolerance* GoldenManifest::metric_tolerance(const std::string& name)
 }
 
 GoldenManifest parse_manifest(const std::string& body, const std::string& file) {
+  require_utf8(body, file);  // before the TOML reader (utf8_text.hpp)
   toml::value root;
   try {
     std::istringstream in(body);

@@ -1,11 +1,13 @@
 #include "tools/harness/params/param_tree.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/io/utf8_text.hpp"
 
 namespace ttdyn::harness {
 namespace {
@@ -104,9 +106,15 @@ std::string parent_of(const std::string& key) {
 }  // namespace
 
 ParamTree ParamTree::from_file(const std::string& path, const std::string& prefix) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream text;
+  if (!f || !(text << f.rdbuf()) || f.bad()) throw InputError(fmt::format("{}: cannot read", path));
+  const std::string body = text.str();
+  require_utf8(body, path);  // before the TOML reader (utf8_text.hpp)
   toml::value root;
   try {
-    root = toml::parse(path);
+    std::istringstream in(body);
+    root = toml::parse(in, path);
   } catch (const toml::syntax_error& e) {
     throw InputError(syntax_message(path, e));
   } catch (const std::runtime_error& e) {
@@ -120,6 +128,7 @@ ParamTree ParamTree::from_file(const std::string& path, const std::string& prefi
 
 ParamTree ParamTree::from_string(const std::string& text, const std::string& name,
                                  const std::string& prefix) {
+  require_utf8(text, name);
   std::istringstream in(text);
   toml::value root;
   try {
