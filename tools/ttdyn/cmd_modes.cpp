@@ -1,6 +1,8 @@
 // `ttdyn modes`: rail and sleeper modal frequencies of the flexible track (docs/model.md §6, §12),
 // computed from the model's own modal matrices (the 2×2 Timoshenko systems, the torsion and the
 // free–free sleeper stiffnesses), not from a closed form.
+// `ttdyn modes CASE --vehicle`: the rigid-body modes of the case's train on rigid track at its
+// speed (frequency, damping ratio, where the mode's kinetic energy sits; docs/model.md §5).
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -9,7 +11,11 @@
 #include <fmt/format.h>
 
 #include "model/track/flexible_track.hpp"
+#include "tools/harness/input_error.hpp"
+#include "tools/harness/io/json_text.hpp"
 #include "tools/harness/params/track_params.hpp"
+#include "tools/harness/run/vehicle_modes.hpp"
+#include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
 namespace {
@@ -20,7 +26,52 @@ struct Options {
   int sleeper_modes = 6;
   std::string track = "ballast-track-chn60";
   bool csv = false, json = false;
+  // --vehicle
+  std::string case_path;
+  bool vehicle = false;
+  double min_hz = 0.1, max_hz = 20.0;
+  ttdyn::cli::OverrideOptions overrides;
 };
+
+int run_vehicle(const Options& o) {
+  using namespace ttdyn;
+  if (o.case_path.empty()) throw harness::InputError("modes --vehicle: give the case file");
+  auto overrides = o.overrides.overrides();
+  overrides.push_back({harness::Override::Kind::set, "track.model", "rigid"});
+  const auto c = harness::load_case(o.case_path, overrides);
+  const auto r = harness::vehicle_modes(c, o.min_hz, o.max_hz);
+  auto shares = [](const system::TrainMode& m, const char* sep) {
+    std::string out;
+    for (std::size_t k = 0; k < m.car_share.size(); ++k)
+      out += fmt::format("{}{:.3f}", k ? sep : "", m.car_share[k]);
+    return out;
+  };
+  if (o.json) {
+    std::cout << fmt::format("{{\"case\": \"{}\", \"cars\": {}, \"speed_m_s\": {}, \"track\": \"rigid\", \"modes\": [",
+                             c.id, r.cars, harness::json_number(r.speed));
+    for (std::size_t i = 0; i < r.modes.size(); ++i) {
+      const auto& m = r.modes[i];
+      std::cout << fmt::format(
+          "{}{{\"f_Hz\": {}, \"damped_f_Hz\": {}, \"damping_ratio\": {}, \"dominant\": \"{}\", "
+          "\"dominant_share\": {}, \"car_share\": [{}]}}",
+          i ? ", " : "", harness::json_number(m.frequency_hz), harness::json_number(m.damped_frequency_hz),
+          harness::json_number(m.damping_ratio), m.dominant, harness::json_number(m.dominant_share),
+          shares(m, ", "));
+    }
+    std::cout << "]}\n";
+    return ttdyn::cli::exit_ok;
+  }
+  std::cout << fmt::format("Modes of {} ({} car{}, rigid track, {:.1f} km/h), {:.2g}–{:.3g} Hz; "
+                           "energy share per car in car order\n",
+                           c.id, r.cars, r.cars > 1 ? "s" : "", r.speed * 3.6, o.min_hz, o.max_hz);
+  std::cout << "   #     f [Hz]   zeta     dominant (share)          car shares\n";
+  for (std::size_t i = 0; i < r.modes.size(); ++i) {
+    const auto& m = r.modes[i];
+    std::cout << fmt::format("{:4}  {:9.4f}  {:6.3f}   {:<18} {:5.2f}   {}\n", i + 1, m.frequency_hz,
+                             m.damping_ratio, m.dominant, m.dominant_share, shares(m, " "));
+  }
+  return ttdyn::cli::exit_ok;
+}
 
 // A parameter-set name in reference/data/params, or a path to a .toml file.
 std::string resolve_set(const std::string& name) {
@@ -80,9 +131,19 @@ int run(const Options& o) {
 }
 
 const bool registered = ttdyn::cli::register_command(
-    "modes", "rail and sleeper modal frequencies of the flexible track",
+    "modes", "rail and sleeper modal frequencies of the flexible track; with CASE --vehicle, the train's rigid-body modes",
     [](CLI::App& sub) -> ttdyn::cli::Runner {
       auto opt = std::make_shared<Options>();
+      sub.add_option("case", opt->case_path, "vehicle case (TOML), with --vehicle");
+      sub.add_flag("--vehicle", opt->vehicle,
+                   "modes of the case's train (VTM or TTM) on rigid track at the case's speed");
+      sub.add_option("--min-hz", opt->min_hz, "with --vehicle: lowest frequency listed [Hz]")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--max-hz", opt->max_hz, "with --vehicle: highest frequency listed [Hz]")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      opt->overrides.add_to(sub);
       sub.add_option("--window-length", opt->window_length,
                      "calculation length l_r [m], a whole number of sleeper spacings")
           ->capture_default_str();
@@ -96,7 +157,7 @@ const bool registered = ttdyn::cli::register_command(
           ->capture_default_str();
       auto* csv = sub.add_flag("--csv", opt->csv, "CSV: family,k,f_Hz");
       sub.add_flag("--json", opt->json, "JSON output")->excludes(csv);
-      return [opt]() -> int { return run(*opt); };
+      return [opt]() -> int { return opt->vehicle ? run_vehicle(*opt) : run(*opt); };
     });
 
 }  // namespace

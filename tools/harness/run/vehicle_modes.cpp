@@ -1,0 +1,31 @@
+#include "tools/harness/run/vehicle_modes.hpp"
+
+#include <fmt/format.h>
+
+#include "tools/harness/input_error.hpp"
+#include "tools/harness/run/vehicle_case.hpp"
+
+namespace ttdyn::harness {
+
+VehicleModesReport vehicle_modes(const LoadedCase& c, double min_hz, double max_hz) {
+  if (c.kind != "vehicle")
+    throw InputError(fmt::format("{}: vehicle modes need a case of kind vehicle, not '{}'",
+                                 c.tree.where("case.kind"), c.kind));
+  auto s = build_vehicle_model(c);
+  if (s->track_option != track::TrackOption::rigid)
+    throw InputError(fmt::format("{}: vehicle modes are those of the train on rigid track "
+                                 "(track.model = rigid)", c.tree.where("track.model")));
+  system::CoupledStaticResult st;
+  try {
+    st = s->system->static_equilibrium(static_options(*s));
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("{}: static equilibrium not found: {}", c.path, e.what()));
+  }
+  VehicleModesReport r;
+  r.cars = s->cars;
+  r.speed = s->speed;
+  r.modes = system::train_modes(*s->system, st.x, min_hz, max_hz);
+  return r;
+}
+
+}  // namespace ttdyn::harness
