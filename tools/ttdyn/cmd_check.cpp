@@ -10,6 +10,7 @@
 
 #include "tools/harness/golden/check_case.hpp"
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/io/interruption.hpp"
 #include "tools/harness/io/json_text.hpp"
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
@@ -84,6 +85,7 @@ const bool registered = ttdyn::cli::register_command(
       opt->overrides.add_to(sub);
       return [opt]() -> int {
         namespace g = ttdyn::harness::golden;
+        ttdyn::harness::install_interruption_handlers();
         if (opt->json && opt->csv) throw ttdyn::harness::InputError("check: --json or --csv, not both");
         const bool all = opt->all || !opt->tier.empty();
         if (all && !opt->cases.empty())
@@ -112,8 +114,17 @@ const bool registered = ttdyn::cli::register_command(
         std::ostream& human = machine ? std::cerr : std::cout;
         std::vector<g::CheckResult> every;
         std::size_t failed_cases = 0;
-        for (const auto& p : paths) {
-          const g::CaseCheck r = g::check_case(p, co);
+        for (std::size_t k = 0; k < paths.size(); ++k) {
+          const std::string& p = paths[k];
+          g::CaseCheck r;
+          try {
+            ttdyn::harness::throw_if_interrupted("before the case");
+            r = g::check_case(p, co);
+          } catch (const ttdyn::harness::Interrupted& e) {
+            throw ttdyn::harness::Interrupted(
+                e.signal(), fmt::format("{}: {}; {} of {} cases checked ({} failed), no verdict",
+                                        p, e.what(), k, paths.size(), failed_cases));
+          }
           human << g::describe(r, opt->verbose) << std::flush;
           if (!r.passed()) ++failed_cases;
           every.insert(every.end(), r.comparison.checks.begin(), r.comparison.checks.end());

@@ -11,6 +11,7 @@
 #include "tools/harness/golden/check_case.hpp"
 #include "tools/harness/golden/golden_folder.hpp"
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/io/interruption.hpp"
 #include "tools/harness/run/run_case.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
@@ -36,14 +37,31 @@ const bool registered = ttdyn::cli::register_command(
       return [opt, update]() -> int {
         namespace g = ttdyn::harness::golden;
         if (!update->parsed()) return ttdyn::cli::exit_bad_input;
+        ttdyn::harness::install_interruption_handlers();
         const std::string root = opt->golden.empty() ? g::default_golden_root() : opt->golden;
         std::vector<std::string> specs;  // each case with its variants, or one FILE@VARIANT
         for (const auto& arg : opt->cases)
           for (const auto& v : ttdyn::harness::expand_variants(g::resolve_case_path(arg)))
             specs.push_back(v);
+        std::size_t written = 0;
+        // On a signal: the folders written so far are whole, this one and the rest untouched.
+        const auto stopped = [&](const ttdyn::harness::Interrupted& e, const std::string& spec) {
+          return ttdyn::harness::Interrupted(
+              e.signal(), fmt::format("{}: {}; {} of {} golden folders written, the others "
+                                      "untouched",
+                                      spec, e.what(), written, specs.size()));
+        };
         for (const auto& spec : specs) {
           const auto c = ttdyn::harness::load_case(spec);
-          const auto run = ttdyn::harness::run_case(c);
+          ttdyn::harness::RunOutput run;
+          try {
+            ttdyn::harness::throw_if_interrupted("before the run");
+            run = ttdyn::harness::run_case(c);
+            // Not started once the caller asked to stop, even for a run that completed.
+            ttdyn::harness::throw_if_interrupted("after the run, before its golden folder");
+          } catch (const ttdyn::harness::Interrupted& e) {
+            throw stopped(e, spec);
+          }
           // For the reviewer: what the new folder changes against the one it replaces.
           const std::string old_dir = g::golden_dir(root, c.id);
           if (std::filesystem::exists(old_dir + "/manifest.toml")) {
@@ -59,6 +77,7 @@ const bool registered = ttdyn::cli::register_command(
             }
           }
           const std::string dir = g::write_golden_folder(run, root);
+          ++written;
           std::cout << fmt::format("{}: wrote {}/ ({} rows x {} channels, {} metrics) from "
                                    "revision {}; review it before committing\n",
                                    c.id, dir, run.series.rows(), run.series.channels.size(),

@@ -13,6 +13,7 @@
 #include "tools/harness/report/v1_convergence.hpp"
 #include "tools/harness/report/v1_track_comparison.hpp"
 #include "tools/harness/golden/check_case.hpp"
+#include "tools/harness/io/interruption.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
 namespace {
@@ -44,6 +45,9 @@ const bool registered = ttdyn::cli::register_command(
                      "CTest JUnit files (ctest --output-junit) whose tests join the report's checks "
                      "(the quick audit passes the unit and analytic tiers)");
       return [opt]() -> int {
+        // A signal stops the report before index.html is written: the previous one, if any, stays.
+        ttdyn::harness::install_interruption_handlers();
+        using ttdyn::harness::throw_if_interrupted;
         ttdyn::harness::report::QuickAuditOptions qo;
         qo.out_dir = opt->out;
         qo.tier = opt->tier;
@@ -53,9 +57,13 @@ const bool registered = ttdyn::cli::register_command(
         if (!opt->no_figures) {
           const std::string golden_root =
               opt->golden.empty() ? ttdyn::harness::golden::default_golden_root() : opt->golden;
+          const std::string stop = "during the report's model figures; index.html not written";
           qo.extra.append(ttdyn::harness::report::v1_track_comparison_section(qo.out_dir, golden_root));
+          throw_if_interrupted(stop);
           qo.extra.append(ttdyn::harness::report::v1_convergence_section(golden_root));
+          throw_if_interrupted(stop);
           qo.extra.append(ttdyn::harness::report::track_receptance_section(qo.out_dir));
+          throw_if_interrupted(stop);
           qo.extra.append(ttdyn::harness::report::ride_psd_section(
               qo.out_dir, opt->golden.empty() ? ttdyn::harness::golden::default_golden_root()
                                               : opt->golden));
@@ -63,6 +71,7 @@ const bool registered = ttdyn::cli::register_command(
         for (const auto& f : opt->junit)
           ttdyn::harness::report::add_ctest_results(
               qo.extra, ttdyn::harness::report::read_ctest_junit(f), "ctest: unit + analytic");
+        throw_if_interrupted("before the report's cases; index.html not written");
         const auto r = ttdyn::harness::report::build_quick_audit_report(qo);
         if (opt->json)
           std::cout << fmt::format("{{\"index\": \"{}\", \"cases\": {}, \"failed_cases\": {}, "

@@ -1,5 +1,6 @@
 // ttdyn run CASE --out DIR — run one case and write series.csv, metrics.csv and run.toml. A run
-// stopped by the run-away guard writes what it recorded (run.toml: complete = false) and exits 3.
+// stopped by the run-away guard writes what it recorded (run.toml: complete = false) and exits 3;
+// one stopped by SIGINT/SIGTERM likewise, with exit 130/143.
 #include <unistd.h>
 
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "tools/harness/case/case_file.hpp"
+#include "tools/harness/io/interruption.hpp"
 #include "tools/harness/run/run_case.hpp"
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
@@ -30,6 +32,7 @@ const bool registered = ttdyn::cli::register_command(
       sub.add_flag("--json", opt->json, "print the run summary as JSON");
       opt->overrides.add_to(sub);
       return [opt]() -> int {
+        ttdyn::harness::install_interruption_handlers();
         const auto c = ttdyn::harness::load_case(opt->case_path, opt->overrides.overrides());
         ttdyn::harness::RunOptions ro;
         ro.progress = isatty(STDERR_FILENO) != 0;
@@ -43,6 +46,11 @@ const bool registered = ttdyn::cli::register_command(
           std::cerr << "ttdyn: run-away: " << e.what() << "\n  partial output in " << dir
                     << "/ (series.csv, metrics.csv, run.toml with complete = false)\n";
           return ttdyn::cli::exit_runaway;
+        } catch (const ttdyn::harness::RunInterrupted& e) {
+          ttdyn::harness::write_run_folder(e.partial, dir);
+          std::cerr << "ttdyn: interrupted: " << e.what() << "\n  partial output in " << dir
+                    << "/ (run.toml with complete = false)\n";
+          return ttdyn::harness::interruption_exit_code(e.signal());
         }
         ttdyn::harness::write_run_folder(run, dir);
         const auto& i = run.info;

@@ -7,11 +7,11 @@
 #include <filesystem>
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/atomic_file.hpp"
+#include "tools/harness/io/atomic_folder.hpp"
 #include "tools/harness/io/channel_csv.hpp"
 #include "tools/harness/io/contained_path.hpp"
 #include "tools/harness/io/identifier.hpp"
@@ -240,22 +240,13 @@ std::string write_golden_folder(const RunOutput& run, const std::string& golden_
   if (have_previous) previous = read_manifest(manifest_path.string());  // bad edits: refuse
   const GoldenManifest m = make_manifest(run, have_previous ? &previous : nullptr);
 
-  const std::string pid = std::to_string(::getpid());
-  const fs::path tmp = fs::path(golden_root) / (run.info.case_id + ".tmp" + pid);
-  const fs::path old = fs::path(golden_root) / (run.info.case_id + ".old.tmp" + pid);
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
+  AtomicFolder folder(dir.string());
+  const fs::path tmp = folder.temporary();
   write_channel_csv((tmp / "series.csv").string(), run.series);
   // No metrics → no metrics.csv (an empty CSV has no header and would not read back).
   if (!run.metrics.channels.empty()) write_channel_csv((tmp / "metrics.csv").string(), run.metrics);
   write_file_atomically((tmp / "manifest.toml").string(), manifest_text(m));
-  // rename() cannot replace a non-empty directory: move the old one aside first.
-  if (fs::exists(dir)) {
-    fs::remove_all(old);
-    fs::rename(dir, old);
-  }
-  fs::rename(tmp, dir);
-  fs::remove_all(old);
+  folder.commit();
   return dir.string();
 }
 

@@ -79,9 +79,9 @@ Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run)
 // the defaults above for the rest.
 GoldenManifest make_manifest(const RunOutput& run, const GoldenManifest* previous);
 
-// Writes <root>/<case-id>/ anew: the folder is assembled under a temporary name and renamed into
-// place, so an interrupted update leaves either the old or the new folder, never a mix.
-// Returns the folder path.
+// Writes <root>/<case-id>/ anew: the folder is assembled under a temporary name and swapped into
+// place as a whole (io/atomic_folder.hpp), so an interrupted or failed update (OutputError: full
+// disk, unwritable root) leaves either the old or the new folder, never a mix. Returns its path.
 std::string write_golden_folder(const RunOutput& run, const std::string& golden_root);
 
 }  // namespace ttdyn::harness::golden

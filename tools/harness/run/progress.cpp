@@ -4,6 +4,8 @@
 #include <cstring>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 namespace ttdyn::harness {
 
 Progress::Progress(const char* label, long total_steps, double metres_per_step, bool enabled)
@@ -36,6 +38,20 @@ void Progress::tick(long step) {
                static_cast<double>(total_) * metres_per_step_, rate, eta);
   std::fflush(stderr);
   shown_ = true;
+}
+
+void Progress::interrupt(long step) const {
+  const int sig = interruption_signal();
+  throw Interrupted(sig, fmt::format("{} at step {} of {}", signal_name(sig), step, total_), step,
+                    total_);
+}
+
+void Progress::throw_if_stopped(RunOutput& partial) const {
+  if (stop_signal_ == 0) return;
+  partial.info.complete = false;
+  partial.info.stopped = interruption_reason(stop_signal_, partial.info.simulated_s);
+  const Interrupted stop(stop_signal_, partial.info.stopped, partial.info.steps, total_);
+  throw RunInterrupted(stop, std::move(partial));
 }
 
 void Progress::end(long step) {

@@ -11,7 +11,9 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/atomic_file.hpp"
 #include "tools/harness/io/channel_csv.hpp"
+#include "tools/harness/io/interruption.hpp"
 #include "tools/harness/io/json_text.hpp"
+#include "tools/harness/io/output_error.hpp"
 #include "tools/harness/io/text_quoting.hpp"
 #include "tools/harness/run/case_kinds.hpp"
 #include "tools/harness/run/post_processing.hpp"
@@ -128,6 +130,24 @@ void fill_provenance(const LoadedCase& c, std::chrono::steady_clock::time_point 
   i.build_type = TTDYN_BUILD_TYPE;
 }
 
+// What is known of a run whose loop stopped on a signal without keeping its rows
+// (Progress::update): the step it reached and so the time, no series and no metrics.
+RunOutput interrupted_without_rows(const LoadedCase& c, const Interrupted& e) {
+  RunOutput out;
+  auto& i = out.info;
+  i.complete = false;
+  if (e.step() < 0) {
+    i.stopped = fmt::format("{} before the time loop", signal_name(e.signal()));
+    return out;
+  }
+  i.steps = e.step();
+  i.dt = c.tree.has("run.dt") ? c.tree.number("run.dt") : 0.0;
+  i.simulated_s = static_cast<double>(e.step()) * i.dt;
+  i.stopped = fmt::format("{} (step {} of {}; this runner keeps no rows of an interrupted run)",
+                          interruption_reason(e.signal(), i.simulated_s), e.step(), e.total_steps());
+  return out;
+}
+
 }  // namespace
 
 RunOutput run_case(const LoadedCase& c, const RunOptions& opt) {
@@ -142,6 +162,15 @@ RunOutput run_case(const LoadedCase& c, const RunOptions& opt) {
     keep_channels(c.tree, e.partial.series);
     fill_provenance(c, t0, e.partial.info);
     throw;
+  } catch (RunInterrupted& e) {  // SIGINT/SIGTERM: the rows recorded up to then, as recorded
+    keep_channels(c.tree, e.partial.series);
+    fill_provenance(c, t0, e.partial.info);
+    throw;
+  } catch (const Interrupted& e) {
+    RunOutput partial = interrupted_without_rows(c, e);
+    fill_provenance(c, t0, partial.info);
+    const Interrupted stop(e.signal(), partial.info.stopped, e.step(), e.total_steps());
+    throw RunInterrupted(stop, std::move(partial));
   }
   post_process(c.tree, out.series, out.metrics);
   keep_channels(c.tree, out.series);
@@ -150,29 +179,47 @@ RunOutput run_case(const LoadedCase& c, const RunOptions& opt) {
   return out;
 }
 
-void write_run_folder(const RunOutput& run, const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  write_channel_csv(dir + "/series.csv", run.series);
-  write_channel_csv(dir + "/metrics.csv", run.metrics);
-  const auto& i = run.info;
+namespace {
+
+std::string run_toml_text(const RunInfo& i) {
   std::string diagnostics;
   if (!i.diagnostics.empty()) {
     diagnostics = "\n[diagnostics]\n";
     for (const auto& [key, value] : i.diagnostics) diagnostics += key + " = " + value + "\n";
   }
-  write_file_atomically(
-      dir + "/run.toml",
-      fmt::format("# Provenance of this run (written by ttdyn run)\n"
-                  "[run]\ncase_id = \"{}\"\ncase_path = {}\ncase_hash = \"{}\"\n"
-                  "params_hash = \"{}\"\ngit_revision = \"{}\"\ncompiler = \"{}\"\n"
-                  "build_type = \"{}\"\ndt = {:.10e}\nsteps = {}\nsimulated_s = {:.10e}\n"
-                  "wall_s = {:.6f}\ncomplete = {}\n{}",
-                  i.case_id, json_string(i.case_path), i.case_hash, i.params_hash, i.git_revision,
-                  i.compiler, i.build_type, i.dt, i.steps, i.simulated_s, i.wall_s, i.complete,
-                  i.complete ? std::string()
-                             // JSON's string escapes are TOML basic-string escapes
-                             : "stopped = " + json_string(i.stopped) + "\n") +
-          diagnostics);
+  return fmt::format("# Provenance of this run (written by ttdyn run)\n"
+                     "[run]\ncase_id = \"{}\"\ncase_path = {}\ncase_hash = \"{}\"\n"
+                     "params_hash = \"{}\"\ngit_revision = \"{}\"\ncompiler = \"{}\"\n"
+                     "build_type = \"{}\"\ndt = {:.10e}\nsteps = {}\nsimulated_s = {:.10e}\n"
+                     "wall_s = {:.6f}\ncomplete = {}\n{}",
+                     i.case_id, json_string(i.case_path), i.case_hash, i.params_hash,
+                     i.git_revision, i.compiler, i.build_type, i.dt, i.steps, i.simulated_s,
+                     i.wall_s, i.complete,
+                     i.complete ? std::string()
+                                // JSON's string escapes are TOML basic-string escapes
+                                : "stopped = " + json_string(i.stopped) + "\n") +
+         diagnostics;
+}
+
+}  // namespace
+
+void write_run_folder(const RunOutput& run, const std::string& dir) {
+  // run.toml is removed first and written last: whatever stops the writing in between (a full
+  // disk, a file-size limit) leaves no run.toml beside series or metrics of another run. Each
+  // file is written atomically; the folder itself is the user's (--out) and is never replaced.
+  // A stop deadline waits for all three (io/interruption.hpp).
+  const OutputSection writing;
+  create_output_folder(dir);
+  remove_output_file(dir + "/run.toml");
+  // A run interrupted before it kept any rows has neither: the previous run's files go too.
+  for (const auto& [name, table] : {std::pair{"/series.csv", &run.series},
+                                    std::pair{"/metrics.csv", &run.metrics}}) {
+    if (run.series.channels.empty())
+      remove_output_file(dir + name);
+    else
+      write_channel_csv(dir + name, *table);
+  }
+  write_file_atomically(dir + "/run.toml", run_toml_text(run.info));
 }
 
 }  // namespace ttdyn::harness

@@ -12,13 +12,15 @@ struct RunOptions {
 };
 
 // Builds the model of the case, runs it, and post-processes it. Throws InputError on bad input
-// (including any key of the resolved tree that the runner did not read).
+// (including any key of the resolved tree that the runner did not read), RunAwayError or
+// RunInterrupted (SIGINT/SIGTERM, io/interruption.hpp) with what was recorded up to then.
 RunOutput run_case(const LoadedCase& c, const RunOptions& opt = {});
 
 // Schema and parameter check only: reads every key, builds the model, checks Δt; no time loop.
 void validate_case(const LoadedCase& c);
 
-// Writes series.csv, metrics.csv and run.toml into dir (created), each atomically.
+// Writes series.csv, metrics.csv and run.toml into dir (created), each atomically, run.toml last
+// (and removed first). OutputError naming the file when one cannot be written (exit 2).
 void write_run_folder(const RunOutput& run, const std::string& dir);
 
 // The source tree's commit (12 hex digits), with "-dirty" appended when tracked files have

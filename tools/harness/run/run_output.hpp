@@ -4,7 +4,8 @@
 //   metrics.csv  scalar results: one header row of name[unit] fields, one row of values
 //   run.toml     provenance: case hash, resolved-parameter hash, git revision, compiler, build type,
 //                dt, steps, wall time, whether the run completed (complete = false with the
-//                reason when it was stopped by the run-away guard), and a [diagnostics] table of
+//                reason when it was stopped by the run-away guard or by SIGINT/SIGTERM:
+//                stopped = "SIGINT at t = 1.23 s"), and a [diagnostics] table of
 //                what the model had to do that a reader should know (e.g. how often the
 //                conformal-contact clamp acted)
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "model/system/channel_table.hpp"
+#include "tools/harness/io/interruption.hpp"
 
 namespace ttdyn::harness {
 
@@ -28,7 +30,7 @@ struct RunInfo {
   long dofs = 0;         // degrees of freedom of the integrated system (filled by the runner)
   // run.toml [diagnostics]: key and its value as TOML text (a number, or a quoted string).
   std::vector<std::pair<std::string, std::string>> diagnostics;
-  bool complete = true;  // false: stopped early (run-away); series holds the rows up to then
+  bool complete = true;  // false: stopped early (run-away, signal); series holds the rows up to then
   std::string stopped;   // why it stopped (the run-away report), empty when complete
 };
 
@@ -45,6 +47,17 @@ class RunAwayError : public std::runtime_error {
  public:
   RunAwayError(const std::string& message, RunOutput partial_run)
       : std::runtime_error(message), partial(std::move(partial_run)) {}
+  RunOutput partial;
+};
+
+// A run stopped by SIGINT/SIGTERM: `partial` holds what was recorded up to then, with
+// info.complete = false and info.stopped = "SIGINT at t = … s" (series and metrics empty when the
+// runner's loop does not keep its rows). `ttdyn run` writes it and exits with 128 + signal. Like
+// Interrupted, not a std::exception (see io/interruption.hpp).
+class RunInterrupted : public Interrupted {
+ public:
+  RunInterrupted(const Interrupted& stop, RunOutput partial_run)
+      : Interrupted(stop), partial(std::move(partial_run)) {}
   RunOutput partial;
 };
 
