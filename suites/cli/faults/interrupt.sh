@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# SIGINT during `ttdyn run` and `ttdyn check`, SIGTERM during `ttdyn golden update` (issue 18):
+# each stops within a second of the signal with exit 128 + signal, leaves no temporary file, and
+# - run: run.toml says complete = false with the signal and the time; series.csv (when the runner
+#   keeps the rows of an interrupted run) holds whole rows only. A second SIGINT lands during the
+#   cleanup and changes nothing.
+# - golden update (into a copy of the golden folder): the old folder is byte-identical afterwards.
+# Usage: interrupt.sh EXE SRC WORK
+EXE=$1 SRC=$2 WORK=$3
+. "$(dirname "$0")/common.sh"
+CASE=suites/cases/VTM-rigid-tangent-quick.toml  # rigid track: set-up ≪ 1 s, ≈ 10⁴ steps/s
+SIGNAL_AFTER_S=1.5                               # well inside the time loop
+MAX_STOP_MS=1000                                 # the promise: stopped within a second
+
+# interrupt SIGNAL EXPECTED_EXIT LOG COMMAND…: starts COMMAND, sends SIGNAL after SIGNAL_AFTER_S
+# and a second SIGINT 20 ms later; checks the exit code and the latency, prints the latency.
+interrupt() {
+  local sig=$1 expected=$2 log=$3
+  shift 3
+  "$EXE" "$@" >"$log" 2>&1 &
+  local pid=$!
+  sleep "$SIGNAL_AFTER_S"
+  kill -0 "$pid" 2>/dev/null || { cat "$log" >&2; fail "$* ended before the signal"; }
+  local t0
+  t0=$(now_ms)
+  kill -s "$sig" "$pid"
+  sleep 0.02
+  kill -s INT "$pid" 2>/dev/null  # the second signal, during the cleanup
+  wait "$pid"
+  local rc=$? t1
+  t1=$(now_ms)
+  local ms=$((t1 - t0))
+  echo "$1 $sig: exit $rc after $ms ms"
+  [ "$rc" -eq "$expected" ] || { cat "$log" >&2; fail "$*: exit $rc, expected $expected"; }
+  # Stopped by ttdyn itself (not by the signal's default action, which the shell reports alike).
+  expect_match "$log" "ttdyn: interrupted: " "$1: no interruption message"
+  [ "$ms" -le "$MAX_STOP_MS" ] || fail "$1: stopped $ms ms after $sig (limit $MAX_STOP_MS ms)"
+}
+
+# run: SIGINT (exit 130)
+OUT=$WORK/run
+interrupt INT 130 "$WORK/run.log" run "$CASE" --out "$OUT" --set run.distance=800
+no_temporaries "$WORK"
+expect_match "$OUT/run.toml" '^complete = false$' "run.toml"
+expect_match "$OUT/run.toml" '^stopped = "SIGINT at t = [0-9.e+-]+ s' "run.toml"
+if [ -e "$OUT/series.csv" ]; then
+  csv_rows_complete "$OUT/series.csv"
+  echo "series.csv: $(($(wc -l <"$OUT/series.csv") - 1)) whole rows"
+else
+  # A runner whose loop does not hand over its rows says so, and leaves no series of its own.
+  expect_match "$OUT/run.toml" 'keeps no rows of an interrupted run' "run.toml"
+  [ ! -e "$OUT/metrics.csv" ] || fail "metrics.csv without series.csv"
+fi
+
+# golden update: SIGTERM (exit 143), into a copy of the golden folder
+GOLDEN=$WORK/golden
+mkdir -p "$GOLDEN" && cp -r golden/VTM-rigid-tangent-quick "$GOLDEN/" || fail "cannot copy golden"
+cp -r "$GOLDEN" "$WORK/golden-before"
+interrupt TERM 143 "$WORK/golden.log" golden update "$CASE" --golden "$GOLDEN"
+no_temporaries "$WORK"
+diff -r "$WORK/golden-before" "$GOLDEN" >&2 || fail "golden update changed the golden folder"
+
+# check: SIGINT (exit 130), against the same copy
+interrupt INT 130 "$WORK/check.log" check "$CASE" --golden "$GOLDEN" --out "$WORK/check"
+no_temporaries "$WORK"
+diff -r "$WORK/golden-before" "$GOLDEN" >&2 || fail "check changed the golden folder"
+echo "PASS"
