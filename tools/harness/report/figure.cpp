@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "tools/harness/io/atomic_file.hpp"
+#include "tools/harness/io/interruption.hpp"
 #include "tools/harness/io/text_quoting.hpp"
 
 // gnuplot-iostream pulls in Boost.Iostreams; its own headers are not warning-clean.
@@ -83,10 +85,7 @@ std::string data(const Figure& fig) {
 }
 
 void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("write_figure: cannot write " + p.string());
+  write_file_atomically(p.string(), text);  // temporary + rename; OutputError naming p
 }
 
 }  // namespace
@@ -111,6 +110,7 @@ FigureFiles write_figure(const Figure& fig, const std::string& dir) {
     throw std::runtime_error("write_figure: gnuplot not found (looked at $TTDYN_GNUPLOT, PATH and "
                              "/usr/bin/gnuplot): install the Debian package gnuplot-nox");
 
+  const OutputSection drawing;  // a signal's watchdog waits for the figure (interruption.hpp)
   const fs::path folder = fs::absolute(dir);
   fs::create_directories(folder);
   FigureFiles files;
@@ -143,9 +143,11 @@ FigureFiles write_figure(const Figure& fig, const std::string& dir) {
   text << in.rdbuf();
   const bool complete = text.str().find(marker) != std::string::npos;
   for (const auto* out : {&files.png, &files.svg})
-    if (!complete || !fs::exists(*out) || fs::file_size(*out) == 0)
+    if (!complete || !fs::exists(*out) || fs::file_size(*out) == 0) {
+      for (const auto* o : {&files.png, &files.svg}) fs::remove(*o);  // never keep half an image
       throw std::runtime_error(fmt::format("write_figure: gnuplot failed on {}: {}", files.gp,
                                            text.str().empty() ? "no output" : text.str()));
+    }
   fs::remove(log);
   return files;
 }

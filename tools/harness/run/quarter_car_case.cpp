@@ -118,10 +118,14 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions&) {
   record();
   Progress progress(c.id.c_str(), steps, speed * dt);
   const auto t_loop = std::chrono::steady_clock::now();
+  long done = steps;
   for (long n = 1; n <= steps; ++n) {
     integ.step(model);
     if (rec.due(n)) record();
-    progress.update(n);
+    if (progress.stop_requested(n)) {  // SIGINT/SIGTERM: keep the rows so far
+      done = n;
+      break;
+    }
   }
   const auto t_end = std::chrono::steady_clock::now();
   progress.finish();
@@ -132,8 +136,9 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions&) {
   out.info.dofs = 2;
   out.series = rec.table();
   out.info.dt = dt;
-  out.info.steps = steps;
+  out.info.steps = done;
   out.info.simulated_s = integ.time();
+  progress.throw_if_stopped(out);  // before the steady-state metrics of a finished run
 
   // Steady-state harmonic amplitudes at the excitation frequency ω = 2π·v/L.
   const auto& tt = out.series["t"].values;

@@ -350,7 +350,10 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
       break;
     }
     if (rec.due(n)) record();
-    progress.update(n);
+    if (progress.stop_requested(n)) {  // SIGINT/SIGTERM: keep the rows so far
+      done = n;
+      break;
+    }
   }
   const auto t_end = std::chrono::steady_clock::now();
   progress.finish();
@@ -401,6 +404,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
                                   t_rows.empty() ? 0.0 : t_rows.back());
     throw RunAwayError(msg, std::move(out));
   }
+  progress.throw_if_stopped(out);  // run.toml: complete = false, stopped = "SIGINT at t = … s"
   return out;
 }
 
