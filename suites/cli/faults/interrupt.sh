@@ -43,14 +43,12 @@ interrupt INT 130 "$WORK/run.log" run "$CASE" --out "$OUT" --set run.distance=80
 no_temporaries "$WORK"
 expect_match "$OUT/run.toml" '^complete = false$' "run.toml"
 expect_match "$OUT/run.toml" '^stopped = "SIGINT at t = [0-9.e+-]+ s' "run.toml"
-if [ -e "$OUT/series.csv" ]; then
-  csv_rows_complete "$OUT/series.csv"
-  echo "series.csv: $(($(wc -l <"$OUT/series.csv") - 1)) whole rows"
-else
-  # A runner whose loop does not hand over its rows says so, and leaves no series of its own.
-  expect_match "$OUT/run.toml" 'keeps no rows of an interrupted run' "run.toml"
-  [ ! -e "$OUT/metrics.csv" ] || fail "metrics.csv without series.csv"
-fi
+# The vehicle runner hands over the rows recorded up to the signal: whole rows only, at least one.
+[ -e "$OUT/series.csv" ] || fail "run: no series.csv kept after SIGINT"
+csv_rows_complete "$OUT/series.csv"
+rows=$(($(wc -l <"$OUT/series.csv") - 1))
+[ "$rows" -ge 1 ] || fail "run: series.csv has no rows"
+echo "series.csv: $rows whole rows"
 
 # golden update: SIGTERM (exit 143), into a copy of the golden folder
 GOLDEN=$WORK/golden
