@@ -79,6 +79,12 @@ ttdyn_cli_test(run_dt_beyond_contact_guard EXIT 2
                MATCH "run.dt: dt = 1.3e-05 s is beyond the stability limit of the explicit Zhai method \\(contact on the rail: car1 ws[1-4] [LR]: lateral creep damping [0-9.e+]+ N.+ at the rail head .*use dt <= 1.25[0-9]*e-05 s"
                OUT_DIR contact-guard
                COMMAND run suites/cases/V1l-quick.toml --set run.speed_kmh=40 run.dt=1.3e-5 --out @OUT_DIR@)
+# The train's modes (issue 16): the lone car's bounce is listed with its frequency and damping.
+ttdyn_cli_test(modes_vehicle EXIT 0
+               MATCH "car1 body z +1\\.00 +1\\.000"
+               COMMAND modes suites/cases/VTM-rigid-tangent-quick.toml --vehicle --max-hz 3)
+ttdyn_cli_test(modes_vehicle_without_case EXIT 2 MATCH "modes --vehicle: give the case file"
+               COMMAND modes --vehicle)
 ttdyn_cli_test(run_complete_marks_complete EXIT 0 OUT_DIR quarter-car
                FILE_MATCH run.toml "complete = true\n"
                COMMAND run ${H0} --out @OUT_DIR@)
