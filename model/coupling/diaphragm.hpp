@@ -26,4 +26,11 @@ inline DiaphragmLoad diaphragm_load(const Eigen::Vector3d& delta, const Eigen::V
   return L;
 }
 
+// Its elastic energy ½K|δ|² + ½K_r|Δθ|² (J), for the connection's energy balance.
+inline double diaphragm_energy(const Eigen::Vector3d& delta, const Eigen::Vector3d& rotation,
+                               const DiaphragmParameters& p) {
+  return 0.5 * p.translational_stiffness * delta.squaredNorm() +
+         0.5 * p.rotational_stiffness * rotation.squaredNorm();
+}
+
 }  // namespace ttdyn::coupling

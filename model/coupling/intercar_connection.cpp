@@ -44,6 +44,7 @@ ConnectionFrame connection_frame(const vehicle::TrackFramePose& pose, double s_f
   f.dR_dt = speed * pose.dR_ds;
   f.dorigin_dt = speed * pose.doffset_ds;
   f.rotation = pose.rotation();
+  f.rotation_rate = speed * pose.drotation_ds();
   f.front_reference = front_reference.offset;
   f.front_reference_rate = speed * front_reference.d_ds;
   f.rear_reference = rear_reference.offset;
@@ -82,18 +83,36 @@ InterCarConnection::InterCarConnection(const InterCarParameters& p, double front
 void InterCarConnection::evaluate(const ConnectionFrame& fr, const CarBodyMotion& front,
                                   const CarBodyMotion& rear, ConnectionLoads& out) const {
   const Mat3& R = fr.R;
-  // Accumulated in the front frame: forces on each body and moments about each CG (arms are
-  // the current offsets ρ + θ×ρ, the rear one rotated into the front frame).
+  // Accumulated in the front frame: forces on each body and moments about each CG. The arms are
+  // the nominal offsets ρ (the rear one rotated into the front frame), the ones conjugate to the
+  // small-rotation kinematics u + θ×ρ, u̇ + θ̇×ρ the elements' lengths and rates use: then the
+  // loads are exactly the gradient of the elastic energy and the damper forces exactly dissipate
+  // (ConnectionPower). The rotated arm ρ + θ×ρ added a non-conservative couple (θ×ρ)×f of
+  // second order; the price of the consistent arm is a pair moment imbalance of the same order,
+  // (θ_a×ρ_a − θ_b×ρ_b)×f, which the small-rotation model cannot avoid either way.
   Vec3 f_front = Vec3::Zero(), m_front = Vec3::Zero();
   Vec3 f_rear = Vec3::Zero(), m_rear = Vec3::Zero();
+  ConnectionPower& pw = out.power;
+  pw = ConnectionPower{};
 
   // Free geometry: the rear point relative to the front one on straight, level track.
   auto free_gap = [&](const Vec3& rho_a, const Vec3& rho_b) -> Vec3 {
     return Vec3(fr.separation, 0.0, 0.0) + nominal_point(h_rear_, rho_b) - nominal_point(h_front_, rho_a);
   };
-  auto rear_point = [&](const Vec3& rho_b) -> Vec3 {
-    return Vec3(fr.origin + R * point(h_rear_, fr.rear_reference, rho_b, rear));
+  // Velocity of the rear point relative to the front one, split into the bodies' share and the
+  // frames' share (the rear frame turning and moving in the front one, the chord references'
+  // rates); the element rates include both (computed as in the axial elements below, so the
+  // bookkeeping leaves their bits unchanged).
+  struct RelativeVelocity {
+    Vec3 body, frame;
   };
+  auto relative_velocity = [&](const Vec3& rho_a, const Vec3& rho_b, const Vec3& pb_local) {
+    RelativeVelocity w;
+    w.body = R * point_velocity(Vec3::Zero(), rho_b, rear) - point_velocity(Vec3::Zero(), rho_a, front);
+    w.frame = fr.dorigin_dt + fr.dR_dt * pb_local + R * fr.rear_reference_rate - fr.front_reference_rate;
+    return w;
+  };
+  // Returns the element rate's frame share (m/s).
   auto axial = [&](const Vec3& rho_a, const Vec3& rho_b, AxialElementState& st, auto&& law) {
     const Vec3 pa = point(h_front_, fr.front_reference, rho_a, front);
     const Vec3 pb_local = point(h_rear_, fr.rear_reference, rho_b, rear);
@@ -108,9 +127,7 @@ void InterCarConnection::evaluate(const ConnectionFrame& fr, const CarBodyMotion
     st.elongation = g.length - st.nominal;
     st.rate = g.rate;
     st.force = law(st.elongation, st.rate);
-    const Vec3 arm_a = rho_a + front.theta.cross(rho_a);
-    const Vec3 arm_b = R * (rho_b + rear.theta.cross(rho_b));
-    const AxialLoads L = resolve_axial_force(st.force, g, arm_a, arm_b);
+    const AxialLoads L = resolve_axial_force(st.force, g, rho_a, Vec3(R * rho_b));
     f_front += L.on1.force;
     m_front += L.on1.moment;
     f_rear += L.on2.force;
@@ -118,29 +135,53 @@ void InterCarConnection::evaluate(const ConnectionFrame& fr, const CarBodyMotion
     element_angles(g.unit, front, -1.0, st.lateral_angle_front, st.vertical_angle_front);
     element_angles(R.transpose() * (-g.unit), rear, 1.0, st.lateral_angle_rear,
                    st.vertical_angle_rear);
+    return g.unit.dot(relative_velocity(rho_a, rho_b, pb_local).frame);
   };
 
-  axial(coupler_[0], coupler_[1], out.coupler,
-        [this](double dx, double) { return coupler_force(dx, p_.coupler); });
-  for (int j = 0; j < 2; ++j)
-    axial(damper_[j][0], damper_[j][1], out.damper[j],
-          [this](double dx, double dv) { return intercar_damper_force(dx, dv, p_.damper); });
+  const double coupler_frame_rate =
+      axial(coupler_[0], coupler_[1], out.coupler,
+            [this](double dx, double) { return coupler_force(dx, p_.coupler); });
+  pw.stored_rate += out.coupler.force * out.coupler.rate;
+  pw.frame -= out.coupler.force * coupler_frame_rate;
+  pw.stored_energy += coupler_energy(out.coupler.elongation, p_.coupler);
+  for (int j = 0; j < 2; ++j) {
+    AxialElementState& d = out.damper[j];
+    const double frame_rate =
+        axial(damper_[j][0], damper_[j][1], d,
+              [this](double dx, double dv) { return intercar_damper_force(dx, dv, p_.damper); });
+    pw.stored_rate += intercar_damper_stop_force(d.elongation, p_.damper) * d.rate;
+    pw.damper_dissipation[j] = intercar_damper_damping_force(d.rate, p_.damper) * d.rate;
+    pw.frame -= d.force * frame_rate;
+    pw.stored_energy += intercar_damper_stop_energy(d.elongation, p_.damper);
+  }
 
   // Diaphragm: deflection of the rear point relative to the front point from the free geometry
   // on straight track, and the rear body's rotation relative to the front body's including the
   // frames' rotation (the 25·κ yaw of a curve is a real deflection).
   {
     const Vec3 pa = point(h_front_, fr.front_reference, diaphragm_[0], front);
-    const Vec3 pb = rear_point(diaphragm_[1]);
+    const Vec3 pb_local = point(h_rear_, fr.rear_reference, diaphragm_[1], rear);
+    const Vec3 pb = fr.origin + R * pb_local;
     out.diaphragm_deflection = (pb - pa) - free_gap(diaphragm_[0], diaphragm_[1]);
     out.diaphragm_rotation = fr.rotation + R * rear.theta - front.theta;
     out.diaphragm = diaphragm_load(out.diaphragm_deflection, out.diaphragm_rotation, p_.diaphragm);
-    const Vec3 arm_a = diaphragm_[0] + front.theta.cross(diaphragm_[0]);
-    const Vec3 arm_b = R * (diaphragm_[1] + rear.theta.cross(diaphragm_[1]));
+    const Vec3& arm_a = diaphragm_[0];
+    const Vec3 arm_b = R * diaphragm_[1];
     f_front += out.diaphragm.force;
     m_front += arm_a.cross(out.diaphragm.force) + out.diaphragm.moment;
     f_rear -= out.diaphragm.force;
     m_rear -= arm_b.cross(out.diaphragm.force) + out.diaphragm.moment;
+    // Rates of the deflection and of the relative rotation, bodies' and frames' shares.
+    const RelativeVelocity w = relative_velocity(diaphragm_[0], diaphragm_[1], pb_local);
+    const Vec3 spin_body = R * rear.dtheta - front.dtheta;
+    const Vec3 spin_frame = fr.rotation_rate + fr.dR_dt * rear.theta;
+    const Vec3& f = out.diaphragm.force;
+    const Vec3& m = out.diaphragm.moment;
+    pw.stored_rate += f.dot(w.body + w.frame) + m.dot(spin_body + spin_frame);
+    pw.frame -= f.dot(w.frame) + m.dot(spin_frame);
+    pw.diaphragm_energy =
+        diaphragm_energy(out.diaphragm_deflection, out.diaphragm_rotation, p_.diaphragm);
+    pw.stored_energy += pw.diaphragm_energy;
   }
 
   out.front.force = f_front;
@@ -148,6 +189,9 @@ void InterCarConnection::evaluate(const ConnectionFrame& fr, const CarBodyMotion
   // The rear body's loads into its own frame (Rᵀ); moments about its CG rotate like vectors.
   out.rear.force = R.transpose() * f_rear;
   out.rear.moment = R.transpose() * m_rear;
+  // The power of the applied loads on each body, in its own frame.
+  pw.front = out.front.force.dot(front.du) + out.front.moment.dot(front.dtheta);
+  pw.rear = out.rear.force.dot(rear.du) + out.rear.moment.dot(rear.dtheta);
 }
 
 }  // namespace ttdyn::coupling

@@ -49,6 +49,7 @@ struct ConnectionFrame {
   Eigen::Matrix3d dR_dt = Eigen::Matrix3d::Zero();
   Eigen::Vector3d dorigin_dt = Eigen::Vector3d::Zero();
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();  // small rotation vector of R
+  Eigen::Vector3d rotation_rate = Eigen::Vector3d::Zero();  // its time rate
   Eigen::Vector3d front_reference = Eigen::Vector3d::Zero(), front_reference_rate = Eigen::Vector3d::Zero();
   Eigen::Vector3d rear_reference = Eigen::Vector3d::Zero(), rear_reference_rate = Eigen::Vector3d::Zero();
 };
@@ -73,6 +74,24 @@ struct AxialElementState {
   double lateral_angle_rear = 0.0, vertical_angle_rear = 0.0;
 };
 
+// Power flows of one connection at one evaluation (W), for its energy balance (docs/model.md §5).
+// The bodies' powers are those of the loads the connection applies (force·u̇ + moment·θ̇, each in
+// that body's frame); the elements' rates are those of their own relative kinematics, which on a
+// curve include the frames' relative motion: the share of the element forces' power that goes into
+// that frame motion is `frame` (exactly zero on tangent track). Per evaluation
+//   front + rear + frame + stored_rate + dissipation() = 0
+// to round-off, and every damper's dissipation is ≥ 0 (a passive element).
+struct ConnectionPower {
+  double front = 0.0, rear = 0.0;  // delivered to the front and to the rear car body
+  double frame = 0.0;              // delivered to the frames' relative motion
+  double stored_rate = 0.0;        // dE/dt of the springs: coupler, damper end stops, diaphragm
+  std::array<double, 2> damper_dissipation{};  // [left, right]: F_damp·ΔV ≥ 0
+  double stored_energy = 0.0;      // E, J (closed forms of the spring laws)
+  double diaphragm_energy = 0.0;   // its share of E, J
+  double dissipation() const { return damper_dissipation[0] + damper_dissipation[1]; }
+  double residual() const { return front + rear + frame + stored_rate + dissipation(); }
+};
+
 struct ConnectionLoads {
   // Loads about each body's CG, each in that body's own track frame.
   BodyLoad front, rear;
@@ -81,6 +100,7 @@ struct ConnectionLoads {
   Eigen::Vector3d diaphragm_deflection = Eigen::Vector3d::Zero();  // front frame, m, from straight
   Eigen::Vector3d diaphragm_rotation = Eigen::Vector3d::Zero();    // rad
   DiaphragmLoad diaphragm;  // on the front body, front frame
+  ConnectionPower power;
 };
 
 class InterCarConnection {

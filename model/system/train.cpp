@@ -30,6 +30,7 @@ Train::Train(const std::vector<vehicle::VehicleParameters>& cars, const track::A
   for (int k = 0; k + 1 < n; ++k)
     connections_.emplace_back(intercar, cars[k].carbody_cg_height, cars[k + 1].carbody_cg_height);
   loads_.resize(connections_.size());
+  energy_.resize(connections_.size());
   inertia_.resize(size_);
   for (int k = 0; k < n; ++k) inertia_.segment(offset_[k], cars_[k]->size()) = cars_[k]->inertia();
 }
@@ -85,6 +86,8 @@ void Train::update_connections(double t, Eigen::Ref<const Vec> x, Eigen::Ref<con
 void Train::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
                           Eigen::Ref<Vec> a) {
   update_connections(t, x, v);
+  // The energy ledgers (a few additions per connection, no allocation).
+  for (int k = 0; k < connections(); ++k) energy_[k].sample(t, loads_[k]);
   // (3) Each car on its own segment, in parallel (OpenMP, schedule(static)): a car writes only
   // its own state segment, its own body loads and its own contact slots (wheelsets 4k..4k+3 of
   // a shared ProfileWheelsetContact), so any thread count gives the same bits.

@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "model/coupling/connection_energy.hpp"
 #include "model/coupling/intercar_connection.hpp"
 #include "model/coupling/intercar_parameters.hpp"
 #include "model/track/alignment.hpp"
@@ -55,6 +56,9 @@ class Train {
   // Loads and element states of connection k (between cars k and k+1, 0-based) from the last
   // evaluation.
   const coupling::ConnectionLoads& connection_loads(int k) const { return loads_[k]; }
+  // Energy ledger of connection k over the run: sampled by every accelerations() call (see its
+  // sampling rule: a static solve's evaluations at the start time are replaced by the run's).
+  const coupling::ConnectionEnergyLedger& connection_energy(int k) const { return energy_[k]; }
   // Generalised inertia of every state entry (the cars' inertia vectors in order).
   const Vec& inertia() const { return inertia_; }
   double car_centre(int k, double t) const { return cars_[k]->body_track_position(0, t); }
@@ -76,6 +80,7 @@ class Train {
   std::vector<std::unique_ptr<vehicle::Car>> cars_;
   std::vector<coupling::InterCarConnection> connections_;
   std::vector<coupling::ConnectionLoads> loads_;  // one buffer per connection
+  std::vector<coupling::ConnectionEnergyLedger> energy_;  // one ledger per connection
   std::vector<Eigen::Index> offset_;
   Eigen::Index size_ = 0;
   Vec inertia_;

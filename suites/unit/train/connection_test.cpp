@@ -143,7 +143,15 @@ TEST(InterCarConnection, BalanceHoldsForGeneralMotionOnACantedCurve) {
   pair_resultant(fr, a, b, L, F, M);
   EXPECT_GT(L.front.force.norm(), 1e3);  // something is loaded
   EXPECT_NEAR(F.norm(), 0.0, 1e-6);
-  EXPECT_NEAR(M.norm(), 0.0, 1e-3 * L.front.force.norm());  // ≤ gap mismatch (< 1 mm) × f
+  // The moments are taken with the nominal arms ρ, conjugate to the small-rotation kinematics
+  // u + θ×ρ (energy-consistent, suites/unit/coupling/connection_power_test.cpp): each element's
+  // pair then misses the couple (θ_a×ρ_a − θ_b×ρ_b)×f, second order, bounded by
+  // (|θ_a| + |θ_b|)·max|ρ|·Σ|f|; plus the diaphragm's gap mismatch (< 1 mm) × f.
+  const double max_arm = 0.5 * p.car_centre_spacing + kH;  // ≥ every attachment offset, m
+  const double element_forces = std::abs(L.coupler.force) + std::abs(L.damper[0].force) +
+                                std::abs(L.damper[1].force) + L.diaphragm.force.norm();
+  const double second_order = (a.theta.norm() + b.theta.norm()) * max_arm * element_forces;
+  EXPECT_NEAR(M.norm(), 0.0, second_order + 1e-3 * L.front.force.norm());
 }
 
 }  // namespace

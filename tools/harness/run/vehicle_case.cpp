@@ -251,6 +251,38 @@ void add_contact_diagnostics(const system::ProfileWheelsetContact& contact, RunI
   info.diagnostics.emplace_back("conformal_clamp_worst_time", fmt::format("{:.6e}", c.worst_time));
 }
 
+// run.toml [diagnostics]: the energy balance of each inter-car connection k over the run
+// (docs/model.md §5), from the train's ledgers (trapezoidal rule on the step evaluations): the
+// work of its loads on the car bodies and on the frames' relative motion (curves), the energy its
+// dampers dissipated, the change and the maximum of its stored elastic energy, the balance
+// residual W_cars + W_frames + dissipated + ΔE (J, and over dissipated + max stored: the
+// integrator's O(Δt²) error, ~1e−5 at Δt = 1e−4 s), the smallest damper dissipation (W, ≥ 0 for
+// passive dampers), the dampers' rms stroke rates, the mean dissipated power and the diaphragm's
+// mean and maximum stored energy.
+void add_connection_energy_diagnostics(const system::Train& train, RunInfo& info) {
+  auto add = [&info](int k, const char* key, double value) {
+    info.diagnostics.emplace_back(fmt::format("connection{}_{}", k + 1, key),
+                                  fmt::format("{:.6e}", value));
+  };
+  for (int k = 0; k < train.connections(); ++k) {
+    const coupling::ConnectionEnergyLedger& e = train.connection_energy(k);
+    add(k, "work_on_cars_J", e.work_on_cars());
+    add(k, "work_on_frames_J", e.work_on_frame());
+    add(k, "dissipated_J", e.dissipated());
+    add(k, "stored_change_J", e.stored_change());
+    add(k, "max_stored_J", e.max_stored_energy());
+    add(k, "balance_residual_J", e.residual());
+    add(k, "balance_relative_residual", e.relative_residual());
+    add(k, "min_damper_dissipation_W",
+        std::min(e.min_damper_dissipation(0), e.min_damper_dissipation(1)));
+    add(k, "damper_L_rms_stroke_rate_m_per_s", e.rms_damper_stroke_rate(0));
+    add(k, "damper_R_rms_stroke_rate_m_per_s", e.rms_damper_stroke_rate(1));
+    add(k, "mean_dissipated_power_W", e.mean_dissipated_power());
+    add(k, "diaphragm_mean_stored_J", e.mean_diaphragm_energy());
+    add(k, "diaphragm_max_stored_J", e.max_diaphragm_energy());
+  }
+}
+
 }  // namespace
 
 RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
@@ -364,6 +396,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   out.info.setup_s = std::chrono::duration<double>(t_loop - t_setup).count();
   out.info.loop_s = std::chrono::duration<double>(t_end - t_loop).count();
   add_contact_diagnostics(*s->wheel_rail, out.info);
+  add_connection_energy_diagnostics(train, out.info);
   double load_sum = 0.0, weight = 0.0;
   for (const auto& car : st.cars) {
     load_sum += car.wheel_load_sum;
