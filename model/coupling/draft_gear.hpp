@@ -23,12 +23,8 @@ inline double coupler_force(double dx, const CouplerParameters& p) {
                         p.stiffness_stage2 * (a - p.stage_change));
 }
 
-// Inter-vehicle damper [Ling Eq. 9] with the damping kept beyond the end stop (docs/model.md §5, §14):
-//   F = F_damp(ΔV) + sign(ΔX)·K_CD·max(|ΔX| − X_0CD, 0)
-// ΔX is the elongation from the element's free length on straight, level track (on a curve the
-// damper really strokes by its geometric length change, ≈ ±50 mm on R = 600 m, toward the stop),
-// ΔV its rate. F > 0 is tension. The two parts are given separately for the energy balance: the
-// damping part dissipates F_damp·ΔV ≥ 0 (odd and monotone in ΔV), the stop part stores energy.
+// The inter-vehicle damper's two parts (its law below), apart for the energy balance: the damping
+// part dissipates F_damp·ΔV ≥ 0 (odd and monotone in ΔV), the end-stop part stores energy.
 inline double intercar_damper_damping_force(double dV, const InterCarDamperParameters& p) {
   // The same bilinear law as the suspension dampers (paper Eqs. (4), (6), (7)), no series spring.
   const vehicle::BilinearDamperParameters law{p.damping_low, p.break_velocity, p.damping_high, 0.0};
@@ -38,6 +34,12 @@ inline double intercar_damper_stop_force(double dX, const InterCarDamperParamete
   const double stop = std::max(std::abs(dX) - p.stop_clearance, 0.0);
   return sign_of(dX) * p.stop_stiffness * stop;
 }
+
+// Inter-vehicle damper [Ling Eq. 9] with the damping kept beyond the end stop (docs/model.md §5, §14):
+//   F = F_damp(ΔV) + sign(ΔX)·K_CD·max(|ΔX| − X_0CD, 0)
+// ΔX is the elongation from the element's free length on straight, level track (on a curve the
+// damper really strokes by its geometric length change, ≈ ±50 mm on R = 600 m, toward the stop),
+// ΔV its rate. F > 0 is tension.
 inline double intercar_damper_force(double dX, double dV, const InterCarDamperParameters& p) {
   return intercar_damper_damping_force(dV, p) + intercar_damper_stop_force(dX, p);
 }

@@ -32,7 +32,106 @@ void element_angles(const Vec3& d, const CarBodyMotion& m, double axis_sign, dou
   vertical = std::atan2(d.z(), axis_sign * d.x()) - std::atan2(e.z(), axis_sign * e.x());
 }
 
+// What one evaluation of the elements needs: the frames and the two bodies' motions.
+struct PairContext {
+  const ConnectionFrame& fr;
+  const CarBodyMotion& front;
+  const CarBodyMotion& rear;
+  double h_front, h_rear;  // CG heights above rail
+};
+
+// Loads accumulated in the front frame: forces on each body and moments about each CG. The arms
+// are the nominal offsets ρ (the rear one rotated into the front frame), the ones conjugate to the
+// small-rotation kinematics u + θ×ρ, u̇ + θ̇×ρ the elements' lengths and rates use: then the loads
+// are exactly the gradient of the elastic energy and the damper forces exactly dissipate
+// (ConnectionPower). The rotated arm ρ + θ×ρ added a non-conservative couple (θ×ρ)×f of second
+// order; the price of the consistent arm is a pair moment imbalance of the same order,
+// (θ_a×ρ_a − θ_b×ρ_b)×f, which the small-rotation model cannot avoid either way.
+struct PairLoads {
+  Vec3 f_front = Vec3::Zero(), m_front = Vec3::Zero();
+  Vec3 f_rear = Vec3::Zero(), m_rear = Vec3::Zero();
+};
+
+// Free geometry: the rear point relative to the front one on straight, level track.
+Vec3 free_gap(const PairContext& c, const Vec3& rho_a, const Vec3& rho_b) {
+  return Vec3(c.fr.separation, 0.0, 0.0) + nominal_point(c.h_rear, rho_b) -
+         nominal_point(c.h_front, rho_a);
+}
+
+// The frames' share of the rear point's velocity relative to the front one: the rear frame
+// turning and moving in the front one, the chord references' rates (pb_local: the rear point in
+// its own frame).
+Vec3 frame_velocity(const PairContext& c, const Vec3& pb_local) {
+  return c.fr.dorigin_dt + c.fr.dR_dt * pb_local + c.fr.R * c.fr.rear_reference_rate -
+         c.fr.front_reference_rate;
+}
+
+// One axial element between ρ_a on the front body and ρ_b on the rear body with force law
+// law(elongation, rate): its state into st, its loads added to acc; returns the frames' share of
+// its rate (m/s).
+template <class Law>
+double axial_element(const PairContext& c, const Vec3& rho_a, const Vec3& rho_b,
+                     AxialElementState& st, Law&& law, PairLoads& acc) {
+  const Mat3& R = c.fr.R;
+  const Vec3 pa = point(c.h_front, c.fr.front_reference, rho_a, c.front);
+  const Vec3 pb_local = point(c.h_rear, c.fr.rear_reference, rho_b, c.rear);
+  const Vec3 pb = c.fr.origin + R * pb_local;
+  const Vec3 va = point_velocity(c.fr.front_reference_rate, rho_a, c.front);
+  // The frame rates: the rear frame turns and moves relative to the front one as both advance.
+  const Vec3 vb = c.fr.dorigin_dt + c.fr.dR_dt * pb_local +
+                  R * point_velocity(c.fr.rear_reference_rate, rho_b, c.rear);
+  const AxialGeometry g = axial_geometry(pa, pb, va, vb);
+  st.length = g.length;
+  st.nominal = free_gap(c, rho_a, rho_b).norm();
+  st.elongation = g.length - st.nominal;
+  st.rate = g.rate;
+  st.force = law(st.elongation, st.rate);
+  const AxialLoads L = resolve_axial_force(st.force, g, rho_a, Vec3(R * rho_b));
+  acc.f_front += L.on1.force;
+  acc.m_front += L.on1.moment;
+  acc.f_rear += L.on2.force;
+  acc.m_rear += L.on2.moment;
+  element_angles(g.unit, c.front, -1.0, st.lateral_angle_front, st.vertical_angle_front);
+  element_angles(R.transpose() * (-g.unit), c.rear, 1.0, st.lateral_angle_rear,
+                 st.vertical_angle_rear);
+  return g.unit.dot(frame_velocity(c, pb_local));
+}
+
+// Diaphragm between ρ_a and ρ_b: deflection of the rear point relative to the front point from
+// the free geometry on straight track, and the rear body's rotation relative to the front body's
+// including the frames' rotation (the 25·κ yaw of a curve is a real deflection). Its loads are
+// added to acc, its state and powers written into out.
+void diaphragm_element(const PairContext& c, const Vec3& rho_a, const Vec3& rho_b,
+                       const DiaphragmParameters& p, ConnectionLoads& out, PairLoads& acc) {
+  const Mat3& R = c.fr.R;
+  const Vec3 pa = point(c.h_front, c.fr.front_reference, rho_a, c.front);
+  const Vec3 pb_local = point(c.h_rear, c.fr.rear_reference, rho_b, c.rear);
+  const Vec3 pb = c.fr.origin + R * pb_local;
+  out.diaphragm_deflection = (pb - pa) - free_gap(c, rho_a, rho_b);
+  out.diaphragm_rotation = c.fr.rotation + R * c.rear.theta - c.front.theta;
+  out.diaphragm = diaphragm_load(out.diaphragm_deflection, out.diaphragm_rotation, p);
+  const Vec3& f = out.diaphragm.force;
+  const Vec3& m = out.diaphragm.moment;
+  const Vec3 arm_b = R * rho_b;
+  acc.f_front += f;
+  acc.m_front += rho_a.cross(f) + m;
+  acc.f_rear -= f;
+  acc.m_rear -= arm_b.cross(f) + m;
+  // Rates of the deflection and of the relative rotation, the bodies' and the frames' shares.
+  const Vec3 v_body = R * point_velocity(Vec3::Zero(), rho_b, c.rear) -
+                      point_velocity(Vec3::Zero(), rho_a, c.front);
+  const Vec3 v_frame = frame_velocity(c, pb_local);
+  const Vec3 spin_body = R * c.rear.dtheta - c.front.dtheta;
+  const Vec3 spin_frame = c.fr.rotation_rate + c.fr.dR_dt * c.rear.theta;
+  ConnectionPower& pw = out.power;
+  pw.stored_rate += f.dot(v_body + v_frame) + m.dot(spin_body + spin_frame);
+  pw.frame -= f.dot(v_frame) + m.dot(spin_frame);
+  pw.diaphragm_energy = diaphragm_energy(out.diaphragm_deflection, out.diaphragm_rotation, p);
+  pw.stored_energy += pw.diaphragm_energy;
+}
+
 }  // namespace
+
 
 ConnectionFrame connection_frame(const vehicle::TrackFramePose& pose, double s_front, double s_rear,
                                  double speed, const vehicle::ChordOffset& front_reference,
@@ -82,113 +181,36 @@ InterCarConnection::InterCarConnection(const InterCarParameters& p, double front
 
 void InterCarConnection::evaluate(const ConnectionFrame& fr, const CarBodyMotion& front,
                                   const CarBodyMotion& rear, ConnectionLoads& out) const {
-  const Mat3& R = fr.R;
-  // Accumulated in the front frame: forces on each body and moments about each CG. The arms are
-  // the nominal offsets ρ (the rear one rotated into the front frame), the ones conjugate to the
-  // small-rotation kinematics u + θ×ρ, u̇ + θ̇×ρ the elements' lengths and rates use: then the
-  // loads are exactly the gradient of the elastic energy and the damper forces exactly dissipate
-  // (ConnectionPower). The rotated arm ρ + θ×ρ added a non-conservative couple (θ×ρ)×f of
-  // second order; the price of the consistent arm is a pair moment imbalance of the same order,
-  // (θ_a×ρ_a − θ_b×ρ_b)×f, which the small-rotation model cannot avoid either way.
-  Vec3 f_front = Vec3::Zero(), m_front = Vec3::Zero();
-  Vec3 f_rear = Vec3::Zero(), m_rear = Vec3::Zero();
+  const PairContext c{fr, front, rear, h_front_, h_rear_};
+  PairLoads acc;
   ConnectionPower& pw = out.power;
   pw = ConnectionPower{};
 
-  // Free geometry: the rear point relative to the front one on straight, level track.
-  auto free_gap = [&](const Vec3& rho_a, const Vec3& rho_b) -> Vec3 {
-    return Vec3(fr.separation, 0.0, 0.0) + nominal_point(h_rear_, rho_b) - nominal_point(h_front_, rho_a);
-  };
-  // Velocity of the rear point relative to the front one, split into the bodies' share and the
-  // frames' share (the rear frame turning and moving in the front one, the chord references'
-  // rates); the element rates include both (computed as in the axial elements below, so the
-  // bookkeeping leaves their bits unchanged).
-  struct RelativeVelocity {
-    Vec3 body, frame;
-  };
-  auto relative_velocity = [&](const Vec3& rho_a, const Vec3& rho_b, const Vec3& pb_local) {
-    RelativeVelocity w;
-    w.body = R * point_velocity(Vec3::Zero(), rho_b, rear) - point_velocity(Vec3::Zero(), rho_a, front);
-    w.frame = fr.dorigin_dt + fr.dR_dt * pb_local + R * fr.rear_reference_rate - fr.front_reference_rate;
-    return w;
-  };
-  // Returns the element rate's frame share (m/s).
-  auto axial = [&](const Vec3& rho_a, const Vec3& rho_b, AxialElementState& st, auto&& law) {
-    const Vec3 pa = point(h_front_, fr.front_reference, rho_a, front);
-    const Vec3 pb_local = point(h_rear_, fr.rear_reference, rho_b, rear);
-    const Vec3 pb = fr.origin + R * pb_local;
-    const Vec3 va = point_velocity(fr.front_reference_rate, rho_a, front);
-    // The frame rates: the rear frame turns and moves relative to the front one as both advance.
-    const Vec3 vb = fr.dorigin_dt + fr.dR_dt * pb_local +
-                    R * point_velocity(fr.rear_reference_rate, rho_b, rear);
-    const AxialGeometry g = axial_geometry(pa, pb, va, vb);
-    st.length = g.length;
-    st.nominal = free_gap(rho_a, rho_b).norm();
-    st.elongation = g.length - st.nominal;
-    st.rate = g.rate;
-    st.force = law(st.elongation, st.rate);
-    const AxialLoads L = resolve_axial_force(st.force, g, rho_a, Vec3(R * rho_b));
-    f_front += L.on1.force;
-    m_front += L.on1.moment;
-    f_rear += L.on2.force;
-    m_rear += L.on2.moment;
-    element_angles(g.unit, front, -1.0, st.lateral_angle_front, st.vertical_angle_front);
-    element_angles(R.transpose() * (-g.unit), rear, 1.0, st.lateral_angle_rear,
-                   st.vertical_angle_rear);
-    return g.unit.dot(relative_velocity(rho_a, rho_b, pb_local).frame);
-  };
-
+  // Coupler: a spring (stored energy); its force's power on the frames' motion apart.
   const double coupler_frame_rate =
-      axial(coupler_[0], coupler_[1], out.coupler,
-            [this](double dx, double) { return coupler_force(dx, p_.coupler); });
+      axial_element(c, coupler_[0], coupler_[1], out.coupler,
+                    [this](double dx, double) { return coupler_force(dx, p_.coupler); }, acc);
   pw.stored_rate += out.coupler.force * out.coupler.rate;
   pw.frame -= out.coupler.force * coupler_frame_rate;
   pw.stored_energy += coupler_energy(out.coupler.elongation, p_.coupler);
+  // Dampers: the damping part dissipates, the end stop stores.
   for (int j = 0; j < 2; ++j) {
     AxialElementState& d = out.damper[j];
-    const double frame_rate =
-        axial(damper_[j][0], damper_[j][1], d,
-              [this](double dx, double dv) { return intercar_damper_force(dx, dv, p_.damper); });
+    const double frame_rate = axial_element(
+        c, damper_[j][0], damper_[j][1], d,
+        [this](double dx, double dv) { return intercar_damper_force(dx, dv, p_.damper); }, acc);
     pw.stored_rate += intercar_damper_stop_force(d.elongation, p_.damper) * d.rate;
     pw.damper_dissipation[j] = intercar_damper_damping_force(d.rate, p_.damper) * d.rate;
     pw.frame -= d.force * frame_rate;
     pw.stored_energy += intercar_damper_stop_energy(d.elongation, p_.damper);
   }
+  diaphragm_element(c, diaphragm_[0], diaphragm_[1], p_.diaphragm, out, acc);
 
-  // Diaphragm: deflection of the rear point relative to the front point from the free geometry
-  // on straight track, and the rear body's rotation relative to the front body's including the
-  // frames' rotation (the 25·κ yaw of a curve is a real deflection).
-  {
-    const Vec3 pa = point(h_front_, fr.front_reference, diaphragm_[0], front);
-    const Vec3 pb_local = point(h_rear_, fr.rear_reference, diaphragm_[1], rear);
-    const Vec3 pb = fr.origin + R * pb_local;
-    out.diaphragm_deflection = (pb - pa) - free_gap(diaphragm_[0], diaphragm_[1]);
-    out.diaphragm_rotation = fr.rotation + R * rear.theta - front.theta;
-    out.diaphragm = diaphragm_load(out.diaphragm_deflection, out.diaphragm_rotation, p_.diaphragm);
-    const Vec3& arm_a = diaphragm_[0];
-    const Vec3 arm_b = R * diaphragm_[1];
-    f_front += out.diaphragm.force;
-    m_front += arm_a.cross(out.diaphragm.force) + out.diaphragm.moment;
-    f_rear -= out.diaphragm.force;
-    m_rear -= arm_b.cross(out.diaphragm.force) + out.diaphragm.moment;
-    // Rates of the deflection and of the relative rotation, bodies' and frames' shares.
-    const RelativeVelocity w = relative_velocity(diaphragm_[0], diaphragm_[1], pb_local);
-    const Vec3 spin_body = R * rear.dtheta - front.dtheta;
-    const Vec3 spin_frame = fr.rotation_rate + fr.dR_dt * rear.theta;
-    const Vec3& f = out.diaphragm.force;
-    const Vec3& m = out.diaphragm.moment;
-    pw.stored_rate += f.dot(w.body + w.frame) + m.dot(spin_body + spin_frame);
-    pw.frame -= f.dot(w.frame) + m.dot(spin_frame);
-    pw.diaphragm_energy =
-        diaphragm_energy(out.diaphragm_deflection, out.diaphragm_rotation, p_.diaphragm);
-    pw.stored_energy += pw.diaphragm_energy;
-  }
-
-  out.front.force = f_front;
-  out.front.moment = m_front;
+  out.front.force = acc.f_front;
+  out.front.moment = acc.m_front;
   // The rear body's loads into its own frame (Rᵀ); moments about its CG rotate like vectors.
-  out.rear.force = R.transpose() * f_rear;
-  out.rear.moment = R.transpose() * m_rear;
+  out.rear.force = fr.R.transpose() * acc.f_rear;
+  out.rear.moment = fr.R.transpose() * acc.m_rear;
   // The power of the applied loads on each body, in its own frame.
   pw.front = out.front.force.dot(front.du) + out.front.moment.dot(front.dtheta);
   pw.rear = out.rear.force.dot(rear.du) + out.rear.moment.dot(rear.dtheta);
