@@ -84,3 +84,4 @@ ttdyn_cli_test(run_complete_marks_complete EXIT 0 OUT_DIR quarter-car
                COMMAND run ${H0} --out @OUT_DIR@)
 include(${CLI_DIR}/hostile_strings.cmake)
 include(${CLI_DIR}/bad_input_matrix.cmake)
+include(${CLI_DIR}/gate_audit.cmake)
