@@ -102,9 +102,16 @@ AuditedCase audit_case(const std::string& spec, const std::string& golden_root, 
   const std::string d2 = run_difference(first, second);
   determinism.push_back({c.id, "second run", d2.empty(), d2});
   // Only the vehicle runner has a car loop to thread (run.threads; results must not depend on it).
+  // run.threads is optional (absent from the case files, so --set cannot reach it): it is added to
+  // the resolved tree as a case file would.
   if (c.kind == "vehicle") {
-    const RunOutput threaded =
-        run_case(load_case(spec, {{Override::Kind::set, "run.threads", "2"}}));
+    LoadedCase two = load_case(spec);
+    ParamEntry threads;
+    threads.value = toml::value(2);
+    threads.file = "audit gate";
+    if (!two.tree.has("run.threads")) two.tree.insert("run.threads", threads);
+    else two.tree.set("run.threads", "2", "audit gate");
+    const RunOutput threaded = run_case(two);
     const std::string d3 = run_difference(first, threaded);
     determinism.push_back({c.id, "run.threads=2", d3.empty(), d3});
   }
@@ -144,6 +151,7 @@ Perturbation perturb(const GateParameter& param, double factor, const std::vecto
       if (!r.passed()) p.caught_by = cases[i].id;
     } catch (const std::exception& e) {  // refused input or a run-away: the gate does not pass
       p.caught_by = cases[i].id;
+      p.worst_channel.clear();  // not a check's verdict: the note says what stopped it
       p.note = fmt::format("refused: {}", e.what());
     }
     if (opt.progress)
