@@ -26,3 +26,13 @@ ttdyn_cli_test(audit_gate_non_numeric EXIT 2 MATCH "irregularity.kind"
                OUT_DIR audit-gate-bad
                COMMAND audit gate --case H0-quarter-car --params suites/cli/gate-audit-non-numeric.toml
                        --out @OUT_DIR@)
+# A vehicle case: its car loop also runs with run.threads=2, which must not change a bit; car-body
+# mass ±1 % must be caught. Five runs of VTM-rigid-tangent-quick (≈ 10 s each): label quick.
+ttdyn_cli_test(audit_gate_vehicle EXIT 0 MATCH "run.threads=2: identical"
+               OUT_DIR audit-gate-vehicle
+               FILE_MATCH audit/gate-audit.md "`vehicle.carbody.mass` \\| \\+1 % \\| VTM-rigid-tangent-quick \\|"
+               FILE_MATCH audit/gate-audit.md "`vehicle.carbody.mass` \\| -1 % \\| VTM-rigid-tangent-quick \\|"
+               FILE_MATCH audit/gate-audit.md "VTM-rigid-tangent-quick second run: identical"
+               COMMAND audit gate --case VTM-rigid-tangent-quick
+                       --params suites/cli/gate-audit-vehicle.toml --out @OUT_DIR@)
+set_tests_properties(cli.audit_gate_vehicle PROPERTIES LABELS quick)
