@@ -23,4 +23,11 @@ inline long allocation_count() { return allocation_counter.load(); }
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// The nothrow pair too (std::stable_sort's temporary buffer uses it): left to the runtime, an
+// AddressSanitizer build allocates it with its own operator new and then sees our free().
+[[gnu::noinline]] void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  ++ttdyn::test::allocation_counter;
+  return std::malloc(n ? n : 1);
+}
+[[gnu::noinline]] void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 #pragma GCC diagnostic pop

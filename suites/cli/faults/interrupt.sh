@@ -9,7 +9,12 @@
 EXE=$1 SRC=$2 WORK=$3
 . "$(dirname "$0")/common.sh"
 CASE=suites/cases/VTM-rigid-tangent-quick.toml  # rigid track: set-up ≪ 1 s, ≈ 10⁴ steps/s
-SIGNAL_AFTER_S=1.5                               # well inside the time loop
+# Well inside the time loop: 1 s after the time the case's set-up takes (`ttdyn validate` builds the
+# model, solves its static state and computes the time-step limit, as a run does before its loop),
+# at least 1.5 s — a sanitizer build's set-up takes several times the release build's.
+t_start=$(now_ms)
+"$EXE" validate "$CASE" >/dev/null 2>&1 || fail "calibration (ttdyn validate) failed"
+SIGNAL_AFTER_S=$(awk -v ms=$(($(now_ms) - t_start)) 'BEGIN { s = ms / 1000 + 1; print (s < 1.5 ? 1.5 : s) }')
 MAX_STOP_MS=1000                                 # the promise: stopped within a second
 
 # interrupt SIGNAL EXPECTED_EXIT LOG COMMAND…: starts COMMAND, sends SIGNAL after SIGNAL_AFTER_S
