@@ -132,7 +132,6 @@ void diaphragm_element(const PairContext& c, const Vec3& rho_a, const Vec3& rho_
 
 }  // namespace
 
-
 ConnectionFrame connection_frame(const vehicle::TrackFramePose& pose, double s_front, double s_rear,
                                  double speed, const vehicle::ChordOffset& front_reference,
                                  const vehicle::ChordOffset& rear_reference) {

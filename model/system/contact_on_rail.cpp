@@ -5,7 +5,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "model/integrator/stability.hpp"
+#include "model/integrator/zhai_explicit.hpp"
+#include "model/vehicle/linearization.hpp"
 
 namespace ttdyn::system {
 
@@ -94,7 +95,8 @@ ContactOnRailLimit contact_on_rail_limit(const std::vector<ContactOnRail>& wheel
       r.dominant_wheel = static_cast<int>(i);
     }
   }
-  r.model_limit = integrator::stability_limit_dt(inverse_mass * K, inverse_mass * C);
+  // ẍ = −W·K·x − W·C·ẋ, i.e. the linearisation Jx = −W·K, Jv = −W·C of the car's own guard.
+  r.model_limit = vehicle::time_step_estimate(-(inverse_mass * K), -(inverse_mass * C)).dt_limit;
   r.dt_limit = kContactGuardMargin * r.model_limit;
   return r;
 }

@@ -44,10 +44,10 @@ inline constexpr double kContactGuardMargin = 0.9;
 // Largest stable Δt of Zhai's method for ẍ = −W·K·x − W·C·ẋ: n wheels on one rail (a car's
 // four), each with its own contact matrices (block-diagonal K, C), on the rail's point and
 // transfer inverse masses W (3n×3n, blocks TrackModel::point_inverse_mass(j_i, j_l)), by
-// integrator::stability_limit_dt. `dominant` names, for the wheel whose own point (its diagonal
-// block alone) gives the smallest limit, the smaller of two one-term limits: the lateral creep
-// damping on the rail head's point mass, 2/((1+2φ)·c/m), or the Hertz spring on the vertical
-// point mass, 2/√(k/m).
+// vehicle::time_step_estimate (the same spectral-radius bisection that bounds the linearised car).
+// `dominant` names, for the wheel whose own point (its diagonal block alone) gives the smallest
+// limit, the smaller of two one-term limits: the lateral creep damping on the rail head's point
+// mass, 2/((1+2φ)·c/m), or the Hertz spring on the vertical point mass, 2/√(k/m).
 ContactOnRailLimit contact_on_rail_limit(const std::vector<ContactOnRail>& wheels,
                                          const Eigen::MatrixXd& inverse_mass);
 

@@ -60,11 +60,7 @@ std::vector<TrainMode> train_modes(CoupledTrainTrack& sys, const Eigen::VectorXd
   const Eigen::Index n = sys.size();
   Eigen::MatrixXd Jx, Jv;
   vehicle::linearize(sys, 0.0, x_static, Eigen::VectorXd::Zero(n), Jx, Jv);
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  A.topRightCorner(n, n).setIdentity();
-  A.bottomLeftCorner(n, n) = Jx;
-  A.bottomRightCorner(n, n) = Jv;
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(vehicle::first_order_matrix(Jx, Jv), true);
   std::vector<TrainMode> modes;
   for (Eigen::Index k = 0; k < 2 * n; ++k) {
     const std::complex<double> l = es.eigenvalues()[k];

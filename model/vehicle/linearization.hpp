@@ -54,6 +54,17 @@ struct TimeStepEstimate {
 // of the central-difference round-off, and an e-folding time of 100 s, longer than any case runs.
 inline constexpr double kUnstableGrowthRate = 1e-2;  // 1/s
 
+// The first-order form [[0, I], [Jx, Jv]] of ẍ = Jx·x + Jv·ẋ: its eigenvalues are the poles λ,
+// the top half of its eigenvectors the mode shapes.
+inline Eigen::MatrixXd first_order_matrix(const Eigen::MatrixXd& Jx, const Eigen::MatrixXd& Jv) {
+  const Eigen::Index n = Jx.rows();
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  S.block(0, n, n, n).setIdentity();
+  S.block(n, 0, n, n) = Jx;
+  S.block(n, n, n, n) = Jv;
+  return S;
+}
+
 // Spectral radius of one steady Zhai step (ψ, φ) on ẍ = Jx·x + Jv·ẋ.
 inline double zhai_spectral_radius(const Eigen::MatrixXd& Jx, const Eigen::MatrixXd& Jv,
                                    double dt, integrator::ZhaiParameters p = {}) {
@@ -81,10 +92,7 @@ inline double zhai_spectral_radius(const Eigen::MatrixXd& Jx, const Eigen::Matri
 inline TimeStepEstimate time_step_estimate(const Eigen::MatrixXd& Jx, const Eigen::MatrixXd& Jv,
                                            integrator::ZhaiParameters p = {}) {
   const Eigen::Index n = Jx.rows();
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  S.block(0, n, n, n).setIdentity();
-  S.block(n, 0, n, n) = Jx;
-  S.block(n, n, n, n) = Jv;
+  const Eigen::MatrixXd S = first_order_matrix(Jx, Jv);
   Eigen::EigenSolver<Eigen::MatrixXd> es(S, false);
   TimeStepEstimate e;
   double growth = 0.0;  // largest physical growth rate max(0, Re λ), 1/s

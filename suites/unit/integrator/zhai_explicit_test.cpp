@@ -6,6 +6,7 @@
 
 #include "model/integrator/stability.hpp"
 #include "model/integrator/zhai_explicit.hpp"
+#include "model/vehicle/linearization.hpp"
 
 namespace {
 
@@ -71,11 +72,16 @@ TEST(ZhaiStability, LimitIsTwoUndampedAndLowerWithDamping) {
   EXPECT_LT(stability_limit_omega_dt(0.1), l2);
 }
 
-// The matrix form (used for the contact on the rail point) against the scalar oscillator's limit
-// and against the closed form of a pure damper: with a = −r·v the velocity recursion
-// v_{n+1} = (1 − (1+φ)rΔt)·v_n + φ·rΔt·v_{n−1} has the root z = −1 at rΔt = 2/(1+2φ).
+// The matrix form (vehicle::time_step_estimate, which bounds the linearised car and the contact on
+// the rail point) against the scalar oscillator's limit and against the closed form of a pure
+// damper: with a = −r·v the velocity recursion v_{n+1} = (1 − (1+φ)rΔt)·v_n + φ·rΔt·v_{n−1} has
+// the root z = −1 at rΔt = 2/(1+2φ).
 TEST(ZhaiStability, MatrixLimitMatchesTheScalarOscillatorAndThePureDamper) {
   using namespace ttdyn::integrator;
+  // ẍ = −K̂·x − Ĉ·ẋ is the linearisation Jx = −K̂, Jv = −Ĉ.
+  auto limit = [](const Eigen::MatrixXd& K, const Eigen::MatrixXd& C, ZhaiParameters p = {}) {
+    return ttdyn::vehicle::time_step_estimate(-K, -C, p).dt_limit;
+  };
   const double omega = 3.0e4;  // rad/s
   for (double zeta : {0.0, 0.02, 0.5, 0.99, 3.0}) {
     const Eigen::MatrixXd K = Eigen::MatrixXd::Constant(1, 1, omega * omega);
@@ -83,21 +89,21 @@ TEST(ZhaiStability, MatrixLimitMatchesTheScalarOscillatorAndThePureDamper) {
     const double scalar = stability_limit_omega_dt(zeta) / omega;
     // Both bisections stop at ~1e-15 relative; the matrix form's tolerance 1e-6 on the spectral
     // radius moves the limit by less than 1e-5 (the radius rises steeply at the boundary).
-    EXPECT_NEAR(stability_limit_dt(K, C), scalar, 1e-5 * scalar) << "zeta " << zeta;
+    EXPECT_NEAR(limit(K, C), scalar, 1e-5 * scalar) << "zeta " << zeta;
   }
   for (double phi : {0.5, 0.25}) {
     const double r = 6.8e4;  // 1/s: creep damping over a rail-head point mass, c/m
     const Eigen::MatrixXd C = Eigen::MatrixXd::Constant(1, 1, r);
     const double closed = 2.0 / ((1.0 + 2.0 * phi) * r);
-    EXPECT_NEAR(stability_limit_dt(Eigen::MatrixXd::Zero(1, 1), C, {0.5, phi}), closed, 1e-5 * closed);
+    EXPECT_NEAR(limit(Eigen::MatrixXd::Zero(1, 1), C, {0.5, phi}), closed, 1e-5 * closed);
   }
   // Two uncoupled rows: the smaller of the two limits.
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(2, 2), C = Eigen::MatrixXd::Zero(2, 2);
   K(0, 0) = omega * omega;
   C(1, 1) = 1.0e5;
   const double expect = std::min(2.0 / omega, 1.0 / 1.0e5);
-  EXPECT_NEAR(stability_limit_dt(K, C), expect, 1e-5 * expect);
-  EXPECT_TRUE(std::isinf(stability_limit_dt(Eigen::MatrixXd::Zero(2, 2), Eigen::MatrixXd::Zero(2, 2))));
+  EXPECT_NEAR(limit(K, C), expect, 1e-5 * expect);
+  EXPECT_TRUE(std::isinf(limit(Eigen::MatrixXd::Zero(2, 2), Eigen::MatrixXd::Zero(2, 2))));
 }
 
 TEST(ZhaiStability, SimulationGrowsJustBeyondTheLimitAndNotBelow) {

@@ -109,21 +109,13 @@ ParamTree ParamTree::from_file(const std::string& path, const std::string& prefi
   std::ifstream f(path, std::ios::binary);
   std::ostringstream text;
   if (!f || !(text << f.rdbuf()) || f.bad()) throw InputError(fmt::format("{}: cannot read", path));
-  const std::string body = text.str();
-  require_utf8(body, path);  // before the TOML reader (utf8_text.hpp)
-  toml::value root;
   try {
-    std::istringstream in(body);
-    root = toml::parse(in, path);
-  } catch (const toml::syntax_error& e) {
-    throw InputError(syntax_message(path, e));
+    return from_string(text.str(), path, prefix);
+  } catch (const InputError&) {
+    throw;
   } catch (const std::runtime_error& e) {
     throw InputError(fmt::format("{}: cannot read: {}", path, e.what()));
   }
-  ParamTree t;
-  build(root, path, prefix, t.entries_);
-  t.origin_ = path;
-  return t;
 }
 
 ParamTree ParamTree::from_string(const std::string& text, const std::string& name,

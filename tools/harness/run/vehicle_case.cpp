@@ -174,8 +174,6 @@ system::CoupledStaticOptions static_options(const VehicleSetup& s) {
   return {};
 }
 
-namespace {
-
 system::CoupledStaticResult solve_static(VehicleSetup& s, const LoadedCase& c) {
   try {
     return s.system->static_equilibrium(static_options(s));
@@ -183,6 +181,8 @@ system::CoupledStaticResult solve_static(VehicleSetup& s, const LoadedCase& c) {
     throw InputError(fmt::format("{}: static equilibrium not found: {}", c.path, e.what()));
   }
 }
+
+namespace {
 
 system::CoupledStepLimit check_step(VehicleSetup& s, const LoadedCase& c, const Eigen::VectorXd& xs) {
   const auto lim = s.system->step_limit(xs);

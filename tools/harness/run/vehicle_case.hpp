@@ -74,6 +74,9 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c);
 // The coupled static options the runner uses for this setup (the same for every formation).
 system::CoupledStaticOptions static_options(const VehicleSetup& s);
 
+// The coupled static solution of a built setup; InputError naming the case file when it fails.
+system::CoupledStaticResult solve_static(VehicleSetup& s, const LoadedCase& c);
+
 // Static equilibrium of the case's train on undisturbed track (docs/model.md §7.3).
 VehicleStaticReport static_vehicle_case(const LoadedCase& c);
 

@@ -15,12 +15,7 @@ VehicleModesReport vehicle_modes(const LoadedCase& c, double min_hz, double max_
   if (s->track_option != track::TrackOption::rigid)
     throw InputError(fmt::format("{}: vehicle modes are those of the train on rigid track "
                                  "(track.model = rigid)", c.tree.where("track.model")));
-  system::CoupledStaticResult st;
-  try {
-    st = s->system->static_equilibrium(static_options(*s));
-  } catch (const std::runtime_error& e) {
-    throw InputError(fmt::format("{}: static equilibrium not found: {}", c.path, e.what()));
-  }
+  const system::CoupledStaticResult st = solve_static(*s, c);
   VehicleModesReport r;
   r.cars = s->cars;
   r.speed = s->speed;
