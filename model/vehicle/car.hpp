@@ -140,7 +140,6 @@ class Car {
   StepLimit step_limit(double t, const Vec& x, const Vec& v);
   // What the contact sees of wheelset k (0–3) at (t, x, v): its motion in its track frame.
   WheelsetMotion wheelset_motion(int k, double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v);
-  WheelsetContact& contact() { return contact_; }
 
  private:
   void build();

@@ -47,15 +47,16 @@ int run_vehicle(const Options& o) {
     return out;
   };
   if (o.json) {
-    std::cout << fmt::format("{{\"case\": \"{}\", \"cars\": {}, \"speed_m_s\": {}, \"track\": \"rigid\", \"modes\": [",
-                             c.id, r.cars, harness::json_number(r.speed));
+    std::cout << fmt::format("{{\"case\": {}, \"cars\": {}, \"speed_m_s\": {}, \"track\": \"rigid\", \"modes\": [",
+                             harness::json_string(c.id), r.cars, harness::json_number(r.speed));
     for (std::size_t i = 0; i < r.modes.size(); ++i) {
       const auto& m = r.modes[i];
       std::cout << fmt::format(
-          "{}{{\"f_Hz\": {}, \"damped_f_Hz\": {}, \"damping_ratio\": {}, \"dominant\": \"{}\", "
+          "{}{{\"f_Hz\": {}, \"damped_f_Hz\": {}, \"damping_ratio\": {}, \"dominant\": {}, "
           "\"dominant_share\": {}, \"car_share\": [{}]}}",
           i ? ", " : "", harness::json_number(m.frequency_hz), harness::json_number(m.damped_frequency_hz),
-          harness::json_number(m.damping_ratio), m.dominant, harness::json_number(m.dominant_share),
+          harness::json_number(m.damping_ratio), harness::json_string(m.dominant),
+          harness::json_number(m.dominant_share),
           shares(m, ", "));
     }
     std::cout << "]}\n";
