@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SIGINT during `ttdyn run` and `ttdyn check`, SIGTERM during `ttdyn golden update` (issue 18):
 # each stops within a second of the signal with exit 128 + signal, leaves no temporary file, and
-# - run: run.toml says complete = false with the signal and the time; series.csv (when the runner
-#   keeps the rows of an interrupted run) holds whole rows only. A second SIGINT lands during the
-#   cleanup and changes nothing.
+# - run: run.toml says complete = false with the signal and the time; series.csv keeps the rows
+#   recorded up to the signal, whole rows only. A second SIGINT lands during the cleanup and
+#   changes nothing.
 # - golden update (into a copy of the golden folder): the old folder is byte-identical afterwards.
 # Usage: interrupt.sh EXE SRC WORK
 EXE=$1 SRC=$2 WORK=$3
