@@ -41,8 +41,9 @@ void require_utf8(std::string_view text, const std::string& name) {
   const std::size_t bad = first_invalid_utf8(text);
   if (bad == std::string_view::npos) return;
   const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n');
-  const std::size_t bol = text.rfind('\n', bad == 0 ? 0 : bad - 1);
-  const std::size_t column = bad - (bol == std::string_view::npos || bad == 0 ? 0 : bol + 1) + 1;
+  // The byte after the last newline before `bad` starts its line (npos: the first line).
+  const std::size_t nl = bad == 0 ? std::string_view::npos : text.rfind('\n', bad - 1);
+  const std::size_t column = bad - (nl == std::string_view::npos ? 0 : nl + 1) + 1;
   throw InputError(fmt::format("{}:{}: not UTF-8 (byte 0x{:02X} at column {}): TOML files must be "
                                "UTF-8 text",
                                name, line, static_cast<unsigned char>(text[bad]), column));
