@@ -220,6 +220,57 @@ double WheelRailGeometry::separation_at(const LocalPose& pose, double wheel_s) c
   return refined_separation(make_cache(pose), wheel_s, rail_s, hints);
 }
 
+ContactPoint WheelRailGeometry::point_at(const LocalPose& pose, double wheel_s) const {
+  const PoseCache c = make_cache(pose);
+  Hints hints;
+  double rail_s = 0.0;
+  const double sep = refined_separation(c, wheel_s, rail_s, hints);
+  return describe(c, wheel_s, sep, hints);
+}
+
+bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
+                                      std::span<ContactPoint> strips,
+                                      std::array<double, 2>& region) const {
+  const PoseCache c = make_cache(pose);
+  Hints hints;
+  double rail_s = 0.0;
+  const double f0 = refined_separation(c, s0, rail_s, hints);
+  if (!(f0 < 0.0) || strips.empty()) return false;
+  const double step = wheel_.length() / static_cast<double>(wheel_samples_.samples.size() - 1);
+  // Walk out to the first point that does not penetrate (or the profile's end) on either side.
+  auto edge = [&](double direction) {
+    double s_in = s0;
+    for (;;) {
+      const double s = std::clamp(s_in + direction * step, 0.0, wheel_.length());
+      if (s == s_in) return s_in;  // the profile ends inside the region
+      const double f = refined_separation(c, s, rail_s, hints);
+      if (!(f < 0.0)) {
+        if (!std::isfinite(f)) return s;
+        // Δz = 0 between s_in (inside) and s: bisection to 0.5 mm/2²⁴ ≈ 3e-11 m, so the edge does
+        // not depend on where the walk's samples fell (a bracket-free method's end point would).
+        double a = s_in, b = s;
+        for (int it = 0; it < 24; ++it) {
+          const double m = 0.5 * (a + b);
+          const double fm = refined_separation(c, m, rail_s, hints);
+          (fm < 0.0 ? a : b) = m;
+        }
+        return 0.5 * (a + b);
+      }
+      s_in = s;
+    }
+  };
+  region = {edge(-1.0), edge(1.0)};
+  const double h = (region[1] - region[0]) / static_cast<double>(strips.size());
+  for (std::size_t i = 0; i < strips.size(); ++i) {
+    const double s = region[0] + (static_cast<double>(i) + 0.5) * h;
+    const double sep = refined_separation(c, s, rail_s, hints);
+    strips[i] = std::isfinite(sep) ? describe(c, s, sep, hints) : ContactPoint{};
+    strips[i].wheel_s = s;
+    if (!std::isfinite(sep)) strips[i].separation = 0.0;
+  }
+  return true;
+}
+
 double WheelRailGeometry::coarse_separation(const PoseCache& c, std::size_t i,
                                             std::size_t& hint) const {
   // trace() on the prepared constants (PoseCache): the same point up to round-off.

@@ -35,6 +35,7 @@
 // allocation.
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "model/contact/mounting.hpp"
@@ -125,6 +126,17 @@ class WheelRailGeometry {
   // given local pose (the function the search minimises; exposed for tests). Returns +inf when the
   // point is not over the rail profile.
   double separation_at(const LocalPose& pose, double wheel_s) const;
+
+  // The connected interpenetration region (Δz < 0) around wheel arc length s0, in strips of equal
+  // width for a non-Hertzian normal contact (kik_piotrowski.hpp): its edges are bracketed by
+  // walking out from s0 at the coarse spacing and placed where Δz interpolates linearly to 0, so
+  // they (and the strips, which divide [lo, hi] evenly) move continuously with the pose. Fills
+  // every element of `strips` (centres lo + (i + ½)·h, each with its full geometry); `region` gets
+  // lo, hi [m]. Returns false when Δz(s0) ≥ 0. No allocation.
+  bool sample_region(const LocalPose& pose, double s0, std::span<ContactPoint> strips,
+                     std::array<double, 2>& region) const;
+  // The full geometry of the trace-line point at wheel arc length s (separation included).
+  ContactPoint point_at(const LocalPose& pose, double wheel_s) const;
 
   const Profile& wheel_profile() const { return wheel_; }
   const Profile& rail_profile() const { return rail_; }

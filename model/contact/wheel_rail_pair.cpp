@@ -1,5 +1,7 @@
 #include "model/contact/wheel_rail_pair.hpp"
 
+#include "model/contact/kik_piotrowski.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -32,6 +34,10 @@ void ContactMaterial::validate() const {
   positive(friction, "friction");
   positive(min_creep_speed, "min_creep_speed");
   positive(min_curvature_ratio, "min_curvature_ratio");
+  if (!(virtual_penetration > 0.0 && virtual_penetration <= 1.0))
+    throw std::invalid_argument("contact material: virtual_penetration must be in (0, 1]");
+  if (!(region_strips >= 8 && region_strips <= 128))
+    throw std::invalid_argument("contact material: region_strips must be in [8, 128]");
   if (!(poisson_ratio >= 0.25 && poisson_ratio <= 0.5))
     throw std::invalid_argument("contact material: nu must be within Kalker's table [0.25, 0.5]");
 }
@@ -56,15 +62,21 @@ void WheelRailPair::evaluate(const WheelOnRailKinematics& k, WheelRailContactRes
   geometry_.evaluate_local(pose, g);
   if (!g.found) return;
   out.contact_point = {g.x, m * g.y, g.z};
+  if (material_.normal_model == NormalModel::kik_piotrowski) {
+    out.patch_count = evaluate_regions(k, pose, g, out);
+  } else {
+    for (std::size_t c = 0; c < g.candidate_count; ++c) {
+      const ContactPoint& point = g.candidates[c];
+      if (!(point.separation + point.shared_penetration < 0.0)) continue;  // a gap: no force
+      ContactPatch& patch = out.patches[out.patch_count];
+      evaluate_patch(k, pose, point, patch);
+      if (patch.normal_force > 0.0) ++out.patch_count;
+    }
+  }
   std::array<double, 3> weighted_point{};
   double max_angle = -1.0;
-  for (std::size_t c = 0; c < g.candidate_count; ++c) {
-    const ContactPoint& point = g.candidates[c];
-    if (!(point.separation + point.shared_penetration < 0.0)) continue;  // a gap: no force
-    ContactPatch& patch = out.patches[out.patch_count];
-    evaluate_patch(k, pose, point, patch);
-    if (!(patch.normal_force > 0.0)) continue;
-    ++out.patch_count;
+  for (std::size_t c = 0; c < out.patch_count; ++c) {
+    const ContactPatch& patch = out.patches[c];
     if (patch.hertz_clamped) {
       out.min_curvature_ratio = out.clamped_patches == 0
                                     ? patch.curvature_ratio
@@ -82,10 +94,10 @@ void WheelRailPair::evaluate(const WheelOnRailKinematics& k, WheelRailContactRes
     out.Q += patch.Q;
     out.P += patch.P;
     // t2 lies in the contact plane toward the field side: its real track-y component is m·cos δ.
-    out.creep_y += m * patch.creep.fy * std::cos(point.contact_angle);
+    out.creep_y += m * patch.creep.fy * std::cos(patch.point.contact_angle);
     out.spin_moment += patch.creep.mz;
-    if (point.contact_angle > max_angle) {
-      max_angle = point.contact_angle;
+    if (patch.point.contact_angle > max_angle) {
+      max_angle = patch.point.contact_angle;
       out.flange_force = patch.normal_force;
     }
   }
@@ -97,6 +109,61 @@ void WheelRailPair::evaluate(const WheelOnRailKinematics& k, WheelRailContactRes
   // root between is crossed by one sliding patch). Two tread patches carry no flange force.
   constexpr double flange_lean = 0.25 * std::numbers::pi;
   if (!(max_angle > flange_lean)) out.flange_force = 0.0;
+}
+
+std::size_t WheelRailPair::evaluate_regions(const WheelOnRailKinematics& k, const LocalPose& pose,
+                                            const ContactGeometry& g,
+                                            WheelRailContactResult& out) const {
+  // At most this many strips per region (kik_piotrowski.hpp); validate() bounds region_strips.
+  constexpr std::size_t max_strips = 128;
+  std::array<ContactPoint, max_strips> points{};
+  std::array<KikPiotrowskiStrip, max_strips> strips{};
+  std::array<double, max_strips> loads{};
+  const std::size_t n = material_.region_strips;
+  std::array<std::array<double, 2>, ContactGeometry::max_candidates> regions{};
+  std::size_t count = 0;
+  for (std::size_t c = 0; c < g.candidate_count; ++c) {
+    const ContactPoint& seed = g.candidates[c];
+    if (!(seed.separation < 0.0)) continue;
+    bool covered = false;  // a minimum inside a region already taken is part of it
+    for (std::size_t r = 0; r < count; ++r)
+      covered = covered || (seed.wheel_s >= regions[r][0] && seed.wheel_s <= regions[r][1]);
+    if (covered) continue;
+    if (!geometry_.sample_region(pose, seed.wheel_s, std::span(points.data(), n), regions[count]))
+      continue;
+    const double h = (regions[count][1] - regions[count][0]) / static_cast<double>(n);
+    for (std::size_t i = 0; i < n; ++i)
+      strips[i] = {points[i].wheel_s,
+                   -points[i].separation * std::cos(points[i].contact_angle_rail),
+                   points[i].wheel_curvature_rolling};
+    const KikPiotrowskiResult kp =
+        kik_piotrowski(std::span(strips.data(), n), h, material_.youngs_modulus,
+                       material_.poisson_ratio, material_.virtual_penetration,
+                       std::span(loads.data(), n));
+    if (!(kp.normal_force > 0.0)) continue;
+    // The strips' normal loads lean with their own contact angles: the patch carries their
+    // resultant, at the load centroid, along the resultant's direction.
+    double fy = 0.0, fz = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      fy += loads[i] * std::sin(points[i].contact_angle);
+      fz += loads[i] * std::cos(points[i].contact_angle);
+    }
+    ContactPatch& patch = out.patches[count];
+    patch = ContactPatch{};
+    patch.point = geometry_.point_at(pose, kp.centroid_s);
+    const double rail_roll = patch.point.contact_angle_rail - patch.point.contact_angle;
+    patch.point.contact_angle = std::atan2(fy, fz);
+    patch.point.contact_angle_rail = patch.point.contact_angle + rail_roll;
+    patch.normal_approach = kp.max_penetration;
+    patch.normal_force = std::hypot(fy, fz);
+    patch.hertz.a = kp.equivalent_a;
+    patch.hertz.b = kp.equivalent_b;
+    patch.hertz.approach = kp.max_penetration;
+    patch.hertz.max_pressure = kp.max_pressure;
+    resolve(k, pose, patch);
+    ++count;
+  }
+  return count;
 }
 
 void WheelRailPair::evaluate_patch(const WheelOnRailKinematics& k, const LocalPose& pose,
@@ -122,7 +189,14 @@ void WheelRailPair::evaluate_patch(const WheelOnRailKinematics& k, const LocalPo
   if (!(out.normal_force > 0.0)) return;
   out.hertz = hertz_contact(shape, out.normal_force);
   out.hertz.G = G;
+  resolve(k, pose, out);
+}
 
+void WheelRailPair::resolve(const WheelOnRailKinematics& k, const LocalPose& pose,
+                            ContactPatch& out) const {
+  const double m = geometry_.side() == Side::right ? 1.0 : -1.0;
+  const ContactPoint& g = out.point;
+  out.contact_point = {g.x, m * g.y, g.z};
   // Kinematics in the side-local frame.
   const double cpsi = std::cos(pose.wheelset.yaw), spsi = std::sin(pose.wheelset.yaw);
   const double cphi = std::cos(pose.wheelset.roll), sphi = std::sin(pose.wheelset.roll);

@@ -30,6 +30,7 @@
 // patches and splits the common depth of two minima in one interpenetration region
 // (contact_geometry.cpp, "Merged minima").
 #include <array>
+#include <cstddef>
 
 #include "model/contact/contact_geometry.hpp"
 #include "model/contact/creep.hpp"
@@ -37,7 +38,10 @@
 
 namespace ttdyn::contact {
 
-enum class NormalModel { hertz, zhai_conical, zhai_worn };
+// hertz: one Hertz ellipse per penetrating minimum (paper Eq. (21)); zhai_*: the same with Zhai's
+// empirical G; kik_piotrowski: one non-Hertzian patch per connected interpenetration region
+// (kik_piotrowski.hpp), which follows conformal regions continuously.
+enum class NormalModel { hertz, zhai_conical, zhai_worn, kik_piotrowski };
 
 struct ContactMaterial {
   double youngs_modulus = 2.1e11;  // [Pa]
@@ -51,6 +55,10 @@ struct ContactMaterial {
   // to min_curvature_ratio·A and the result counts it (clamped_patches). Why 0.01: see hertz.hpp
   // ("Conformal clamp").
   double min_curvature_ratio = 0.01;
+  // Kik–Piotrowski's virtual penetration factor ε (Piotrowski & Kik 2008: 0.55, chosen so that the
+  // virtual region approximates Hertz's contact ellipse) and the strips per region.
+  double virtual_penetration = 0.55;
+  std::size_t region_strips = 48;
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
@@ -127,8 +135,15 @@ class WheelRailPair {
   Side side() const { return geometry_.side(); }
 
  private:
+  // Hertz (or Zhai) normal force of one minimum, then resolve().
   void evaluate_patch(const WheelOnRailKinematics& k, const LocalPose& pose, const ContactPoint& g,
                       ContactPatch& out) const;
+  // Kik–Piotrowski patches, one per connected interpenetration region; returns the patch count.
+  std::size_t evaluate_regions(const WheelOnRailKinematics& k, const LocalPose& pose,
+                               const ContactGeometry& g, WheelRailContactResult& out) const;
+  // Creepages, creep forces and their resolution for a patch whose point, normal force and
+  // ellipse (out.point, out.normal_force, out.hertz.a/b) are set.
+  void resolve(const WheelOnRailKinematics& k, const LocalPose& pose, ContactPatch& out) const;
 
   WheelRailGeometry geometry_;
   ContactMaterial material_;

@@ -21,79 +21,12 @@
 #include "model/contact/wheel_rail_pair.hpp"
 #include "reference/analytic/hertz_elliptic.hpp"
 #include "suites/unit/contact/contact_fixtures.hpp"
+#include "suites/unit/contact/continuity_scan.hpp"
 
 namespace {
 using namespace ttdyn::contact;
 
-// Static wheel load of the vehicle cases (CRH380A-type car, reference/data/params), ≈ 64.7 kN.
-constexpr double kP0 = 64.7e3;
-// The continuity bound: no step of the normal-force sum larger than 1 % of P0.
-constexpr double kMaxStep = 0.01 * kP0;
-constexpr double kShiftStep = 1e-5;  // [m] the 0.01 mm of lateral shift
-
-// The vehicle cases' mounting of the same profiles (docs/model.md §7.1, §4.1).
-Mounting vehicle_mounting() {
-  Mounting m = fixtures::benchmark_mounting();
-  m.flange_back_distance = 1.353;
-  m.nominal_radius = 0.43;
-  return m;
-}
-
-struct RightWheel {
-  explicit RightWheel(const Mounting& m = fixtures::benchmark_mounting()) : mounting(m) {}
-  Mounting mounting;
-  ContactMaterial material{};
-  WheelRailPair pair{fixtures::s1002(), fixtures::uic60(), mounting, Side::right, material};
-};
-
-// The right wheel at lateral shift y (roll 0, at rest: no creepage), pressed down until its vertical
-// load is P0 (bisection on z from touching; 100 halvings of 1 mm reach round-off).
-WheelRailContactResult loaded_at(const WheelRailPair& pair, double y, double* z = nullptr) {
-  WheelOnRailKinematics k;
-  k.y = y;
-  WheelRailContactResult r;
-  pair.evaluate(k, r);
-  const double touch = r.geometry.separation;  // Δz falls one-for-one with z (z down)
-  double lo = touch, hi = touch + 1e-3;
-  for (int i = 0; i < 100; ++i) {
-    k.z = 0.5 * (lo + hi);
-    pair.evaluate(k, r);
-    (r.P < kP0 ? lo : hi) = k.z;
-  }
-  if (z) *z = k.z;
-  return r;
-}
-
-// A discontinuity of f stays in one half of a bracket while the continuous part shrinks with it:
-// follow the half with the larger step `levels` times and return the step left. For f continuous
-// (slope below ~1e3 N/µm here) 20 halvings of 0.01 mm leave ~0.01 N; a jump J leaves ≥ J.
-double step_left(const std::function<double(double)>& f, double a, double b, int levels = 20) {
-  double fa = f(a), fb = f(b);
-  for (int i = 0; i < levels; ++i) {
-    const double m = 0.5 * (a + b), fm = f(m);
-    if (std::abs(fm - fa) >= std::abs(fb - fm)) {
-      b = m;
-      fb = fm;
-    } else {
-      a = m;
-      fa = fm;
-    }
-  }
-  return std::abs(fb - fa);
-}
-
-// Worst step of f over [y0, y1] sampled every 0.01 mm, each step above the bound refined as above.
-double worst_step(const std::function<double(double)>& f, double y0, double y1) {
-  double worst = 0.0, prev = f(y0);
-  for (double y = y0 + kShiftStep; y <= y1 + 0.5 * kShiftStep; y += kShiftStep) {
-    const double cur = f(y);
-    double step = std::abs(cur - prev);
-    if (step > kMaxStep) step = step_left(f, y - kShiftStep, y);
-    worst = std::max(worst, step);
-    prev = cur;
-  }
-  return worst;
-}
+using namespace scan;
 
 // Independent single-point control: the deepest minimum alone with Johnson's closed-form Hertz
 // (reference/analytic/hertz_elliptic.hpp), the rule this change replaces.
