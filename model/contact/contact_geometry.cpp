@@ -228,9 +228,33 @@ ContactPoint WheelRailGeometry::point_at(const LocalPose& pose, double wheel_s) 
   return describe(c, wheel_s, sep, hints);
 }
 
+std::array<double, 2> WheelRailGeometry::col_between(const LocalPose& pose, double s_a,
+                                                     double s_b) const {
+  const PoseCache c = make_cache(pose);
+  Hints hints;
+  double rail_s = 0.0;
+  auto f = [&](double s) {
+    const double v = refined_separation(c, s, rail_s, hints);
+    return std::isfinite(v) ? v : 1.0;  // off the rail: surely a gap
+  };
+  constexpr double invphi = 0.6180339887498949;
+  double a = s_a, b = s_b;
+  double x1 = b - invphi * (b - a), x2 = a + invphi * (b - a), f1 = f(x1), f2 = f(x2);
+  while (b - a > 1e-9) {
+    if (f1 > f2) {
+      b = x2, x2 = x1, f2 = f1, x1 = b - invphi * (b - a), f1 = f(x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2, x2 = a + invphi * (b - a), f2 = f(x2);
+    }
+  }
+  const double s = 0.5 * (a + b);
+  return {s, f(s)};
+}
+
 bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
                                       std::span<ContactPoint> strips,
-                                      std::array<double, 2>& region) const {
+                                      std::array<double, 2>& region,
+                                      std::array<double, 2> bounds) const {
   const PoseCache c = make_cache(pose);
   Hints hints;
   double rail_s = 0.0;
@@ -241,7 +265,8 @@ bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
   auto edge = [&](double direction) {
     double s_in = s0;
     for (;;) {
-      const double s = std::clamp(s_in + direction * step, 0.0, wheel_.length());
+      const double s = std::clamp(s_in + direction * step, std::max(0.0, bounds[0]),
+                                  std::min(wheel_.length(), bounds[1]));
       if (s == s_in) return s_in;  // the profile ends inside the region
       const double f = refined_separation(c, s, rail_s, hints);
       if (!(f < 0.0)) {

@@ -133,8 +133,14 @@ class WheelRailGeometry {
   // they (and the strips, which divide [lo, hi] evenly) move continuously with the pose. Fills
   // every element of `strips` (centres lo + (i + ½)·h, each with its full geometry); `region` gets
   // lo, hi [m]. Returns false when Δz(s0) ≥ 0. No allocation.
+  // (Bounds: see below.)
+  // The walk stays within `bounds` (e.g. the cols that separate this region from its neighbours).
   bool sample_region(const LocalPose& pose, double s0, std::span<ContactPoint> strips,
-                     std::array<double, 2>& region) const;
+                     std::array<double, 2>& region,
+                     std::array<double, 2> bounds = {0.0, 1e300}) const;
+  // The highest point of the wheel–rail distance between two minima at arc lengths s_a < s_b (golden
+  // section, to ~1e-9 m): {its arc length, Δz there}.
+  std::array<double, 2> col_between(const LocalPose& pose, double s_a, double s_b) const;
   // The full geometry of the trace-line point at wheel arc length s (separation included).
   ContactPoint point_at(const LocalPose& pose, double wheel_s) const;
 

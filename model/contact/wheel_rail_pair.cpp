@@ -120,16 +120,30 @@ std::size_t WheelRailPair::evaluate_regions(const WheelOnRailKinematics& k, cons
   std::array<KikPiotrowskiStrip, max_strips> strips{};
   std::array<double, max_strips> loads{};
   const std::size_t n = material_.region_strips;
+  // Penetrating minima along the wheel arc, and the cols between neighbours: a col that does not
+  // penetrate separates two regions (the walk must not step over it, however narrow it is).
+  std::array<double, ContactGeometry::max_candidates> seeds{};
+  std::size_t n_seeds = 0;
+  for (std::size_t c = 0; c < g.candidate_count; ++c)
+    if (g.candidates[c].separation < 0.0) seeds[n_seeds++] = g.candidates[c].wheel_s;
+  for (std::size_t i = 1; i < n_seeds; ++i)  // insertion sort of at most 4
+    for (std::size_t j = i; j > 0 && seeds[j] < seeds[j - 1]; --j) std::swap(seeds[j], seeds[j - 1]);
+  std::array<double, ContactGeometry::max_candidates + 1> walls{};  // region bounds between seeds
+  walls[0] = 0.0;
+  walls[n_seeds] = 1e300;
+  for (std::size_t i = 1; i < n_seeds; ++i) {
+    const auto col = geometry_.col_between(pose, seeds[i - 1], seeds[i]);
+    walls[i] = col[1] >= 0.0 ? col[0] : -1.0;  // −1: same region as the previous seed
+  }
   std::array<std::array<double, 2>, ContactGeometry::max_candidates> regions{};
   std::size_t count = 0;
-  for (std::size_t c = 0; c < g.candidate_count; ++c) {
-    const ContactPoint& seed = g.candidates[c];
-    if (!(seed.separation < 0.0)) continue;
-    bool covered = false;  // a minimum inside a region already taken is part of it
-    for (std::size_t r = 0; r < count; ++r)
-      covered = covered || (seed.wheel_s >= regions[r][0] && seed.wheel_s <= regions[r][1]);
-    if (covered) continue;
-    if (!geometry_.sample_region(pose, seed.wheel_s, std::span(points.data(), n), regions[count]))
+  for (std::size_t i = 0; i < n_seeds; ++i) {
+    if (i > 0 && walls[i] < 0.0) continue;  // joined to the region of seed i − 1
+    std::size_t last = i;  // the seeds this region joins: up to the next separating col
+    while (last + 1 < n_seeds && walls[last + 1] < 0.0) ++last;
+    const std::array<double, 2> bounds{walls[i], walls[last + 1]};
+    if (!geometry_.sample_region(pose, seeds[i], std::span(points.data(), n), regions[count],
+                                 bounds))
       continue;
     const double h = (regions[count][1] - regions[count][0]) / static_cast<double>(n);
     for (std::size_t i = 0; i < n; ++i)

@@ -4,8 +4,9 @@
 // the normal-force sum is continuous in the lateral shift.
 // Not covered, and why: where two minima of the distance are separated by a col that rises through
 // Δz = 0 (the tread's contact jumps), the region splits and each part takes its own δ₀; the force
-// steps there (measured: 42.6 kN at 60 µm press between −1 and 9 mm of shift), which the multi-point
-// Hertz model's shared depths avoid. So Kik–Piotrowski is not yet the vehicle cases' default.
+// steps there (measured at 60 µm press: 5.8 kN at 8.31 mm and 7.3 kN at 8.77 mm of shift), which the
+// multi-point Hertz model's shared depths avoid. So Kik–Piotrowski is not yet the vehicle cases'
+// default.
 #include <cmath>
 
 #include <gtest/gtest.h>
