@@ -22,6 +22,11 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem unit_test_framework)
 
+include(GNUInstallDirs)
+# Installed data root (cases and reference data, laid out as in the source tree), relative to the
+# install prefix: what source_dir() is for an installed ttdyn (cmake/ttdyn_install.cmake).
+set(TTDYN_INSTALL_DATA_ROOT "${CMAKE_INSTALL_DATADIR}/ttdyn")
+
 include(cmake/ttdyn_warnings.cmake)
 include(cmake/ttdyn_tests.cmake)
 
@@ -31,6 +36,7 @@ set(TTDYN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 add_subdirectory(reference)
 add_subdirectory(model)
 add_subdirectory(tools)
+include(cmake/ttdyn_install.cmake)
 
 if(TTDYN_BUILD_TESTS)
   enable_testing()

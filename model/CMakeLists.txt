@@ -2,8 +2,13 @@
 # "model/<subsystem>/<name>.hpp". No file I/O here beyond what a solver needs.
 file(GLOB_RECURSE TTDYN_MODEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(ttdyn_model STATIC ${TTDYN_MODEL_SOURCES})
-target_include_directories(ttdyn_model PUBLIC "${TTDYN_SOURCE_ROOT}")
-target_link_libraries(ttdyn_model PUBLIC Eigen3::Eigen PRIVATE ttdyn::warnings)
+target_include_directories(ttdyn_model PUBLIC "$<BUILD_INTERFACE:${TTDYN_SOURCE_ROOT}>"
+                                               "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+# The warnings are ours to see, not a consumer's: build tree only (cmake/ttdyn_install.cmake).
+target_link_libraries(ttdyn_model PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ttdyn::warnings>)
+# The headers are C++20: a consumer gets the standard with the target.
+target_compile_features(ttdyn_model PUBLIC cxx_std_20)
+set_target_properties(ttdyn_model PROPERTIES EXPORT_NAME model)
 add_library(ttdyn::model ALIAS ttdyn_model)
 # The train's car and connection loops carry OpenMP annotations (model/system/train.cpp); the
 # thread count is set by model/system/threads.hpp (default 1). libgomp comes with Debian's gcc.

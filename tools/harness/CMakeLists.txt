@@ -1,13 +1,21 @@
 # ttdyn::harness: case and parameter files, channel files, golden comparison, report building.
 file(GLOB_RECURSE TTDYN_HARNESS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(ttdyn_harness STATIC ${TTDYN_HARNESS_SOURCES})
-target_include_directories(ttdyn_harness PUBLIC "${TTDYN_SOURCE_ROOT}")
+target_include_directories(ttdyn_harness PUBLIC "$<BUILD_INTERFACE:${TTDYN_SOURCE_ROOT}>"
+                                                 "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(ttdyn_harness
     PUBLIC ttdyn::model ttdyn::reference toml11::toml11 fmt::fmt Threads::Threads
            Boost::iostreams Boost::filesystem
-    PRIVATE ttdyn::warnings)
+    PRIVATE $<BUILD_INTERFACE:ttdyn::warnings>)
+# Build facts for run.toml and the source root source_dir() falls back to; an installed consumer
+# gets none of them (build tree only).
 target_compile_definitions(ttdyn_harness PUBLIC
-    TTDYN_SOURCE_DIR_DEFAULT="${TTDYN_SOURCE_ROOT}"
-    TTDYN_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-    TTDYN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+    $<BUILD_INTERFACE:TTDYN_SOURCE_DIR_DEFAULT="${TTDYN_SOURCE_ROOT}">
+    $<BUILD_INTERFACE:TTDYN_BUILD_TYPE="${CMAKE_BUILD_TYPE}">
+    "$<BUILD_INTERFACE:TTDYN_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\">")
+# An installed program finds its data root from its own path: <bin>/<this>/ (case_file.cpp).
+file(RELATIVE_PATH TTDYN_DATA_ROOT_FROM_BIN "/${CMAKE_INSTALL_BINDIR}" "/${TTDYN_INSTALL_DATA_ROOT}")
+set_source_files_properties(case/case_file.cpp PROPERTIES
+    COMPILE_DEFINITIONS TTDYN_DATA_ROOT_FROM_BIN="${TTDYN_DATA_ROOT_FROM_BIN}")
+set_target_properties(ttdyn_harness PROPERTIES EXPORT_NAME harness)
 add_library(ttdyn::harness ALIAS ttdyn_harness)

@@ -15,8 +15,34 @@
 namespace ttdyn::harness {
 namespace fs = std::filesystem;
 
+namespace {
+
+std::string& data_root_override() {
+  static std::string dir;
+  return dir;
+}
+
+// The data root of an installed ttdyn (cmake --install): <prefix>/share/ttdyn beside the running
+// program's <prefix>/bin, found from the program's own path (Linux /proc/self/exe), so an
+// installed `ttdyn` reads its installed data wherever the prefix is. Empty when the program does
+// not run from an install (a build tree has no reference/data there).
+std::string installed_data_root() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  const fs::path root = (exe.parent_path() / TTDYN_DATA_ROOT_FROM_BIN).lexically_normal();
+  return fs::is_directory(root / "reference" / "data", ec) ? root.string() : std::string();
+}
+
+}  // namespace
+
+void use_data_root(const std::string& dir) { data_root_override() = dir; }
+
 std::string source_dir() {
   if (const char* d = std::getenv("TTDYN_SOURCE_DIR"); d && *d) return d;
+  if (!data_root_override().empty()) return data_root_override();
+  static const std::string installed = installed_data_root();
+  if (!installed.empty()) return installed;
   return TTDYN_SOURCE_DIR_DEFAULT;
 }
 

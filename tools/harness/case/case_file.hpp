@@ -41,8 +41,14 @@ struct LoadedCase {
 
 // Directory of reference data: $TTDYN_DATA_DIR, else <source>/reference/data.
 std::string reference_data_dir();
-// Directory of the source tree: $TTDYN_SOURCE_DIR, else the configured source root.
+// The data root: a source tree, or an installed <prefix>/share/ttdyn (the same layout for
+// suites/cases/ and reference/data/). In order: $TTDYN_SOURCE_DIR; the folder given to
+// use_data_root(); <prefix>/share/ttdyn when the running program is <prefix>/bin/…; else the
+// configured source root.
 std::string source_dir();
+// Makes `dir` this process's data root unless $TTDYN_SOURCE_DIR is set. For programs linking the
+// installed package (its ttdynConfig.cmake gives the folder as ttdyn_DATA_DIR).
+void use_data_root(const std::string& dir);
 
 // `spec` is a case file path, optionally followed by "@<variant>".
 LoadedCase load_case(const std::string& spec, const std::vector<Override>& overrides = {});

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "tools/harness/case/case_file.hpp"
 #include "tools/harness/input_error.hpp"
 
 namespace ttdyn::harness {
@@ -64,7 +65,7 @@ track::TrackParameters load_track_parameters(const ParamTree& tree, const std::s
 }
 
 std::string track_parameter_set_path(const std::string& name) {
-  return std::string(TTDYN_REFERENCE_DATA_DIR) + "/params/" + name + ".toml";
+  return reference_data_dir() + "/params/" + name + ".toml";
 }
 
 }  // namespace ttdyn::harness
