@@ -15,6 +15,7 @@ PACKAGES=(
   libcli11-dev             # the ttdyn command line
   libfmt-dev               # formatting
   libbenchmark-dev         # micro-benchmarks (never in the CI gate)
+  libxml2-utils            # xmllint: the tests read the JUnit files back (suites/cli/check_junit.cmake)
 )
 # `--fuzz`: also what the fuzz preset needs (tools/fuzz-campaign.sh).
 if [ "${1:-}" = "--fuzz" ]; then

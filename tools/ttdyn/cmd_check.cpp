@@ -1,7 +1,8 @@
 // ttdyn check CASE… | --all [--tier quick|full] — run cases (each with its variants) and compare
 // them with their golden folders (docs/model.md §11). Exit 0 when every check passes, 1 when any fails, 2 on bad input.
 // A failure prints case, channel, norm and the worst sample (abscissa, golden, new) and leaves a
-// diff CSV and an overlay figure under <out>/check/<case-id>/.
+// diff CSV and an overlay figure under <out>/check/<case-id>/. --junit FILE also writes the verdicts
+// as JUnit XML for a CI server (tools/harness/report/check_junit.hpp).
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/interruption.hpp"
 #include "tools/harness/io/json_text.hpp"
+#include "tools/harness/report/check_junit.hpp"
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
@@ -63,6 +65,7 @@ struct Options {
   std::string tier;
   std::string out = "reports/out";
   std::string golden;
+  std::string junit;
   bool verbose = false, json = false, csv = false;
   ttdyn::cli::OverrideOptions overrides;
 };
@@ -82,6 +85,9 @@ const bool registered = ttdyn::cli::register_command(
       sub.add_flag("-v,--verbose", opt->verbose, "print every check, not only failures");
       sub.add_flag("--json", opt->json, "print every check as JSON on stdout");
       sub.add_flag("--csv", opt->csv, "print every check as CSV on stdout");
+      sub.add_option("--junit", opt->junit,
+                     "also write the verdicts as JUnit XML to this file (one test case per case "
+                     "variant, a failure per failing check)");
       opt->overrides.add_to(sub);
       return [opt]() -> int {
         namespace g = ttdyn::harness::golden;
@@ -113,6 +119,7 @@ const bool registered = ttdyn::cli::register_command(
         const bool machine = opt->json || opt->csv;
         std::ostream& human = machine ? std::cerr : std::cout;
         std::vector<g::CheckResult> every;
+        std::vector<g::CaseCheck> judged;  // for --junit
         std::size_t failed_cases = 0;
         for (std::size_t k = 0; k < paths.size(); ++k) {
           const std::string& p = paths[k];
@@ -128,7 +135,9 @@ const bool registered = ttdyn::cli::register_command(
           human << g::describe(r, opt->verbose) << std::flush;
           if (!r.passed()) ++failed_cases;
           every.insert(every.end(), r.comparison.checks.begin(), r.comparison.checks.end());
+          if (!opt->junit.empty()) judged.push_back(std::move(r));
         }
+        if (!opt->junit.empty()) ttdyn::harness::report::write_check_junit(opt->junit, judged);
         if (opt->json) std::cout << checks_json(every);
         if (opt->csv) std::cout << checks_csv(every);
         if (paths.size() > 1)

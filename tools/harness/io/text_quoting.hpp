@@ -21,6 +21,14 @@ std::string shell_quoted(std::string_view s);
 // become entities, control characters other than tab and newline become U+FFFD.
 std::string html_escaped(std::string_view s);
 
+// Text for XML 1.0 element content and (double- or single-quoted) attribute values, as in a
+// JUnit file: & < > " ' become entities; tab, newline and CR become character references, so an
+// attribute keeps them (a parser turns a literal one into a space, XML 1.0 §3.3.3); the other
+// control characters (no XML 1.0 document may hold them, §2.2 "Char"; DEL is discouraged there),
+// U+FFFE, U+FFFF and bytes that are not well-formed UTF-8 (a parser must reject the file, §4.3.3)
+// become U+FFFD.
+std::string xml_escaped(std::string_view s);
+
 // `s` on one line: every control character (newline, CR, NUL, …) becomes a space. For comments
 // in data files (a newline there would start a line the reader parses as data).
 std::string single_line(std::string_view s);
