@@ -111,71 +111,132 @@ void WheelRailPair::evaluate(const WheelOnRailKinematics& k, WheelRailContactRes
   if (!(max_angle > flange_lean)) out.flange_force = 0.0;
 }
 
-std::size_t WheelRailPair::evaluate_regions(const WheelOnRailKinematics& k, const LocalPose& pose,
-                                            const ContactGeometry& g,
-                                            WheelRailContactResult& out) const {
+namespace {
+
+// A patch's loads times `weight` (a share of a blended pair of treatments, see evaluate_regions).
+void scale_patch(ContactPatch& p, double weight) {
+  p.normal_force *= weight;
+  p.creep.fx *= weight;
+  p.creep.fy *= weight;
+  p.creep.mz *= weight;
+  for (int i = 0; i < 3; ++i) {
+    p.force_on_wheelset[i] *= weight;
+    p.moment_on_wheelset[i] *= weight;
+    p.force_on_rail[i] *= weight;
+  }
+  p.rail_torsion_moment *= weight;
+  p.Q *= weight;
+  p.P *= weight;
+}
+
+}  // namespace
+
+bool WheelRailPair::region_patch(const WheelOnRailKinematics& k, const LocalPose& pose,
+                                 const RegionRequest& request, ContactPatch& patch) const {
   // At most this many strips per region (kik_piotrowski.hpp); validate() bounds region_strips.
   constexpr std::size_t max_strips = 128;
   std::array<ContactPoint, max_strips> points{};
   std::array<KikPiotrowskiStrip, max_strips> strips{};
   std::array<double, max_strips> loads{};
   const std::size_t n = material_.region_strips;
-  // Penetrating minima along the wheel arc, and the cols between neighbours: a col that does not
-  // penetrate separates two regions (the walk must not step over it, however narrow it is).
-  std::array<double, ContactGeometry::max_candidates> seeds{};
+  std::array<double, 2> region{};
+  if (!geometry_.sample_region(pose, request.seed, std::span(points.data(), n), region,
+                               request.bounds))
+    return false;
+  const double h = (region[1] - region[0]) / static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i)
+    strips[i] = {points[i].wheel_s,
+                 -(points[i].separation + request.shared) * std::cos(points[i].contact_angle_rail),
+                 points[i].wheel_curvature_rolling};
+  const KikPiotrowskiResult kp =
+      kik_piotrowski(std::span(strips.data(), n), h, material_.youngs_modulus,
+                     material_.poisson_ratio, material_.virtual_penetration,
+                     std::span(loads.data(), n));
+  if (!(kp.normal_force > 0.0)) return false;
+  // The strips' normal loads lean with their own contact angles: the patch carries their
+  // resultant, at the load centroid, along the resultant's direction.
+  double fy = 0.0, fz = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    fy += loads[i] * std::sin(points[i].contact_angle);
+    fz += loads[i] * std::cos(points[i].contact_angle);
+  }
+  patch = ContactPatch{};
+  patch.point = geometry_.point_at(pose, kp.centroid_s);
+  patch.point.shared_penetration = request.shared;
+  const double rail_roll = patch.point.contact_angle_rail - patch.point.contact_angle;
+  patch.point.contact_angle = std::atan2(fy, fz);
+  patch.point.contact_angle_rail = patch.point.contact_angle + rail_roll;
+  patch.normal_approach = kp.max_penetration;
+  patch.normal_force = std::hypot(fy, fz);
+  patch.hertz.a = kp.equivalent_a;
+  patch.hertz.b = kp.equivalent_b;
+  patch.hertz.approach = kp.max_penetration;
+  patch.hertz.max_pressure = kp.max_pressure;
+  resolve(k, pose, patch);
+  if (request.weight != 1.0) scale_patch(patch, request.weight);
+  return true;
+}
+
+// Regions. Penetrating minima along the wheel arc (seeds) and the cols between neighbours: a col
+// that does not penetrate separates two regions (the walk is bounded there, however narrow the
+// gap). Two minima whose col penetrates are one region, with two treatments:
+//  (A) split at the col, each part with its own maximum, less the depth both share (the share
+//      rule of the multi-point Hertz model, contact_geometry.cpp "Merged minima"): equal to two
+//      separate regions as the col rises to Δz = 0, and vanishing for the shallower part as it
+//      folds into the deeper (its prominence → 0);
+//  (B) one region with one Kik–Piotrowski solution (prominence-weighted compatibility).
+// They are blended with w = 3μ² − 2μ³ of μ = (col depth)/(the shallower minimum's depth): A alone
+// when the col just penetrates (μ → 0, where B would jump), B alone at the fold (μ → 1, where A
+// would jump). Regions of three or more minima take B.
+std::size_t WheelRailPair::evaluate_regions(const WheelOnRailKinematics& k, const LocalPose& pose,
+                                            const ContactGeometry& g,
+                                            WheelRailContactResult& out) const {
+  constexpr std::size_t max_seeds = ContactGeometry::max_candidates;
+  std::array<double, max_seeds> seeds{}, depths{};  // wheel arc [m], −Δz [m]
   std::size_t n_seeds = 0;
   for (std::size_t c = 0; c < g.candidate_count; ++c)
-    if (g.candidates[c].separation < 0.0) seeds[n_seeds++] = g.candidates[c].wheel_s;
-  for (std::size_t i = 1; i < n_seeds; ++i)  // insertion sort of at most 4
-    for (std::size_t j = i; j > 0 && seeds[j] < seeds[j - 1]; --j) std::swap(seeds[j], seeds[j - 1]);
-  std::array<double, ContactGeometry::max_candidates + 1> walls{};  // region bounds between seeds
-  walls[0] = 0.0;
-  walls[n_seeds] = 1e300;
+    if (g.candidates[c].separation < 0.0) {
+      seeds[n_seeds] = g.candidates[c].wheel_s;
+      depths[n_seeds++] = -g.candidates[c].separation;
+    }
+  for (std::size_t i = 1; i < n_seeds; ++i)  // insertion sort of at most 4 along the arc
+    for (std::size_t j = i; j > 0 && seeds[j] < seeds[j - 1]; --j) {
+      std::swap(seeds[j], seeds[j - 1]);
+      std::swap(depths[j], depths[j - 1]);
+    }
+  // col_s[i], col_depth[i]: the col between seeds i − 1 and i (depth > 0: it penetrates).
+  std::array<double, max_seeds + 1> col_s{}, col_depth{};
+  col_s[0] = 0.0;
+  col_s[n_seeds] = 1e300;
   for (std::size_t i = 1; i < n_seeds; ++i) {
     const auto col = geometry_.col_between(pose, seeds[i - 1], seeds[i]);
-    walls[i] = col[1] >= 0.0 ? col[0] : -1.0;  // −1: same region as the previous seed
+    col_s[i] = col[0];
+    col_depth[i] = -col[1];
   }
-  std::array<std::array<double, 2>, ContactGeometry::max_candidates> regions{};
   std::size_t count = 0;
-  for (std::size_t i = 0; i < n_seeds; ++i) {
-    if (i > 0 && walls[i] < 0.0) continue;  // joined to the region of seed i − 1
-    std::size_t last = i;  // the seeds this region joins: up to the next separating col
-    while (last + 1 < n_seeds && walls[last + 1] < 0.0) ++last;
-    const std::array<double, 2> bounds{walls[i], walls[last + 1]};
-    if (!geometry_.sample_region(pose, seeds[i], std::span(points.data(), n), regions[count],
-                                 bounds))
-      continue;
-    const double h = (regions[count][1] - regions[count][0]) / static_cast<double>(n);
-    for (std::size_t i = 0; i < n; ++i)
-      strips[i] = {points[i].wheel_s,
-                   -points[i].separation * std::cos(points[i].contact_angle_rail),
-                   points[i].wheel_curvature_rolling};
-    const KikPiotrowskiResult kp =
-        kik_piotrowski(std::span(strips.data(), n), h, material_.youngs_modulus,
-                       material_.poisson_ratio, material_.virtual_penetration,
-                       std::span(loads.data(), n));
-    if (!(kp.normal_force > 0.0)) continue;
-    // The strips' normal loads lean with their own contact angles: the patch carries their
-    // resultant, at the load centroid, along the resultant's direction.
-    double fy = 0.0, fz = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      fy += loads[i] * std::sin(points[i].contact_angle);
-      fz += loads[i] * std::cos(points[i].contact_angle);
+  auto add = [&](const RegionRequest& request) {
+    if (count < out.patches.size() && region_patch(k, pose, request, out.patches[count])) ++count;
+  };
+  for (std::size_t i = 0; i < n_seeds;) {
+    std::size_t last = i;  // the seeds of this region: up to the next col that does not penetrate
+    while (last + 1 < n_seeds && col_depth[last + 1] > 0.0) ++last;
+    const std::array<double, 2> bounds{col_s[i], col_s[last + 1]};
+    if (last == i + 1) {
+      const double c = col_depth[last], da = depths[i], db = depths[last];
+      const double mu = std::clamp(c / std::min(da, db), 0.0, 1.0);
+      const double w = mu * mu * (3.0 - 2.0 * mu);
+      const double ea = std::max(da - c, 0.0), eb = std::max(db - c, 0.0);
+      const double share_a = ea + eb > 0.0 ? c * eb / (ea + eb) : 0.5 * c;
+      // Δz + share: the vertical share is taken off the separation (the Hertz model's rule).
+      if (w < 1.0) {
+        add({seeds[i], {bounds[0], col_s[last]}, share_a, 1.0 - w});
+        add({seeds[last], {col_s[last], bounds[1]}, c - share_a, 1.0 - w});
+      }
+      if (w > 0.0) add({seeds[i], bounds, 0.0, w});
+    } else {
+      add({seeds[i], bounds, 0.0, 1.0});
     }
-    ContactPatch& patch = out.patches[count];
-    patch = ContactPatch{};
-    patch.point = geometry_.point_at(pose, kp.centroid_s);
-    const double rail_roll = patch.point.contact_angle_rail - patch.point.contact_angle;
-    patch.point.contact_angle = std::atan2(fy, fz);
-    patch.point.contact_angle_rail = patch.point.contact_angle + rail_roll;
-    patch.normal_approach = kp.max_penetration;
-    patch.normal_force = std::hypot(fy, fz);
-    patch.hertz.a = kp.equivalent_a;
-    patch.hertz.b = kp.equivalent_b;
-    patch.hertz.approach = kp.max_penetration;
-    patch.hertz.max_pressure = kp.max_pressure;
-    resolve(k, pose, patch);
-    ++count;
+    i = last + 1;
   }
   return count;
 }

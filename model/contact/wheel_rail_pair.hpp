@@ -97,7 +97,8 @@ struct ContactPatch {
 
 // The wheel's contact: its patches (the loaded minima, deepest first) and their sums.
 struct WheelRailContactResult {
-  static constexpr std::size_t max_patches = ContactGeometry::max_candidates;
+  // Hertz: one per minimum; Kik–Piotrowski: up to three per pair of minima (wheel_rail_pair.cpp).
+  static constexpr std::size_t max_patches = 2 * ContactGeometry::max_candidates;
   ContactGeometry geometry;     // side-local; all minima, deepest first
   std::array<ContactPatch, max_patches> patches{};
   std::size_t patch_count = 0;  // patches carrying a normal force
@@ -138,7 +139,19 @@ class WheelRailPair {
   // Hertz (or Zhai) normal force of one minimum, then resolve().
   void evaluate_patch(const WheelOnRailKinematics& k, const LocalPose& pose, const ContactPoint& g,
                       ContactPatch& out) const;
-  // Kik–Piotrowski patches, one per connected interpenetration region; returns the patch count.
+  // One Kik–Piotrowski region: grown from the minimum at `seed` within `bounds`, its separations
+  // raised by `shared` (the depth another part of the region takes, [m] vertical), its loads times
+  // `weight`.
+  struct RegionRequest {
+    double seed;
+    std::array<double, 2> bounds;
+    double shared;
+    double weight;
+  };
+  bool region_patch(const WheelOnRailKinematics& k, const LocalPose& pose,
+                    const RegionRequest& request, ContactPatch& patch) const;
+  // Kik–Piotrowski patches, one per connected interpenetration region (two blended treatments
+  // where a region holds two minima, see wheel_rail_pair.cpp); returns the patch count.
   std::size_t evaluate_regions(const WheelOnRailKinematics& k, const LocalPose& pose,
                                const ContactGeometry& g, WheelRailContactResult& out) const;
   // Creepages, creep forces and their resolution for a patch whose point, normal force and

@@ -31,7 +31,8 @@ struct RightWheel {
   RightWheel(const Mounting& m, const ContactMaterial& mat) : mounting(m), material(mat) {}
   Mounting mounting;
   ContactMaterial material{};
-  WheelRailPair pair{fixtures::s1002(), fixtures::uic60(), mounting, Side::right, material};
+  GeometrySearchOptions search{};
+  WheelRailPair pair{fixtures::s1002(), fixtures::uic60(), mounting, Side::right, material, search};
 };
 
 // The right wheel at lateral shift y (roll 0, at rest: no creepage), pressed down until its vertical

@@ -2,11 +2,9 @@
 // UIC60 at 1353 mm, docs/model.md §7.1, §7.2): through the flange onset, where the S1002 root and the
 // UIC60 gauge corner are nearly conformal and one Hertz patch at the deepest point steps (issue 15),
 // the normal-force sum is continuous in the lateral shift.
-// Not covered, and why: where two minima of the distance are separated by a col that rises through
-// Δz = 0 (the tread's contact jumps), the region splits and each part takes its own δ₀; the force
-// steps there (measured at 60 µm press: 5.8 kN at 8.31 mm and 7.3 kN at 8.77 mm of shift), which the
-// multi-point Hertz model's shared depths avoid. So Kik–Piotrowski is not yet the vehicle cases'
-// default.
+// Where two minima lie in one region (the tread's contact jumps) the region's two treatments are
+// blended by the depth of their col (wheel_rail_pair.cpp); without the blend the force stepped by
+// 5.8 kN at 8.31 mm and 7.3 kN at 8.77 mm of shift (60 µm press) as the col rose through Δz = 0.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -46,6 +44,16 @@ TEST(KikPiotrowskiPair, NormalForceSumIsContinuousThroughTheFlangeOnset) {
   EXPECT_LT(worst_step([&](double y) { return pressed_sum(kp.pair, y); }, y0, y1), kMaxStep);
   // The Hertz patch at the deepest point jumps there (so the scan can see a jump): ≥ 10 % of P0.
   EXPECT_GT(worst_step([&](double y) { return pressed_sum(hz.pair, y); }, y0, y1), 10.0 * kMaxStep);
+}
+
+TEST(KikPiotrowskiPair, NormalForceSumIsContinuousAcrossTheTreadJumps) {
+  const RightWheel kp(vehicle_mounting(), kik_piotrowski_material());
+  EXPECT_LT(worst_step([&](double y) { return pressed_sum(kp.pair, y); }, -1e-3, 9e-3), kMaxStep);
+  // At the static wheel load too (the press then varies with y), in the benchmark mounting's
+  // centred tread jump.
+  const RightWheel bench(ttdyn::contact::fixtures::benchmark_mounting(), kik_piotrowski_material());
+  const auto loaded = [&](double y) { return loaded_at(bench.pair, y).normal_force; };
+  EXPECT_LT(worst_step(loaded, -1e-3, 1e-3), kMaxStep);
 }
 
 // The region's strips carry the force: the patch is where the load is (between the region's
