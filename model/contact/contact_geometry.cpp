@@ -272,7 +272,7 @@ bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
       if (!(f < 0.0)) {
         if (!std::isfinite(f)) return s;
         // Δz = 0 between s_in (inside) and s: bisection to 0.5 mm/2²⁴ ≈ 3e-11 m, so the edge does
-        // not depend on where the walk's samples fell (a bracket-free method's end point would).
+        // not depend on where the walk's samples fell (they move with s0).
         double a = s_in, b = s;
         for (int it = 0; it < 24; ++it) {
           const double m = 0.5 * (a + b);

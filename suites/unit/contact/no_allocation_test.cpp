@@ -17,9 +17,9 @@
 namespace {
 using namespace ttdyn::contact;
 
-TEST(NoAllocation, WheelRailPairEvaluate) {
+void evaluate_without_allocation(const ContactMaterial& material) {
   const WheelRailPair pair(fixtures::s1002(), fixtures::uic60(), fixtures::benchmark_mounting(),
-                           Side::right, ContactMaterial{});
+                           Side::right, material);
   WheelOnRailKinematics k;
   k.speed = 80.0;
   k.rolling_speed = 80.0 / 0.46;
@@ -32,6 +32,14 @@ TEST(NoAllocation, WheelRailPairEvaluate) {
     pair.evaluate(k, r);
   }
   EXPECT_EQ(ttdyn::test::allocation_count() - before, 0);
+}
+
+TEST(NoAllocation, WheelRailPairEvaluate) { evaluate_without_allocation(ContactMaterial{}); }
+
+TEST(NoAllocation, WheelRailPairEvaluateKikPiotrowski) {
+  ContactMaterial m;
+  m.normal_model = NormalModel::kik_piotrowski;
+  evaluate_without_allocation(m);
 }
 
 }  // namespace
