@@ -1,6 +1,7 @@
 // ttdyn audit gate [--tier quick] [--case C]… [--params FILE] [--json] [--out DIR] — the gate,
 // audited (mutation testing): each declared parameter scaled by ±1 %, one at a time, must make some
-// case fail its golden check, and every case must repeat bit for bit (tools/harness/audit/gate_audit.hpp).
+// case fail its golden check, and the cheapest case of each code path (every case with --repeat-all)
+// must repeat bit for bit, a vehicle case with run.threads=2 (tools/harness/audit/gate_audit.hpp).
 // Exit 0 when every perturbation is caught and every repeat is identical, 1 otherwise, 2 on bad input.
 // The table goes to stdout (markdown, or JSON with --json) and to <out>/audit/gate-audit.{md,json}.
 #include <filesystem>
@@ -25,7 +26,7 @@ struct Options {
   std::string out = "reports/out";
   std::string golden;
   double step = 0.01;
-  bool json = false, no_determinism = false;
+  bool json = false, no_determinism = false, repeat_all = false;
 };
 
 std::vector<std::string> case_specs(const Options& o) {
@@ -54,6 +55,7 @@ int run_audit(const Options& o) {
   ao.golden_root = o.golden;
   ao.step = o.step;
   ao.determinism = !o.no_determinism;
+  ao.repeat_every_case = o.repeat_all;
   ao.progress = &std::cerr;
   const a::GateAudit audit = a::run_gate_audit(params, ao);
   const std::string md = a::gate_audit_markdown(audit);
@@ -87,6 +89,8 @@ const bool registered = ttdyn::cli::register_command(
           ->capture_default_str();
       gate->add_flag("--no-determinism", opt->no_determinism,
                      "skip the repeat runs (a partial audit: it then exits 1)");
+      gate->add_flag("--repeat-all", opt->repeat_all,
+                     "repeat every case, not only the cheapest case of each code path");
       gate->add_flag("--json", opt->json, "print the table as JSON instead of markdown");
       return [opt, gate]() -> int {
         if (!gate->parsed()) return ttdyn::cli::exit_bad_input;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -71,55 +72,115 @@ void record_worst(Perturbation& p, const CheckResult& r) {
     p.relative_change = std::numeric_limits<double>::quiet_NaN();
 }
 
-// Runs the case as written, judges it against its golden folder, and repeats it for determinism.
-AuditedCase audit_case(const std::string& spec, const std::string& golden_root, bool repeat,
-                       std::vector<DeterminismCheck>& determinism, std::ostream* progress) {
+// The code paths a case takes, each a "name=value" the determinism repeat must cover once:
+// the runner, and for a vehicle case its track model and formation (a train's car and connection
+// loops are the threaded code, run.threads), and the irregularity generator.
+std::vector<std::string> code_paths(const LoadedCase& c) {
+  const ParamTree& t = c.tree;
+  std::vector<std::string> p{"kind=" + c.kind};
+  if (c.kind == "vehicle") {
+    p.push_back("track=" + t.text_or("track.model", "rigid"));
+    const bool train = t.has("formation.cars") && t.integer("formation.cars") > 1;
+    p.push_back(train ? "formation=train" : "formation=one car");
+  }
+  if (t.has("irregularity.kind")) p.push_back("irregularity=" + t.text("irregularity.kind"));
+  return p;
+}
+
+// Loads the case and estimates its cost from a short probe: set-up and static solution as in the
+// real run, then the time loop's cost per step over probe_steps extrapolated to the steps the case
+// asks for. A case that cannot even be probed is judged (failed) here: it judges nothing.
+AuditedCase probe_case(const std::string& spec, long probe_steps, std::ostream* progress) {
   AuditedCase out;
   out.spec = spec;
   const LoadedCase c = load_case(spec);
   out.id = c.id;
   out.kind = c.kind;
-  const std::string gdir = golden::golden_dir(golden_root, c.id);
+  out.paths = code_paths(c);
+  try {
+    RunOptions o;
+    o.probe_steps = probe_steps;
+    const RunInfo i = run_case(load_case(spec), o).info;
+    out.estimate_s = i.wall_s;
+    if (i.steps > 0 && i.planned_steps > i.steps)
+      out.estimate_s += i.loop_s * double(i.planned_steps - i.steps) / double(i.steps);
+  } catch (const std::exception& e) {  // InputError or RunAwayError: the case cannot be a judge
+    out.judged = true;
+    out.baseline_message = e.what();
+    out.estimate_s = std::numeric_limits<double>::infinity();
+  }
+  if (progress) *progress << fmt::format("audit: {} probed: {:.2f} s estimated\n", c.id, out.estimate_s);
+  return out;
+}
+
+// Runs the case as written and judges it against its golden folder: only a case that passes may
+// judge a perturbation. Returns the run (empty when it could not be made).
+RunOutput judge_as_written(AuditedCase& out, const std::string& golden_root, std::ostream* progress) {
+  out.judged = true;
   RunOutput first;
   try {
+    const std::string gdir = golden::golden_dir(golden_root, out.id);
     if (!std::filesystem::exists(std::filesystem::path(gdir) / "manifest.toml"))
       throw InputError(fmt::format("no golden folder {}", gdir));
     const golden::GoldenFolder g = golden::read_golden(gdir);
-    first = run_case(c);
+    first = run_case(load_case(out.spec));
     const golden::Comparison cmp = golden::compare_with_golden(g, first);
     out.baseline_pass = cmp.passed();
     for (const auto& r : cmp.checks)
       if (!r.pass && out.baseline_message.empty()) out.baseline_message = r.message;
   } catch (const std::exception& e) {  // InputError or RunAwayError: the case cannot be a judge
     out.baseline_message = e.what();
-    return out;
+    return RunOutput{};
   }
   out.cost_s = first.info.wall_s;
-  if (progress) *progress << fmt::format("audit: {} as written: {} ({:.2f} s)\n", c.id,
+  if (progress) *progress << fmt::format("audit: {} as written: {} ({:.2f} s)\n", out.id,
                                          out.baseline_pass ? "pass" : "FAIL", out.cost_s);
-  if (!repeat) return out;
-  const RunOutput second = run_case(load_case(spec));
-  const std::string d2 = run_difference(first, second);
-  determinism.push_back({c.id, "second run", d2.empty(), d2});
-  // Only the vehicle runner has a car loop to thread (run.threads; results must not depend on it).
-  // run.threads is optional (absent from the case files, so --set cannot reach it): it is added to
-  // the resolved tree as a case file would.
+  return first;
+}
+
+// The repeat of a case's run as written: a vehicle case with run.threads = 2 (identical bits then
+// prove the repeat and the thread independence at once), any other once more as written.
+// run.threads is optional (absent from the case files, so --set cannot reach it): it is added to
+// the resolved tree as a case file would.
+DeterminismCheck repeat_run(const AuditedCase& c, const RunOutput& first) {
+  LoadedCase again = load_case(c.spec);
+  std::string repeat = "second run";
   if (c.kind == "vehicle") {
-    LoadedCase two = load_case(spec);
     ParamEntry threads;
     threads.value = toml::value(2);
     threads.file = "audit gate";
-    if (!two.tree.has("run.threads")) two.tree.insert("run.threads", threads);
-    else two.tree.set("run.threads", "2", "audit gate");
-    const RunOutput threaded = run_case(two);
-    const std::string d3 = run_difference(first, threaded);
-    determinism.push_back({c.id, "run.threads=2", d3.empty(), d3});
+    if (!again.tree.has("run.threads")) again.tree.insert("run.threads", threads);
+    else again.tree.set("run.threads", "2", "audit gate");
+    repeat = "run.threads=2";
   }
-  return out;
+  const std::string d = run_difference(first, run_case(again));
+  return {c.id, repeat, {}, d.empty(), d};
+}
+
+// Determinism on representatives: cheapest first, a case is repeated when it takes a code path no
+// earlier repeat took (every case with repeat_every_case). A case whose run as written could not
+// be made covers nothing, so the next case on its paths is repeated instead.
+void repeat_representatives(GateAudit& a, const GateAuditOptions& opt, const std::string& root) {
+  std::set<std::string> covered;
+  for (auto& c : a.cases) {
+    std::vector<std::string> fresh;
+    for (const auto& p : c.paths)
+      if (!covered.count(p)) fresh.push_back(p);
+    if ((fresh.empty() && !opt.repeat_every_case) || c.judged) continue;
+    const RunOutput first = judge_as_written(c, root, opt.progress);
+    if (first.series.channels.empty()) continue;
+    covered.insert(fresh.begin(), fresh.end());
+    DeterminismCheck d = repeat_run(c, first);
+    d.covers = fresh;
+    if (opt.progress)
+      *opt.progress << fmt::format("audit: {} {}: {}\n", d.case_id, d.repeat,
+                                   d.identical ? "identical" : "DIFFERS");
+    a.determinism.push_back(std::move(d));
+  }
 }
 
 // One perturbation through the judging cases, cheapest first, until one catches it.
-Perturbation perturb(const GateParameter& param, double factor, const std::vector<AuditedCase>& cases,
+Perturbation perturb(const GateParameter& param, double factor, std::vector<AuditedCase>& cases,
                      const std::vector<LoadedCase>& loaded, const GateAuditOptions& opt,
                      const std::string& golden_root) {
   const std::string& key = param.key;
@@ -130,7 +191,9 @@ Perturbation perturb(const GateParameter& param, double factor, const std::vecto
   const std::string factor_text = fmt::format("{}", factor);  // shortest round-trip text
   double closest = -1.0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    if (!cases[i].baseline_pass || !loaded[i].tree.has(key)) continue;
+    if (!loaded[i].tree.has(key)) continue;
+    if (!cases[i].judged) judge_as_written(cases[i], golden_root, opt.progress);
+    if (!cases[i].baseline_pass) continue;
     ++p.cases_run;
     golden::CaseCheckOptions co;
     co.overrides = {{Override::Kind::scale, key, factor_text}};
@@ -174,7 +237,8 @@ bool GateAudit::deterministic() const {
                      [](const DeterminismCheck& d) { return d.identical; });
 }
 bool GateAudit::baselines_pass() const {
-  return std::all_of(cases.begin(), cases.end(), [](const AuditedCase& c) { return c.baseline_pass; });
+  return std::all_of(cases.begin(), cases.end(),
+                     [](const AuditedCase& c) { return !c.judged || c.baseline_pass; });
 }
 bool GateAudit::passed() const {
   return caught() == perturbations.size() && !determinism_skipped && deterministic() &&
@@ -188,23 +252,22 @@ GateAudit run_gate_audit(const std::vector<GateParameter>& parameters, const Gat
   const std::string root = opt.golden_root.empty() ? golden::default_golden_root() : opt.golden_root;
   GateAudit a;
   a.determinism_skipped = !opt.determinism;
+  // A key that is not a number fails fast, before any run.
+  for (const auto& p : parameters)
+    for (const auto& spec : opt.case_specs)
+      if (load_case(spec).tree.has(p.key)) {
+        load_case(spec, {{Override::Kind::scale, p.key, "1"}});
+        break;
+      }
   for (const auto& spec : opt.case_specs)
-    a.cases.push_back(audit_case(spec, root, opt.determinism, a.determinism, opt.progress));
-  // Cheapest first: the measured wall time of the unperturbed run (a case that failed as written
-  // judges nothing and sorts last).
+    a.cases.push_back(probe_case(spec, opt.probe_steps, opt.progress));
+  // Cheapest first by the probe's estimate (a case that could not be probed sorts last).
   std::stable_sort(a.cases.begin(), a.cases.end(), [](const AuditedCase& x, const AuditedCase& y) {
-    if (x.baseline_pass != y.baseline_pass) return x.baseline_pass;
-    return x.cost_s != y.cost_s ? x.cost_s < y.cost_s : x.id < y.id;
+    return x.estimate_s != y.estimate_s ? x.estimate_s < y.estimate_s : x.id < y.id;
   });
   std::vector<LoadedCase> loaded;
   for (const auto& c : a.cases) loaded.push_back(load_case(c.spec));
-  // A key that is not a number fails fast, before any perturbed run.
-  for (const auto& p : parameters)
-    for (std::size_t i = 0; i < loaded.size(); ++i)
-      if (loaded[i].tree.has(p.key)) {
-        load_case(a.cases[i].spec, {{Override::Kind::scale, p.key, "1"}});
-        break;
-      }
+  if (opt.determinism) repeat_representatives(a, opt, root);
   for (const auto& p : parameters)
     for (const double f : {1.0 + opt.step, 1.0 - opt.step})
       a.perturbations.push_back(perturb(p, f, a.cases, loaded, opt, root));

@@ -2,16 +2,23 @@
 // The gate, audited (mutation testing): does the golden gate catch a 1 % change of each declared
 // model parameter, and is every case bit-for-bit deterministic?
 //
-//   1. Determinism and cost: each case spec (a case or one of its variants) runs once as written
-//      (its verdict against the golden folder must pass, else it could "catch" anything), once more,
-//      and — for the kinds that read run.threads — once with run.threads = 2. Every series and
-//      metric value must be bit-identical to the first run. The first run's wall time is the
-//      case's measured cost.
-//   2. Perturbations: each parameter is scaled by (1 + step) and (1 − step), one at a time, and the
-//      cases that hold its key run against their goldens cheapest first (by the measured cost; ties by
-//      id); the first failing check stops the search ("caught"). A case that refuses the perturbed
-//      input (InputError) or stops it (run-away) also fails the gate, so it catches too. A
-//      perturbation no case catches is ESCAPED.
+//   1. Cost: each case spec (a case or one of its variants) is probed — built, statically solved and
+//      run for a few hundred steps (RunOptions::probe_steps) — and its cost estimated as set-up time
+//      plus the probe's time per step × the steps the case asks for. Cases are ordered by it,
+//      cheapest first (ties by id).
+//   2. Determinism, on representatives: the cheapest case of each code path not yet covered —
+//      runner kind, track model, formation (one car or a train: only a train's car and connection
+//      loops are threaded) and irregularity kind — runs as written and once more, a vehicle case
+//      with run.threads = 2 (one repeat proves both: identical to the first run, and independent
+//      of the thread count). Every series and metric value must be bit-identical to the first run.
+//      With repeat_every_case, every case is repeated so.
+//   3. Perturbations: each parameter is scaled by (1 + step) and (1 − step), one at a time, and the
+//      cases that hold its key run against their goldens cheapest first; the first failing check
+//      stops the search ("caught"). A case must pass its golden check as written before it judges
+//      (else it could "catch" anything): that run is made the first time a case is needed, and a
+//      case no perturbation and no repeat needs is not run at all (the golden gate runs it). A
+//      case that refuses the perturbed input (InputError) or stops it (run-away) also fails the
+//      gate, so it catches too. A perturbation no case catches is ESCAPED.
 #include <ostream>
 #include <string>
 #include <vector>
@@ -25,18 +32,24 @@ struct GateAuditOptions {
   std::string golden_root;              // empty: <source>/golden
   double step = 0.01;                   // the relative perturbation (+ and −)
   bool determinism = true;              // false: skip the repeats (a partial audit, never a pass)
+  bool repeat_every_case = false;       // repeat every case, not one per code path
+  long probe_steps = 300;               // time-loop steps of the cost probe
   std::ostream* progress = nullptr;     // one line per run when set
 };
 
 struct AuditedCase {
   std::string spec, id, kind;
-  double cost_s = 0.0;       // wall time of the first, unperturbed run
+  std::vector<std::string> paths;  // the code paths it takes: "kind=…", "track=…", "formation=…", …
+  double estimate_s = 0.0;   // from the cost probe
+  bool judged = false;       // run as written and compared with its golden folder
+  double cost_s = 0.0;       // wall time of that run
   bool baseline_pass = false;
   std::string baseline_message;  // the first failure when it does not pass
 };
 
 struct DeterminismCheck {
   std::string case_id, repeat;  // repeat: "second run" or "run.threads=2"
+  std::vector<std::string> covers;  // the code paths it is the representative of
   bool identical = false;
   std::string difference;       // the first differing channel and sample, when not identical
 };
@@ -63,8 +76,8 @@ struct GateAudit {
   bool determinism_skipped = false;
   std::size_t caught() const;
   bool deterministic() const;
-  bool baselines_pass() const;
-  // Every perturbation caught, every repeat run and identical, every baseline passes.
+  bool baselines_pass() const;  // of every case judged
+  // Every perturbation caught, every repeat run and identical, every judged case passes as written.
   bool passed() const;
 };
 

@@ -45,15 +45,23 @@ std::string gate_audit_markdown(const GateAudit& a) {
                      relative_text(p));
   s += fmt::format("\nKill rate: {} of {} perturbations caught ({:.1f} %).\n", a.caught(),
                    a.perturbations.size(), kill_rate_percent(a));
-  s += "\nCases, cheapest first (measured wall time of the unperturbed run):\n\n";
+  s += "\nCases, cheapest first (estimated from a short probe run; measured: the run as written, "
+       "made only for a case a repeat or a perturbation needs):\n\n";
   for (const auto& c : a.cases)
-    s += fmt::format("- {} ({:.2f} s){}\n", c.id, c.cost_s,
-                     c.baseline_pass ? "" : " — FAILS AS WRITTEN, judges nothing: " + c.baseline_message);
-  s += "\nDeterminism (bit-identical series and metrics against the first run):\n\n";
+    s += fmt::format("- {} (estimated {:.2f} s; {}){}\n", c.id, c.estimate_s,
+                     c.judged ? fmt::format("as written {:.2f} s", c.cost_s)
+                              : std::string("not run: no repeat or perturbation needed it"),
+                     !c.judged || c.baseline_pass
+                         ? ""
+                         : " — FAILS AS WRITTEN, judges nothing: " + c.baseline_message);
+  s += "\nDeterminism (bit-identical series and metrics against the run as written; a vehicle case "
+       "repeats with run.threads=2), on the cheapest case of each code path — runner kind, track "
+       "model, formation, irregularity kind — not on every case:\n\n";
   if (a.determinism_skipped) s += "- SKIPPED (--no-determinism): this partial audit cannot pass\n";
   for (const auto& d : a.determinism)
-    s += fmt::format("- {} {}: {}\n", d.case_id, d.repeat,
-                     d.identical ? "identical" : "DIFFERS: " + d.difference);
+    s += fmt::format("- {} {}: {}{}\n", d.case_id, d.repeat,
+                     d.identical ? "identical" : "DIFFERS: " + d.difference,
+                     d.covers.empty() ? "" : fmt::format(" (for {})", fmt::join(d.covers, ", ")));
   s += fmt::format("\nAudit wall time: {:.1f} s. Verdict: {}.\n", a.wall_s,
                    a.passed() ? "PASS" : "FAIL");
   return s;
@@ -82,16 +90,22 @@ std::string gate_audit_json(const GateAudit& a, const std::vector<GateParameter>
   s += "  ],\n  \"cases\": [\n";
   for (std::size_t i = 0; i < a.cases.size(); ++i) {
     const auto& c = a.cases[i];
-    s += fmt::format("    {{\"id\": {}, \"cost_s\": {}, \"baseline_pass\": {}, \"message\": {}}}{}\n",
-                     json_string(c.id), json_number(c.cost_s), c.baseline_pass ? "true" : "false",
+    s += fmt::format("    {{\"id\": {}, \"estimate_s\": {}, \"judged\": {}, \"cost_s\": {}, "
+                     "\"baseline_pass\": {}, \"message\": {}}}{}\n",
+                     json_string(c.id), json_number(c.estimate_s), c.judged ? "true" : "false",
+                     json_number(c.cost_s), c.baseline_pass ? "true" : "false",
                      json_string(c.baseline_message), i + 1 < a.cases.size() ? "," : "");
   }
   s += "  ],\n  \"determinism\": [\n";
   for (std::size_t i = 0; i < a.determinism.size(); ++i) {
     const auto& d = a.determinism[i];
-    s += fmt::format("    {{\"case\": {}, \"repeat\": {}, \"identical\": {}, \"difference\": {}}}{}\n",
-                     json_string(d.case_id), json_string(d.repeat), d.identical ? "true" : "false",
-                     json_string(d.difference), i + 1 < a.determinism.size() ? "," : "");
+    std::string covers;
+    for (const auto& p : d.covers) covers += (covers.empty() ? "" : ", ") + json_string(p);
+    s += fmt::format("    {{\"case\": {}, \"repeat\": {}, \"covers\": [{}], \"identical\": {}, "
+                     "\"difference\": {}}}{}\n",
+                     json_string(d.case_id), json_string(d.repeat), covers,
+                     d.identical ? "true" : "false", json_string(d.difference),
+                     i + 1 < a.determinism.size() ? "," : "");
   }
   s += fmt::format("  ],\n  \"caught\": {}, \"perturbation_count\": {}, \"kill_rate_percent\": {}, "
                    "\"deterministic\": {}, \"determinism_skipped\": {}, \"wall_s\": {}, \"pass\": {}\n}}\n",

@@ -83,7 +83,7 @@ QuarterCarSetup read_setup(const LoadedCase& c) {
 
 void validate_quarter_car_case(const LoadedCase& c) { (void)read_setup(c); }
 
-RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions&) {
+RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt) {
   const auto t_setup = std::chrono::steady_clock::now();
   const QuarterCarSetup s = read_setup(c);
   const auto& params = s.params;
@@ -122,7 +122,7 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions&) {
   for (long n = 1; n <= steps; ++n) {
     integ.step(model);
     if (rec.due(n)) record();
-    if (progress.stop_requested(n)) {  // SIGINT/SIGTERM: keep the rows so far
+    if (progress.stop_requested(n) || n == opt.probe_steps) {  // SIGINT/SIGTERM: keep the rows
       done = n;
       break;
     }
@@ -137,8 +137,10 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions&) {
   out.series = rec.table();
   out.info.dt = dt;
   out.info.steps = done;
+  out.info.planned_steps = steps;
   out.info.simulated_s = integ.time();
   progress.throw_if_stopped(out);  // before the steady-state metrics of a finished run
+  if (opt.probe_steps > 0) return out;  // a cost probe: no metrics of an incomplete run
 
   // Steady-state harmonic amplitudes at the excitation frequency ω = 2π·v/L.
   const auto& tt = out.series["t"].values;

@@ -172,6 +172,10 @@ RunOutput run_case(const LoadedCase& c, const RunOptions& opt) {
     const Interrupted stop(e.signal(), partial.info.stopped, e.step(), e.total_steps());
     throw RunInterrupted(stop, std::move(partial));
   }
+  if (opt.probe_steps > 0) {  // a cost probe: an incomplete run, never post-processed
+    fill_provenance(c, t0, out.info);
+    return out;
+  }
   post_process(c.tree, out.series, out.metrics);
   keep_channels(c.tree, out.series);
   c.tree.require_all_used();

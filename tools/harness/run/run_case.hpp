@@ -9,6 +9,10 @@ namespace ttdyn::harness {
 
 struct RunOptions {
   bool progress = false;  // progress line on stderr (only when it is a terminal)
+  // > 0: a cost probe (the gate audit orders cases by it): the time loop stops after this many
+  // steps and the run returns at once, without metrics or post-processing; info.steps is the
+  // steps run, info.planned_steps those the case asks for. Never a result to judge or write.
+  long probe_steps = 0;
 };
 
 // Builds the model of the case, runs it, and post-processes it. Throws InputError on bad input

@@ -23,6 +23,7 @@ struct RunInfo {
   std::string git_revision, compiler, build_type;
   double dt = 0.0;
   long steps = 0;
+  long planned_steps = 0;  // the steps the case asks for (steps is fewer when stopped early)
   double simulated_s = 0.0;
   double wall_s = 0.0;   // the whole run_case call
   double setup_s = 0.0;  // model building, static equilibrium, tables (filled by the runner)

@@ -285,7 +285,7 @@ void add_connection_energy_diagnostics(const system::Train& train, RunInfo& info
 
 }  // namespace
 
-RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
+RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
   const auto t_setup = std::chrono::steady_clock::now();
   auto s = build_vehicle_model(c);
   system::set_thread_count(s->threads);
@@ -382,7 +382,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
       break;
     }
     if (rec.due(n)) record();
-    if (progress.stop_requested(n)) {  // SIGINT/SIGTERM: keep the rows so far
+    if (progress.stop_requested(n) || n == opt.probe_steps) {  // SIGINT/SIGTERM: keep the rows
       done = n;
       break;
     }
@@ -394,10 +394,12 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions&) {
   out.series = rec.table();
   out.info.dt = s->dt;
   out.info.steps = done;
+  out.info.planned_steps = steps;
   out.info.simulated_s = integ.time();
   out.info.dofs = static_cast<long>(sys.size());
   out.info.setup_s = std::chrono::duration<double>(t_loop - t_setup).count();
   out.info.loop_s = std::chrono::duration<double>(t_end - t_loop).count();
+  if (opt.probe_steps > 0 && !guard.report().detected) return out;  // a cost probe only
   add_contact_diagnostics(*s->wheel_rail, out.info);
   add_connection_energy_diagnostics(train, out.info);
   double load_sum = 0.0, weight = 0.0;
