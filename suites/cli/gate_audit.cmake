@@ -26,13 +26,39 @@ ttdyn_cli_test(audit_gate_non_numeric EXIT 2 MATCH "irregularity.kind"
                OUT_DIR audit-gate-bad
                COMMAND audit gate --case H0-quarter-car --params suites/cli/gate-audit-non-numeric.toml
                        --out @OUT_DIR@)
-# A vehicle case: its car loop also runs with run.threads=2, which must not change a bit; car-body
-# mass ±1 % must be caught. Five runs of VTM-rigid-tangent-quick (≈ 10 s each): label quick.
+# Without the repeats (--no-determinism, a partial audit: exit 1) a case that holds none of the keys
+# is probed for its cost but never run: the audit runs only what a repeat or a perturbation needs
+# (the regex has "." for the "; " of the text: a ";" would split the CMake list).
+ttdyn_cli_test(audit_gate_lazy EXIT 1 MATCH "SKIPPED \\(--no-determinism\\)"
+               OUT_DIR audit-gate-lazy
+               FILE_MATCH audit/gate-audit.md "- VTM-rigid-tangent-quick \\(estimated [0-9.]+ s. not run: no repeat or perturbation needed it\\)"
+               FILE_MATCH audit/gate-audit.md "`quarter_car.suspension_stiffness` \\| \\+1 % \\| H0-quarter-car \\|"
+               COMMAND audit gate --case H0-quarter-car --case VTM-rigid-tangent-quick
+                       --params suites/cli/gate-audit-one.toml --no-determinism --out @OUT_DIR@)
+# A vehicle case: its repeat is the run with run.threads=2, which must not change a bit; car-body
+# mass ±1 % must be caught. Probe, run as written, repeat and two perturbed runs of
+# VTM-rigid-tangent-quick (≈ 5 s each): label quick.
 ttdyn_cli_test(audit_gate_vehicle EXIT 0 MATCH "run.threads=2: identical"
                OUT_DIR audit-gate-vehicle
                FILE_MATCH audit/gate-audit.md "`vehicle.carbody.mass` \\| \\+1 % \\| VTM-rigid-tangent-quick \\|"
                FILE_MATCH audit/gate-audit.md "`vehicle.carbody.mass` \\| -1 % \\| VTM-rigid-tangent-quick \\|"
-               FILE_MATCH audit/gate-audit.md "VTM-rigid-tangent-quick second run: identical"
+               FILE_MATCH audit/gate-audit.md "VTM-rigid-tangent-quick run.threads=2: identical"
                COMMAND audit gate --case VTM-rigid-tangent-quick
                        --params suites/cli/gate-audit-vehicle.toml --out @OUT_DIR@)
 set_tests_properties(cli.audit_gate_vehicle PROPERTIES LABELS quick)
+# The inter-car parameters of the declared list (damper, diaphragm translational and rotational)
+# must each be caught at +1 % and −1 % by the cheap three-car case, and the train (both threaded
+# loops) must repeat bit for bit with run.threads=2: the kill rate of the train family cannot
+# regress unseen. Nine runs of ≈ 3 s: label quick.
+ttdyn_cli_test(audit_gate_intercar EXIT 0 MATCH "Kill rate: 6 of 6 perturbations caught \\(100.0 %\\)"
+               OUT_DIR audit-gate-intercar
+               FILE_MATCH audit/gate-audit.md "`intercar.damper.damping_low` \\| \\+1 % \\| TTM-rigid-intercar-quick \\|"
+               FILE_MATCH audit/gate-audit.md "`intercar.damper.damping_low` \\| -1 % \\| TTM-rigid-intercar-quick \\|"
+               FILE_MATCH audit/gate-audit.md "`intercar.diaphragm.translational_stiffness` \\| \\+1 % \\| TTM-rigid-intercar-quick \\|"
+               FILE_MATCH audit/gate-audit.md "`intercar.diaphragm.translational_stiffness` \\| -1 % \\| TTM-rigid-intercar-quick \\|"
+               FILE_MATCH audit/gate-audit.md "`intercar.diaphragm.rotational_stiffness` \\| \\+1 % \\| TTM-rigid-intercar-quick \\|"
+               FILE_MATCH audit/gate-audit.md "`intercar.diaphragm.rotational_stiffness` \\| -1 % \\| TTM-rigid-intercar-quick \\|"
+               FILE_MATCH audit/gate-audit.md "TTM-rigid-intercar-quick run.threads=2: identical \\(for [^)]*formation=train"
+               COMMAND audit gate --case TTM-rigid-intercar-quick
+                       --params suites/cli/gate-audit-intercar.toml --out @OUT_DIR@)
+set_tests_properties(cli.audit_gate_intercar PROPERTIES LABELS quick)
