@@ -153,8 +153,12 @@ DeterminismCheck repeat_run(const AuditedCase& c, const RunOutput& first) {
     else again.tree.set("run.threads", "2", "audit gate");
     repeat = "run.threads=2";
   }
-  const std::string d = run_difference(first, run_case(again));
-  return {c.id, repeat, {}, d.empty(), d};
+  try {
+    const std::string d = run_difference(first, run_case(again));
+    return {c.id, repeat, {}, d.empty(), d};
+  } catch (const std::exception& e) {  // a repeat that stops where the first run did not differs
+    return {c.id, repeat, {}, false, fmt::format("the repeat stopped: {}", e.what())};
+  }
 }
 
 // Determinism on representatives: cheapest first, a case is repeated when it takes a code path no
