@@ -17,9 +17,9 @@ namespace {
 using namespace ttdyn::metrics;
 namespace ref = ttdyn::reference::sperling;
 
-constexpr double dt = 1.0 / 500.0;
+constexpr double sample_dt = 1.0 / 500.0;
 
-ref::Branch branch(RideDirection d) {
+ref::Branch ride_branch(RideDirection d) {
   return d == RideDirection::vertical ? ref::Branch::vertical : ref::Branch::lateral;
 }
 
@@ -30,11 +30,11 @@ TEST(SperlingFilterTimeDomain, SinusoidsMatchClosedForm) {
   const double a = 0.35;
   for (RideDirection d : {RideDirection::vertical, RideDirection::lateral}) {
     for (double f : {1.0, 2.0, 8.0, 15.0, 22.0, 30.0}) {
-      std::vector<double> x(static_cast<std::size_t>(20.0 / dt));
-      for (std::size_t i = 0; i < x.size(); ++i) x[i] = a * std::sin(2.0 * std::numbers::pi * f * i * dt);
-      const auto r = sperling_filter_form_time_domain(x, dt, d, {5.0});
+      std::vector<double> x(static_cast<std::size_t>(20.0 / sample_dt));
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] = a * std::sin(2.0 * std::numbers::pi * f * i * sample_dt);
+      const auto r = sperling_filter_form_time_domain(x, sample_dt, d, {5.0});
       ASSERT_EQ(r.window_W.size(), 4u);
-      const double closed = ref::W_filter(a, f, branch(d));
+      const double closed = ref::W_filter(a, f, ride_branch(d));
       for (std::size_t w = 1; w < 4; ++w) EXPECT_NEAR(r.window_W[w] / closed, 1.0, 0.01) << "f=" << f;
       std::printf("[time-domain B] %-8s f=%5.1f Hz  W=%.4f closed=%.4f ratio=%.4f\n",
                   d == RideDirection::vertical ? "vertical" : "lateral", f, r.window_W[2], closed,
@@ -49,15 +49,15 @@ TEST(SperlingFilterTimeDomain, SinusoidsMatchClosedForm) {
 TEST(SperlingFilterTimeDomain, AgreesWithFrequencyDomainFormInBand) {
   std::mt19937_64 gen(17);
   std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
-  std::vector<double> x(static_cast<std::size_t>(30.0 / dt), 0.0);
+  std::vector<double> x(static_cast<std::size_t>(30.0 / sample_dt), 0.0);
   for (int k = 3; k <= 199; k += 1) {
     if (k % 4 == 0) continue;  // leave gaps so the spectrum is not flat
     const double f = 0.2 * k, ph = phase(gen), amp = 0.02 / std::sqrt(f);
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] += amp * std::sin(2.0 * std::numbers::pi * f * i * dt + ph);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += amp * std::sin(2.0 * std::numbers::pi * f * i * sample_dt + ph);
   }
   for (RideDirection d : {RideDirection::vertical, RideDirection::lateral}) {
-    const auto td = sperling_filter_form_time_domain(x, dt, d, {5.0});
-    const auto fd = sperling_index(x, dt, d, {5.0, SperlingMethod::filter});
+    const auto td = sperling_filter_form_time_domain(x, sample_dt, d, {5.0});
+    const auto fd = sperling_index(x, sample_dt, d, {5.0, SperlingMethod::filter});
     for (std::size_t w = 1; w < td.window_W.size(); ++w)
       EXPECT_NEAR(td.window_W[w] / fd.window_W[w], 1.0, 0.01) << "window " << w;
     std::printf("[multisine] %-8s time-domain W=%.4f frequency-domain W=%.4f\n",

@@ -22,7 +22,7 @@ using namespace ttdyn::harness::golden;
 using ::testing::HasSubstr;
 
 // A fresh scratch folder per test under the build's temp area.
-fs::path scratch(const std::string& name) {
+fs::path golden_scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() /
                      ("ttdyn-golden-test-" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
@@ -153,7 +153,7 @@ TEST(Manifest, BadManifestsAreRefusedWithFileLineAndKey) {
 }
 
 TEST(GoldenFolder, UpdateWritesAFolderThatComparesEqualAndKeepsHandEdits) {
-  const fs::path root = scratch("update");
+  const fs::path root = golden_scratch("update");
   const RunOutput run = synthetic_run();
   const std::string dir = write_golden_folder(run, root.string());
   EXPECT_EQ(dir, (root / "S0-synthetic").string());
@@ -194,7 +194,7 @@ TEST(GoldenFolder, UpdateWritesAFolderThatComparesEqualAndKeepsHandEdits) {
 }
 
 TEST(GoldenFolder, OnePercentChangeFailsTheGateAndMissingChannelIsNamed) {
-  const fs::path root = scratch("gate");
+  const fs::path root = golden_scratch("gate");
   const std::string dir = write_golden_folder(synthetic_run(), root.string());
   const GoldenFolder g = read_golden(dir);
 
@@ -231,7 +231,7 @@ TEST(GoldenFolder, OnePercentChangeFailsTheGateAndMissingChannelIsNamed) {
 }
 
 TEST(GoldenFolder, MissingFolderAndNonFiniteRunAreInputErrors) {
-  const fs::path root = scratch("missing");
+  const fs::path root = golden_scratch("missing");
   EXPECT_THROW(read_golden((root / "nope").string()), InputError);
   RunOutput bad = synthetic_run();
   bad.series.channels[1].values[7] = std::nan("");

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 using namespace ttdyn::harness;
 using ::testing::HasSubstr;
 
-fs::path scratch(const std::string& name) {
+fs::path report_scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() /
                      ("ttdyn-report-test-" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
@@ -54,7 +54,7 @@ Figure two_sines() {
 
 TEST(Figure, WritesTheFourFilesAndIsRebuildableFromThem) {
   if (!fs::exists("/usr/bin/gnuplot")) GTEST_SKIP() << "/usr/bin/gnuplot is absent";
-  const fs::path dir = scratch("figure");
+  const fs::path dir = report_scratch("figure");
   const FigureFiles files = write_figure(two_sines(), dir.string());
   for (const auto& p : {files.gp, files.dat, files.png, files.svg}) {
     ASSERT_TRUE(fs::exists(p)) << p;
@@ -78,11 +78,11 @@ TEST(Figure, WritesTheFourFilesAndIsRebuildableFromThem) {
 TEST(Figure, BadInputIsRefusedWithAReason) {
   Figure f = two_sines();
   f.name = "bad name/with slash";
-  EXPECT_THROW(write_figure(f, scratch("bad").string()), std::runtime_error);
+  EXPECT_THROW(write_figure(f, report_scratch("bad").string()), std::runtime_error);
   f = two_sines();
   f.series[0].y.pop_back();
   try {
-    write_figure(f, scratch("bad2").string());
+    write_figure(f, report_scratch("bad2").string());
     ADD_FAILURE() << "accepted a series with mismatched x and y";
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr("201 x and 200 y values"));
@@ -93,7 +93,7 @@ TEST(Figure, MissingGnuplotIsAClearError) {
   // TTDYN_GNUPLOT points the writer at a binary; a non-executable one must be refused by name.
   ::setenv("TTDYN_GNUPLOT", "/nonexistent/gnuplot", 1);
   try {
-    write_figure(two_sines(), scratch("nognuplot").string());
+    write_figure(two_sines(), report_scratch("nognuplot").string());
     ADD_FAILURE() << "no error without gnuplot";
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr("gnuplot not found"));
@@ -103,7 +103,7 @@ TEST(Figure, MissingGnuplotIsAClearError) {
 }
 
 TEST(HtmlReport, ListsChecksFiguresAndClaimsWithRelativePaths) {
-  const fs::path out = scratch("html");
+  const fs::path out = report_scratch("html");
   report::Report r;
   r.title = "ttdyn quick audit";
   r.header_lines = {"git revision deadbeef"};

@@ -43,14 +43,14 @@ std::vector<std::string> hostile_strings() {
 }
 
 // A fresh, empty folder for one test.
-fs::path scratch(const std::string& name) {
+fs::path hostile_scratch(const std::string& name) {
   const fs::path p = fs::path(TTDYN_BINARY_DIR) / "hostile-strings" / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
 }
 
-std::string read(const fs::path& p) {
+std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
@@ -101,7 +101,7 @@ TEST(ContainedPath, IsADirectChildOfTheRootOrRefused) {
 
 // The shell's own reading of the quoted word must be the original string, and nothing runs.
 TEST(ShellQuoted, ShReadsBackTheSameBytesAndRunsNothing) {
-  const fs::path dir = scratch("shell");
+  const fs::path dir = hostile_scratch("shell");
   for (const auto& s : hostile_strings()) {
     if (s.find('\0') != std::string::npos) {
       EXPECT_THROW(shell_quoted(s), std::invalid_argument);
@@ -111,7 +111,7 @@ TEST(ShellQuoted, ShReadsBackTheSameBytesAndRunsNothing) {
     const std::string cmd = "cd " + shell_quoted(dir.string()) + " && printf '%s' " +
                             shell_quoted(s) + " > " + shell_quoted(out.string());
     ASSERT_EQ(std::system(cmd.c_str()), 0) << printable(s);
-    EXPECT_EQ(read(out), s) << printable(s);
+    EXPECT_EQ(read_text(out), s) << printable(s);
     EXPECT_FALSE(fs::exists(dir / "pwned")) << printable(s);
   }
 }
@@ -141,7 +141,7 @@ TEST(GnuplotQuoted, SingleQuotedWithQuotesDoubledAndNoControlCharacters) {
 // drawn, and no command in them runs (the file `pwned` would appear in the figure's folder, which
 // is gnuplot's working directory, or in the test's).
 TEST(GnuplotQuoted, HostileTitlesDrawAFigureAndRunNothing) {
-  const fs::path dir = scratch("figure");
+  const fs::path dir = hostile_scratch("figure");
   const auto strings = hostile_strings();
   Figure fig;
   fig.name = "hostile";
@@ -187,10 +187,10 @@ TEST(SingleLine, ControlCharactersBecomeSpaces) {
 TEST(GoldenChannelNames, HostileNamesInAGoldenFolderAreRefused) {
   const fs::path src = fs::path(TTDYN_SOURCE_DIR) / "golden" / "H0-quarter-car";
   for (const std::string where : {"series", "manifest"}) {
-    const fs::path dir = scratch("golden-" + where);
+    const fs::path dir = hostile_scratch("golden-" + where);
     for (const auto& e : fs::directory_iterator(src)) fs::copy_file(e.path(), dir / e.path().filename());
     const fs::path file = dir / (where == "series" ? "series.csv" : "manifest.toml");
-    std::string text = read(file);
+    std::string text = read_text(file);
     const std::string from = where == "series" ? "body.az[" : "name = \"body.az\"";
     const std::string to = where == "series" ? "body.az`touch pwned`[" : "name = \"../../x\"";
     const auto at = text.find(from);

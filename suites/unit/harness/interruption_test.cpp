@@ -30,7 +30,7 @@ using namespace ttdyn;
 using namespace ttdyn::harness;
 using ::testing::HasSubstr;
 
-fs::path scratch(const std::string& name) {
+fs::path interruption_scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() /
                      ("ttdyn-interruption-test-" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
@@ -79,7 +79,7 @@ constexpr rlim_t small_limit_bytes = 4096;
 const std::string big_text(16 * small_limit_bytes, 'x');
 
 TEST(AtomicFile, FileSizeLimitThrowsOutputErrorNamingTheFileAndKeepsTheOld) {
-  const fs::path dir = scratch("fsize");
+  const fs::path dir = interruption_scratch("fsize");
   const std::string path = (dir / "series.csv").string();
   write_file_atomically(path, "old complete file\n");
   try {
@@ -96,7 +96,7 @@ TEST(AtomicFile, FileSizeLimitThrowsOutputErrorNamingTheFileAndKeepsTheOld) {
 
 TEST(AtomicFile, PathUnderARegularFileThrowsOutputErrorNamingTheFolder) {
   // Fails for root as well (chmod does not stop root; a file cannot hold a folder).
-  const fs::path dir = scratch("notdir");
+  const fs::path dir = interruption_scratch("notdir");
   write_file_atomically((dir / "plain").string(), "a regular file\n");
   const std::string path = (dir / "plain" / "out" / "run.toml").string();
   try {
@@ -109,7 +109,7 @@ TEST(AtomicFile, PathUnderARegularFileThrowsOutputErrorNamingTheFolder) {
 }
 
 TEST(AtomicFolder, CommitReplacesTheFolderAsAWhole) {
-  const fs::path root = scratch("folder");
+  const fs::path root = interruption_scratch("folder");
   const fs::path dir = root / "G1";
   fs::create_directories(dir);
   write_file_atomically((dir / "a.csv").string(), "old a\n");
@@ -126,7 +126,7 @@ TEST(AtomicFolder, CommitReplacesTheFolderAsAWhole) {
 }
 
 TEST(AtomicFolder, WithoutCommitTheOldFolderIsUntouched) {
-  const fs::path root = scratch("abandoned");
+  const fs::path root = interruption_scratch("abandoned");
   const fs::path dir = root / "G1";
   fs::create_directories(dir);
   write_file_atomically((dir / "a.csv").string(), "old a\n");
@@ -156,7 +156,7 @@ RunOutput synthetic_run(std::size_t rows) {
 }
 
 TEST(GoldenFolder, AFailedUpdateLeavesTheOldFolderByteIdentical) {
-  const fs::path root = scratch("golden");
+  const fs::path root = interruption_scratch("golden");
   golden::write_golden_folder(synthetic_run(10), root.string());
   const auto before = snapshot(root / "S0-faults");
   ASSERT_EQ(before.size(), 3u);  // manifest, series, metrics
@@ -170,7 +170,7 @@ TEST(GoldenFolder, AFailedUpdateLeavesTheOldFolderByteIdentical) {
 }
 
 TEST(RunFolder, AFailedWriteLeavesNoRunToml) {
-  const fs::path dir = scratch("run");
+  const fs::path dir = interruption_scratch("run");
   write_run_folder(synthetic_run(10), dir.string());
   ASSERT_TRUE(fs::exists(dir / "run.toml"));
   {

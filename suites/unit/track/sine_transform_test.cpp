@@ -15,7 +15,7 @@ using ttdyn::track::ShiftedSineTransform;
 using ttdyn::track::TransformMethod;
 
 // Uniform [−1, 1) from the top 53 bits of mt19937_64: the same numbers on every platform.
-double uniform(std::mt19937_64& g) { return (double(g() >> 11) * 0x1.0p-53) * 2.0 - 1.0; }
+double uniform_pm1(std::mt19937_64& g) { return (double(g() >> 11) * 0x1.0p-53) * 2.0 - 1.0; }
 
 double max_abs(const std::vector<double>& v) {
   double m = 0.0;
@@ -36,11 +36,11 @@ TEST_P(TransformAgreement, FastEqualsDirectForRandomInputsAndOffsets) {
   std::mt19937_64 g(12345u + n * 7919u + m);
   std::vector<double> s(m), c(m), r(n), u_fast(n), u_direct(n), f_fast(m), f_direct(m);
   for (int trial = 0; trial < 4; ++trial) {
-    for (auto& x : s) x = uniform(g);
-    for (auto& x : c) x = uniform(g);
-    for (auto& x : r) x = uniform(g);
+    for (auto& x : s) x = uniform_pm1(g);
+    for (auto& x : c) x = uniform_pm1(g);
+    for (auto& x : r) x = uniform_pm1(g);
     // Offsets: 0 (a sleeper on the hinge), just below d, and random in between.
-    const double offset = trial == 0 ? 0.0 : trial == 1 ? d * (1.0 - 1e-12) : d * 0.5 * (1.0 + uniform(g));
+    const double offset = trial == 0 ? 0.0 : trial == 1 ? d * (1.0 - 1e-12) : d * 0.5 * (1.0 + uniform_pm1(g));
     tr.synthesize(s.data(), c.data(), offset, u_fast.data(), TransformMethod::fast);
     tr.synthesize(s.data(), c.data(), offset, u_direct.data(), TransformMethod::direct);
     tr.adjoint(r.data(), offset, f_fast.data(), TransformMethod::fast);
@@ -67,8 +67,8 @@ TEST(ShiftedSineTransform, AdjointIsTheTransposeOfSynthesis) {
   ShiftedSineTransform tr(n, m, n * 0.6);
   std::mt19937_64 g(7);
   std::vector<double> s(m), r(n), u(n), f(m);
-  for (auto& x : s) x = uniform(g);
-  for (auto& x : r) x = uniform(g);
+  for (auto& x : s) x = uniform_pm1(g);
+  for (auto& x : r) x = uniform_pm1(g);
   tr.synthesize(s.data(), nullptr, 0.37, u.data());
   tr.adjoint(r.data(), 0.37, f.data());
   double a = 0.0, b = 0.0;
@@ -99,9 +99,9 @@ TEST(ShiftedSineTransform, PairedTransformsEqualTwoSingleOnes) {
     ShiftedSineTransform tr(n, m, n * 0.6);
     std::mt19937_64 g(99u + n + m);
     std::vector<double> s1(m), c1(m), s2(m), c2(m), r1(n), r2(n);
-    for (auto* v : {&s1, &c1, &s2, &c2}) for (auto& x : *v) x = uniform(g);
-    for (auto* v : {&r1, &r2}) for (auto& x : *v) x = uniform(g);
-    const double eps = 0.6 * 0.5 * (1.0 + uniform(g));
+    for (auto* v : {&s1, &c1, &s2, &c2}) for (auto& x : *v) x = uniform_pm1(g);
+    for (auto* v : {&r1, &r2}) for (auto& x : *v) x = uniform_pm1(g);
+    const double eps = 0.6 * 0.5 * (1.0 + uniform_pm1(g));
     std::vector<double> u1(n), u2(n), d1(n), d2(n), f1(m), f2(m), e1(m), e2(m);
     tr.synthesize_pair(s1.data(), c1.data(), s2.data(), nullptr, eps, u1.data(), u2.data());
     tr.synthesize(s1.data(), c1.data(), eps, d1.data(), TransformMethod::direct);
