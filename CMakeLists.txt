@@ -12,7 +12,11 @@ option(TTDYN_BUILD_BENCHMARKS "Build the Google Benchmark programs under suites/
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # The test programs, the harness and ttdyn use precompiled headers (cmake/ttdyn_build_speed.cmake);
+  # ccache caches a compile that uses one only with these sloppiness settings (ccache manual,
+  # "Precompiled headers"), else it compiles every such file uncached.
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      "${CMAKE_COMMAND};-E;env;CCACHE_SLOPPINESS=pch_defines,time_macros;${CCACHE_PROGRAM}")
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -28,6 +32,7 @@ include(GNUInstallDirs)
 set(TTDYN_INSTALL_DATA_ROOT "${CMAKE_INSTALL_DATADIR}/ttdyn")
 
 include(cmake/ttdyn_warnings.cmake)
+include(cmake/ttdyn_build_speed.cmake)
 include(cmake/ttdyn_tests.cmake)
 
 # Source tree root is the include root: #include "model/track/rail_modal.hpp".

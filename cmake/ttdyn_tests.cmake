@@ -5,13 +5,37 @@
 #   carry the CTest label <label>.
 include(GoogleTest)
 
-function(ttdyn_add_gtest target label)
-  set(sources ${ARGN})
-  add_executable(${target} ${sources})
+# Links and definitions of every GoogleTest program; the shared precompiled header is built with
+# the same, so that each program can reuse it (gcc rejects a PCH built with other flags).
+function(ttdyn_gtest_usage target)
   target_link_libraries(${target} PRIVATE ttdyn::harness ttdyn::model ttdyn::reference
                         GTest::gtest GTest::gtest_main GTest::gmock ttdyn::warnings)
   target_compile_definitions(${target} PRIVATE
       TTDYN_SOURCE_DIR="${TTDYN_SOURCE_ROOT}" TTDYN_BINARY_DIR="${CMAKE_BINARY_DIR}")
+endfunction()
+
+# The owner of the test programs' precompiled header (cmake/ttdyn_build_speed.cmake): created once.
+function(ttdyn_test_pch_owner)
+  if(TARGET ttdyn_test_pch)
+    return()
+  endif()
+  set(anchor "${CMAKE_BINARY_DIR}/ttdyn_test_pch_anchor.cpp")
+  file(CONFIGURE OUTPUT "${anchor}" CONTENT "// owner of the test programs' precompiled header\n")
+  add_library(ttdyn_test_pch OBJECT "${anchor}")
+  ttdyn_gtest_usage(ttdyn_test_pch)
+  target_precompile_headers(ttdyn_test_pch PRIVATE ${TTDYN_TEST_PCH_HEADERS})
+endfunction()
+
+function(ttdyn_add_gtest target label)
+  set(sources ${ARGN})
+  add_executable(${target} ${sources})
+  ttdyn_gtest_usage(${target})
+  if(TTDYN_FAST_BUILD)
+    ttdyn_test_pch_owner()
+    target_precompile_headers(${target} REUSE_FROM ttdyn_test_pch)
+    set_target_properties(${target} PROPERTIES
+        UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${TTDYN_TEST_UNITY_BATCH})
+  endif()
   gtest_discover_tests(${target}
       WORKING_DIRECTORY "${TTDYN_SOURCE_ROOT}"
       PROPERTIES LABELS "${label}"

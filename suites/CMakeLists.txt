@@ -1,4 +1,8 @@
 find_package(GTest REQUIRED)
+# Unity builds (cmake/ttdyn_build_speed.cmake): this file's namespace alias `ref` names another
+# reference than its neighbours' `ref`, so it is compiled on its own.
+set_source_files_properties(analytic/metrics/psd_closed_form_test.cpp
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 ttdyn_gtest_folder("${CMAKE_CURRENT_SOURCE_DIR}/unit" unit)
 ttdyn_gtest_folder("${CMAKE_CURRENT_SOURCE_DIR}/analytic" analytic)
 add_subdirectory(verification)

@@ -19,3 +19,9 @@ set_source_files_properties(case/case_file.cpp PROPERTIES
     COMPILE_DEFINITIONS TTDYN_DATA_ROOT_FROM_BIN="${TTDYN_DATA_ROOT_FROM_BIN}")
 set_target_properties(ttdyn_harness PROPERTIES EXPORT_NAME harness)
 add_library(ttdyn::harness ALIAS ttdyn_harness)
+if(TTDYN_FAST_BUILD)
+  target_precompile_headers(ttdyn_harness PRIVATE ${TTDYN_HARNESS_PCH_HEADERS})
+  # With the headers in another order gcc 12 inlines this file's push_back of a literal differently
+  # and reports a false -Warray-bounds in <bits/char_traits.h>: compiled without the PCH.
+  set_source_files_properties(report/quick_audit.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()

@@ -3,3 +3,6 @@
 file(GLOB TTDYN_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(ttdyn ${TTDYN_CLI_SOURCES})
 target_link_libraries(ttdyn PRIVATE ttdyn::harness CLI11::CLI11 ttdyn::warnings)
+if(TTDYN_FAST_BUILD)
+  target_precompile_headers(ttdyn PRIVATE ${TTDYN_CLI_PCH_HEADERS})
+endif()

@@ -50,7 +50,7 @@ fs::path hostile_scratch(const std::string& name) {
   return p;
 }
 
-std::string read_text(const fs::path& p) {
+std::string hostile_read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
@@ -111,7 +111,7 @@ TEST(ShellQuoted, ShReadsBackTheSameBytesAndRunsNothing) {
     const std::string cmd = "cd " + shell_quoted(dir.string()) + " && printf '%s' " +
                             shell_quoted(s) + " > " + shell_quoted(out.string());
     ASSERT_EQ(std::system(cmd.c_str()), 0) << printable(s);
-    EXPECT_EQ(read_text(out), s) << printable(s);
+    EXPECT_EQ(hostile_read_text(out), s) << printable(s);
     EXPECT_FALSE(fs::exists(dir / "pwned")) << printable(s);
   }
 }
@@ -190,7 +190,7 @@ TEST(GoldenChannelNames, HostileNamesInAGoldenFolderAreRefused) {
     const fs::path dir = hostile_scratch("golden-" + where);
     for (const auto& e : fs::directory_iterator(src)) fs::copy_file(e.path(), dir / e.path().filename());
     const fs::path file = dir / (where == "series" ? "series.csv" : "manifest.toml");
-    std::string text = read_text(file);
+    std::string text = hostile_read_text(file);
     const std::string from = where == "series" ? "body.az[" : "name = \"body.az\"";
     const std::string to = where == "series" ? "body.az`touch pwned`[" : "name = \"../../x\"";
     const auto at = text.find(from);
