@@ -16,8 +16,11 @@
 namespace ttdyn::system::ttest {
 
 inline coupling::InterCarParameters crh380a_intercar() {
-  return harness::load_intercar_parameters(harness::ParamTree::from_file(
-      std::string(TTDYN_SOURCE_DIR) + "/reference/data/params/crh380a-intercar.toml", "intercar"));
+  // Built by appending: gcc 12 warns falsely (-Warray-bounds in char_traits::copy) on
+  // std::string(macro) + literal once the unity build inlines it, depending on the path's length.
+  std::string path = TTDYN_SOURCE_DIR;
+  path.append("/reference/data/params/crh380a-intercar.toml");
+  return harness::load_intercar_parameters(harness::ParamTree::from_file(path, "intercar"));
 }
 
 // The same set with every stiffness and damping set to zero (geometry kept).
