@@ -51,6 +51,48 @@ struct Peak {
   double s = 0.0, penetration = 0.0;  // the maximum located between the strips (parabola)
 };
 
+// The local maxima of the virtual penetration g (given per strip by `virt`), each with its
+// prominence weight (see the header) and located between the strips by the parabola through its
+// strip and the two neighbours, so the compatibility point moves continuously rather than strip by
+// strip. Returns their count.
+template <class Virtual>
+std::size_t located_maxima(std::span<const KikPiotrowskiStrip> strips, double h, Virtual virt,
+                           std::array<Peak, 8>& peaks) {
+  const std::size_t n = strips.size();
+  std::size_t n_peaks = 0;
+  double col = 0.0;  // lowest g since the previous peak (an edge counts as 0)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double g = virt(i);
+    col = std::min(col, g);
+    const bool rises = i == 0 || g >= virt(i - 1);
+    const bool falls = i + 1 == n || g > virt(i + 1);
+    if (!(g > 0.0 && rises && falls)) continue;
+    if (n_peaks > 0) {
+      Peak& prev = peaks[n_peaks - 1];
+      prev.weight = std::min(prev.weight, virt(prev.index) - col);
+    }
+    if (n_peaks == peaks.size()) break;  // g is smooth: more maxima than this do not occur
+    peaks[n_peaks++] = {i, g - col};
+    col = g;
+  }
+  // The last peak's right col is the edge (g = 0): its weight needs nothing more.
+  for (std::size_t k = 0; k < n_peaks; ++k) {
+    Peak& pk = peaks[k];
+    const std::size_t c = pk.index;
+    pk.s = strips[c].s;
+    pk.penetration = strips[c].penetration;
+    if (c == 0 || c + 1 == n) continue;
+    const double gm = strips[c - 1].penetration, g0 = strips[c].penetration,
+                 gp = strips[c + 1].penetration;
+    const double curvature = gm - 2.0 * g0 + gp;
+    if (!(curvature < 0.0)) continue;
+    const double offset = std::clamp(0.5 * (gm - gp) / curvature, -0.5, 0.5);
+    pk.s += offset * h;
+    pk.penetration = g0 - 0.125 * (gm - gp) * (gm - gp) / curvature;
+  }
+  return n_peaks;
+}
+
 }  // namespace
 
 double kik_piotrowski_strip_influence(double a, double y) {
@@ -69,7 +111,8 @@ KikPiotrowskiResult kik_piotrowski(std::span<const KikPiotrowskiStrip> strips, d
   KikPiotrowskiResult r;
   std::fill(strip_load.begin(), strip_load.end(), 0.0);
   const std::size_t n = strips.size();
-  for (const KikPiotrowskiStrip& st : strips) r.max_penetration = std::max(r.max_penetration, st.penetration);
+  for (const KikPiotrowskiStrip& st : strips)
+    r.max_penetration = std::max(r.max_penetration, st.penetration);
   if (!(r.max_penetration > 0.0)) return r;
   const double threshold = (1.0 - epsilon) * r.max_penetration;
   auto virt = [&](std::size_t i) { return std::max(strips[i].penetration - threshold, 0.0); };
@@ -82,39 +125,10 @@ KikPiotrowskiResult kik_piotrowski(std::span<const KikPiotrowskiStrip> strips, d
     strip_load[i] = g > 0.0 ? std::sqrt(2.0 * g / strips[i].rolling_curvature) : 0.0;
   }
 
-  // Local maxima of g and their prominence weights (see the header).
   std::array<Peak, 8> peaks{};
-  std::size_t n_peaks = 0;
-  double col = 0.0;  // lowest g since the previous peak (an edge counts as 0)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double g = virt(i);
-    col = std::min(col, g);
-    const bool rises = i == 0 || g >= virt(i - 1);
-    const bool falls = i + 1 == n || g > virt(i + 1);
-    if (!(g > 0.0 && rises && falls)) continue;
-    if (n_peaks > 0) peaks[n_peaks - 1].weight = std::min(peaks[n_peaks - 1].weight, virt(peaks[n_peaks - 1].index) - col);
-    if (n_peaks == peaks.size()) break;  // g is smooth: more maxima than this do not occur
-    peaks[n_peaks++] = {i, g - col};
-    col = g;
-  }
-  if (n_peaks == 0) return r;  // the last peak's right col is the edge (g = 0): nothing to add
+  const std::size_t n_peaks = located_maxima(strips, h, virt, peaks);
+  if (n_peaks == 0) return r;
 
-  // Each maximum is located between the strips by the parabola through its strip and the two
-  // neighbours, so the compatibility point moves continuously rather than strip by strip.
-  for (std::size_t k = 0; k < n_peaks; ++k) {
-    Peak& pk = peaks[k];
-    const std::size_t c = pk.index;
-    pk.s = strips[c].s;
-    pk.penetration = strips[c].penetration;
-    if (c == 0 || c + 1 == n) continue;
-    const double gm = strips[c - 1].penetration, g0 = strips[c].penetration,
-                 gp = strips[c + 1].penetration;
-    const double curvature = gm - 2.0 * g0 + gp;
-    if (!(curvature < 0.0)) continue;
-    const double offset = std::clamp(0.5 * (gm - gp) / curvature, -0.5, 0.5);
-    pk.s += offset * h;
-    pk.penetration = g0 - 0.125 * (gm - gp) * (gm - gp) / curvature;
-  }
   double lhs = 0.0, rhs = 0.0;  // Σ w·I, Σ w·p
   for (std::size_t k = 0; k < n_peaks; ++k) {
     double influence = 0.0;

@@ -243,10 +243,8 @@ std::size_t WheelRailPair::evaluate_regions(const WheelOnRailKinematics& k, cons
 
 void WheelRailPair::evaluate_patch(const WheelOnRailKinematics& k, const LocalPose& pose,
                                    const ContactPoint& g, ContactPatch& out) const {
-  const double m = geometry_.side() == Side::right ? 1.0 : -1.0;
   out = ContactPatch{};
-  out.point = g;
-  out.contact_point = {g.x, m * g.y, g.z};
+  out.point = g;  // resolve() sets the track-frame contact point from it
   // Normal contact (docs/model.md §7.2): approach along the normal from the vertical penetration.
   out.normal_approach = -(g.separation + g.shared_penetration) * std::cos(g.contact_angle_rail);
   const double A = 0.5 * g.wheel_curvature_rolling;

@@ -101,7 +101,9 @@ std::string html_escaped(std::string_view s) {
       case '"': out += "&quot;"; break;
       case '\'': out += "&#39;"; break;
       case '\t': case '\n': out += c; break;
-      default: out += control(c) ? std::string("\xEF\xBF\xBD") : std::string(1, c);
+      default:
+        if (control(c)) out += kReplacement;
+        else out += c;
     }
   }
   return out;
