@@ -3,14 +3,24 @@
 # the deliberately inert one (zero in H0: ×1.01 leaves it 0) as ESCAPED — hence exit 1 — and must
 # repeat bit for bit. Included from suites/cli/CMakeLists.txt (label unit: it runs in about a second).
 set(GATE_SUBSET suites/cli/gate-audit-subset.toml)
+
+# Appends to the list `out` the FILE_MATCH arguments that require the audit's table to show `key`
+# caught by `case` at +1 % and at −1 %.
+function(gate_caught_both out key case)
+  set(args ${${out}})
+  foreach(sign "\\+" "-")
+    list(APPEND args FILE_MATCH audit/gate-audit.md "`${key}` \\| ${sign}1 % \\| ${case} \\|")
+  endforeach()
+  set(${out} ${args} PARENT_SCOPE)
+endfunction()
+
+set(subset_caught "")
+foreach(key sprung_mass suspension_stiffness unsprung_mass)
+  gate_caught_both(subset_caught quarter_car.${key} H0-quarter-car)
+endforeach()
 ttdyn_cli_test(audit_gate_subset EXIT 1 MATCH "Kill rate: 6 of 8 perturbations caught"
                OUT_DIR audit-gate
-               FILE_MATCH audit/gate-audit.md "`quarter_car.sprung_mass` \\| \\+1 % \\| H0-quarter-car \\|"
-               FILE_MATCH audit/gate-audit.md "`quarter_car.sprung_mass` \\| -1 % \\| H0-quarter-car \\|"
-               FILE_MATCH audit/gate-audit.md "`quarter_car.suspension_stiffness` \\| \\+1 % \\| H0-quarter-car \\|"
-               FILE_MATCH audit/gate-audit.md "`quarter_car.suspension_stiffness` \\| -1 % \\| H0-quarter-car \\|"
-               FILE_MATCH audit/gate-audit.md "`quarter_car.unsprung_mass` \\| \\+1 % \\| H0-quarter-car \\|"
-               FILE_MATCH audit/gate-audit.md "`quarter_car.unsprung_mass` \\| -1 % \\| H0-quarter-car \\|"
+               ${subset_caught}
                FILE_MATCH audit/gate-audit.md "`quarter_car.contact_damping` \\| \\+1 % \\| \\*\\*ESCAPED\\*\\* \\| 1 \\|"
                FILE_MATCH audit/gate-audit.md "`quarter_car.contact_damping` \\| -1 % \\| \\*\\*ESCAPED\\*\\* \\| 1 \\|"
                FILE_MATCH audit/gate-audit.md "H0-quarter-car second run: identical"
@@ -38,10 +48,11 @@ ttdyn_cli_test(audit_gate_lazy EXIT 1 MATCH "SKIPPED \\(--no-determinism\\)"
 # A vehicle case: its repeat is the run with run.threads=2, which must not change a bit; car-body
 # mass ±1 % must be caught. Probe, run as written, repeat and two perturbed runs of
 # VTM-rigid-tangent-quick (≈ 5 s each): label quick.
+set(vehicle_caught "")
+gate_caught_both(vehicle_caught vehicle.carbody.mass VTM-rigid-tangent-quick)
 ttdyn_cli_test(audit_gate_vehicle EXIT 0 MATCH "run.threads=2: identical"
                OUT_DIR audit-gate-vehicle
-               FILE_MATCH audit/gate-audit.md "`vehicle.carbody.mass` \\| \\+1 % \\| VTM-rigid-tangent-quick \\|"
-               FILE_MATCH audit/gate-audit.md "`vehicle.carbody.mass` \\| -1 % \\| VTM-rigid-tangent-quick \\|"
+               ${vehicle_caught}
                FILE_MATCH audit/gate-audit.md "VTM-rigid-tangent-quick run.threads=2: identical"
                COMMAND audit gate --case VTM-rigid-tangent-quick
                        --params suites/cli/gate-audit-vehicle.toml --out @OUT_DIR@)
@@ -50,14 +61,13 @@ set_tests_properties(cli.audit_gate_vehicle PROPERTIES LABELS quick)
 # must each be caught at +1 % and −1 % by the cheap three-car case, and the train (both threaded
 # loops) must repeat bit for bit with run.threads=2: the kill rate of the train family cannot
 # regress unseen. Nine runs of ≈ 3 s: label quick.
+set(intercar_caught "")
+foreach(key damper.damping_low diaphragm.translational_stiffness diaphragm.rotational_stiffness)
+  gate_caught_both(intercar_caught intercar.${key} TTM-rigid-intercar-quick)
+endforeach()
 ttdyn_cli_test(audit_gate_intercar EXIT 0 MATCH "Kill rate: 6 of 6 perturbations caught \\(100.0 %\\)"
                OUT_DIR audit-gate-intercar
-               FILE_MATCH audit/gate-audit.md "`intercar.damper.damping_low` \\| \\+1 % \\| TTM-rigid-intercar-quick \\|"
-               FILE_MATCH audit/gate-audit.md "`intercar.damper.damping_low` \\| -1 % \\| TTM-rigid-intercar-quick \\|"
-               FILE_MATCH audit/gate-audit.md "`intercar.diaphragm.translational_stiffness` \\| \\+1 % \\| TTM-rigid-intercar-quick \\|"
-               FILE_MATCH audit/gate-audit.md "`intercar.diaphragm.translational_stiffness` \\| -1 % \\| TTM-rigid-intercar-quick \\|"
-               FILE_MATCH audit/gate-audit.md "`intercar.diaphragm.rotational_stiffness` \\| \\+1 % \\| TTM-rigid-intercar-quick \\|"
-               FILE_MATCH audit/gate-audit.md "`intercar.diaphragm.rotational_stiffness` \\| -1 % \\| TTM-rigid-intercar-quick \\|"
+               ${intercar_caught}
                FILE_MATCH audit/gate-audit.md "TTM-rigid-intercar-quick run.threads=2: identical \\(for [^)]*formation=train"
                COMMAND audit gate --case TTM-rigid-intercar-quick
                        --params suites/cli/gate-audit-intercar.toml --out @OUT_DIR@)
