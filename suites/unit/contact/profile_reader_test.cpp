@@ -10,13 +10,14 @@
 
 #include "suites/unit/contact/contact_fixtures.hpp"
 #include "tools/harness/input_error.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace {
 using namespace ttdyn;
 using ::testing::HasSubstr;
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("ttdyn_contact_" + name);
+  const auto path = ttdyn::test::scratch_folder() / name;
   std::ofstream(path) << text;
   return path.string();
 }

@@ -9,6 +9,7 @@
 #include "model/excitation/random_track.hpp"
 #include "tools/harness/excitation/irregularity_loader.hpp"
 #include "tools/harness/input_error.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace ex = ttdyn::excitation;
 using ttdyn::harness::InputError;
@@ -46,7 +47,7 @@ TEST(IrregularityLoader, RandomTrackWithBandAndSeed) {
 }
 
 TEST(IrregularityLoader, MeasuredFileRelativeToTheCaseFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "ttdyn-loader-test";
+  const auto dir = ttdyn::test::scratch_folder();
   std::filesystem::create_directories(dir / "data");
   std::ofstream(dir / "data" / "track.csv")
       << "s[m],left_vertical[mm],right_vertical[mm],left_lateral[mm],right_lateral[mm]\n"

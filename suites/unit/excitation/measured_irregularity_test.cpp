@@ -11,6 +11,7 @@
 #include "model/excitation/measured_irregularity.hpp"
 #include "tools/harness/excitation/measured_irregularity_csv.hpp"
 #include "tools/harness/input_error.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace ex = ttdyn::excitation;
 using ttdyn::harness::InputError;
@@ -18,8 +19,7 @@ using ttdyn::harness::read_measured_irregularity_csv;
 
 namespace {
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "ttdyn-excitation-test";
-  std::filesystem::create_directories(dir);
+  const auto dir = ttdyn::test::scratch_folder();
   const auto p = (dir / name).string();
   std::ofstream(p) << text;
   return p;

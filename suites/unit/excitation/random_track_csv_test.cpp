@@ -10,6 +10,7 @@
 #include "model/excitation/random_track.hpp"
 #include "tools/harness/excitation/measured_irregularity_csv.hpp"
 #include "tools/harness/excitation/random_track_csv.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace ex = ttdyn::excitation;
 namespace hn = ttdyn::harness;
@@ -39,7 +40,7 @@ TEST(RandomTrackCsv, ReadsBackAsMeasuredData) {
   st.seed = 5;
   const ex::ChineseHsrSpectrum spec;
   const ex::RandomTrack track(spec, st);
-  const auto path = (std::filesystem::temp_directory_path() / "ttdyn-random-track.csv").string();
+  const auto path = (ttdyn::test::scratch_folder() / "random-track.csv").string();
   std::ofstream(path) << hn::random_track_csv_text(track, "chinese-hsr");
   const auto d = hn::read_measured_irregularity_csv(path);
   ASSERT_EQ(d.s.size(), 2049u);  // 0 … 512 m at 0.25 m

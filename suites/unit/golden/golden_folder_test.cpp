@@ -13,6 +13,7 @@
 #include "tools/harness/golden/manifest.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/atomic_file.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace {
 
@@ -21,14 +22,7 @@ using namespace ttdyn::harness;
 using namespace ttdyn::harness::golden;
 using ::testing::HasSubstr;
 
-// A fresh scratch folder per test under the build's temp area.
-fs::path golden_scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("ttdyn-golden-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path golden_scratch(const std::string& name) { return ttdyn::test::empty_scratch_folder(name); }
 
 // A quarter-car-like run: body and wheel displacement (5 Hz and 50 Hz), a zero lateral channel,
 // two metrics.

@@ -13,6 +13,7 @@
 
 #include "tools/harness/report/figure.hpp"
 #include "tools/harness/report/html_report.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace {
 
@@ -20,13 +21,7 @@ namespace fs = std::filesystem;
 using namespace ttdyn::harness;
 using ::testing::HasSubstr;
 
-fs::path report_scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("ttdyn-report-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path report_scratch(const std::string& name) { return ttdyn::test::empty_scratch_folder(name); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -7,6 +7,7 @@
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/run/run_case.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace {
 
@@ -26,8 +27,7 @@ std::string variant(const std::string& name, const std::string& from, const std:
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   text.replace(pos, from.size(), to);
-  const fs::path dir = fs::temp_directory_path() / "ttdyn_case_tests";
-  fs::create_directories(dir);
+  const fs::path dir = ttdyn::test::scratch_folder();
   const std::string p = (dir / (name + ".toml")).string();
   std::ofstream(p) << text;
   return p;

@@ -8,17 +8,14 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/atomic_file.hpp"
 #include "tools/harness/io/channel_csv.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace {
 
 using namespace ttdyn;
 namespace fs = std::filesystem;
 
-fs::path tmpdir() {
-  auto d = fs::temp_directory_path() / "ttdyn_csv_tests";
-  fs::create_directories(d);
-  return d;
-}
+fs::path tmpdir() { return ttdyn::test::scratch_folder(); }
 
 TEST(ChannelCsv, RoundTripKeepsTenSignificantDigitsAndUnits) {
   system::ChannelRecorder rec(2);

@@ -7,13 +7,14 @@
 
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/report/ctest_junit.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace {
 
 using namespace ttdyn::harness;
 
 TEST(CtestJunit, PassFailAndSkipAreReadWithTheFailureMessage) {
-  const auto path = (std::filesystem::temp_directory_path() / "ttdyn_junit_test.xml").string();
+  const auto path = (ttdyn::test::scratch_folder() / "junit.xml").string();
   std::ofstream(path) << R"(<?xml version="1.0" encoding="UTF-8"?>
 <testsuite name="Linux" tests="3" failures="1">
   <testcase name="Hertz.SphereOnPlane" classname="Hertz.SphereOnPlane" time="0.01" status="run"/>
@@ -37,7 +38,7 @@ TEST(CtestJunit, PassFailAndSkipAreReadWithTheFailureMessage) {
 
 TEST(CtestJunit, MissingOrEmptyFileIsRefused) {
   EXPECT_THROW(report::read_ctest_junit("/nonexistent/junit.xml"), InputError);
-  const auto path = (std::filesystem::temp_directory_path() / "ttdyn_junit_empty.xml").string();
+  const auto path = (ttdyn::test::scratch_folder() / "junit_empty.xml").string();
   std::ofstream(path) << "<testsuite/>";
   EXPECT_THROW(report::read_ctest_junit(path), InputError);
 }

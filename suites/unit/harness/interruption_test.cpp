@@ -22,6 +22,7 @@
 #include "tools/harness/io/output_error.hpp"
 #include "tools/harness/run/progress.hpp"
 #include "tools/harness/run/run_case.hpp"
+#include "suites/support/scratch_folder.hpp"
 
 namespace {
 
@@ -30,13 +31,7 @@ using namespace ttdyn;
 using namespace ttdyn::harness;
 using ::testing::HasSubstr;
 
-fs::path interruption_scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("ttdyn-interruption-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path interruption_scratch(const std::string& name) { return ttdyn::test::empty_scratch_folder(name); }
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
