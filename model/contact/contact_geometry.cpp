@@ -258,42 +258,93 @@ bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
   const PoseCache c = make_cache(pose);
   Hints hints;
   double rail_s = 0.0;
-  const double f0 = refined_separation(c, s0, rail_s, hints);
+  auto refined = [&](double s) { return refined_separation(c, s, rail_s, hints); };
+  const double f0 = refined(s0);
   if (!(f0 < 0.0) || strips.empty()) return false;
-  const double step = wheel_.length() / static_cast<double>(wheel_samples_.samples.size() - 1);
-  // Walk out to the first point that does not penetrate (or the profile's end) on either side.
+  const std::size_t n_samples = wheel_samples_.samples.size();
+  const double step = wheel_.length() / static_cast<double>(n_samples - 1);
+  const double lo = std::max(0.0, bounds[0]), hi = std::min(wheel_.length(), bounds[1]);
+  // Out to the first point that does not penetrate (or the bound) on either side.
   auto edge = [&](double direction) {
+    // The coarse pass's samples first (a few ns each, rail linear between its 0.2 mm samples):
+    // the last sample strictly inside the bounds that still penetrates.
     double s_in = s0;
-    for (;;) {
-      const double s = std::clamp(s_in + direction * step, std::max(0.0, bounds[0]),
-                                  std::min(wheel_.length(), bounds[1]));
-      if (s == s_in) return s_in;  // the profile ends inside the region
-      const double f = refined_separation(c, s, rail_s, hints);
-      if (!(f < 0.0)) {
-        if (!std::isfinite(f)) return s;
-        // Δz = 0 between s_in (inside) and s: bisection to 0.5 mm/2²⁴ ≈ 3e-11 m, so the edge does
-        // not depend on where the walk's samples fell (they move with s0).
-        double a = s_in, b = s;
-        for (int it = 0; it < 24; ++it) {
-          const double m = 0.5 * (a + b);
-          const double fm = refined_separation(c, m, rail_s, hints);
-          (fm < 0.0 ? a : b) = m;
-        }
-        return 0.5 * (a + b);
-      }
+    std::size_t hint = 0;
+    const double k0 = direction > 0.0 ? std::floor(s0 / step) + 1.0 : std::ceil(s0 / step) - 1.0;
+    for (double k = k0; k >= 0.0 && k < static_cast<double>(n_samples); k += direction) {
+      const double s = k * step;
+      if (!(s > lo && s < hi)) break;
+      if (!(coarse_separation(c, static_cast<std::size_t>(k), hint) < 0.0)) break;
       s_in = s;
+    }
+    // On the splines: s_in must penetrate there too (coarse and refined Δz differ by ~10 nm),
+    // else start again from s0; then step on at the coarse spacing (usually once) to a point that
+    // does not penetrate.
+    double f_in = refined(s_in);
+    if (!(f_in < 0.0)) s_in = s0, f_in = f0;
+    for (;;) {
+      const double s = std::clamp(s_in + direction * step, lo, hi);
+      if (s == s_in) return s_in;  // the profile or the bound ends inside the region
+      const double f = refined(s);
+      if (!(f < 0.0)) return region_edge(c, s_in, f_in, s, f, hints);
+      s_in = s, f_in = f;
     }
   };
   region = {edge(-1.0), edge(1.0)};
   const double h = (region[1] - region[0]) / static_cast<double>(strips.size());
   for (std::size_t i = 0; i < strips.size(); ++i) {
     const double s = region[0] + (static_cast<double>(i) + 0.5) * h;
-    const double sep = refined_separation(c, s, rail_s, hints);
-    strips[i] = std::isfinite(sep) ? describe(c, s, sep, hints) : ContactPoint{};
-    strips[i].wheel_s = s;
-    if (!std::isfinite(sep)) strips[i].separation = 0.0;
+    const ProfileSample w = wheel_.at(s, hints.wheel);
+    const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
+    const auto& rs = rail_samples_.samples;
+    if (t.ok && t.rail_y >= rs.front().y && t.rail_y <= rs.back().y) {
+      const ProfileSample r = rail_at_y(t.rail_y, hints);
+      strips[i] = describe(c, s, r.z - t.rail_z, w, t, r);
+    } else {
+      strips[i] = ContactPoint{};
+      strips[i].wheel_s = s;
+      strips[i].separation = 0.0;
+    }
   }
   return true;
+}
+
+// Δz = 0 between s_in (inside) and s_out, by the Illinois variant of regula falsi (Dowell &
+// Jarratt, BIT 11 (1971) 168–174: superlinear, and the bracket is kept), to a bracket of 3e-11 m or
+// |Δz| < 1e-15 m; a step that does not shrink the bracket by half falls back to bisection. Off the
+// rail (Δz = +inf) the outside point is the edge, as the walk found it.
+double WheelRailGeometry::region_edge(const PoseCache& c, double s_in, double f_in, double s_out,
+                                      double f_out, Hints& hints) const {
+  if (!std::isfinite(f_out)) return s_out;
+  double rail_s = 0.0;
+  double a = s_in, fa = f_in, b = s_out, fb = f_out;  // fa < 0 ≤ fb
+  int stuck = 0;                                     // which end stayed twice: −1 a, +1 b
+  for (int it = 0; it < 60 && std::abs(b - a) > 3e-11; ++it) {
+    const double width = std::abs(b - a);
+    double m = fb > fa ? a - fa * (b - a) / (fb - fa) : 0.5 * (a + b);
+    if (!(std::min(a, b) < m && m < std::max(a, b))) m = 0.5 * (a + b);
+    double fm = refined_separation(c, m, rail_s, hints);
+    if (!std::isfinite(fm)) fm = 1.0;  // off the rail inside the bracket: outside
+    if (std::abs(fm) < 1e-15) return m;
+    if (fm < 0.0) {
+      a = m, fa = fm;
+      if (stuck == 1) fb *= 0.5;  // Illinois: halve the end that stayed
+      stuck = 1;
+    } else {
+      b = m, fb = fm;
+      if (stuck == -1) fa *= 0.5;
+      stuck = -1;
+    }
+    if (std::abs(b - a) > 0.5 * width) {  // slow: one bisection step
+      const double mid = 0.5 * (a + b);
+      double fmid = refined_separation(c, mid, rail_s, hints);
+      if (!std::isfinite(fmid)) fmid = 1.0;
+      (fmid < 0.0 ? a : b) = mid;
+      (fmid < 0.0 ? fa : fb) = fmid;
+      stuck = 0;
+    }
+  }
+  return 0.5 * (a + b);
 }
 
 double WheelRailGeometry::coarse_separation(const PoseCache& c, std::size_t i,
@@ -440,6 +491,12 @@ ContactPoint WheelRailGeometry::describe(const PoseCache& c, double wheel_s, dou
   const ProfileSample w = wheel_.at(wheel_s, hints.wheel);
   const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
   const ProfileSample r = rail_at_y(t.rail_y, hints);
+  return describe(c, wheel_s, separation, w, t, r);
+}
+
+ContactPoint WheelRailGeometry::describe(const PoseCache& c, double wheel_s, double separation,
+                                         const ProfileSample& w, const Eval& t,
+                                         const ProfileSample& r) const {
   ContactPoint p;
   p.separation = separation;
   p.contact_angle_rail = -std::atan2(r.tz, r.ty);

@@ -128,13 +128,13 @@ class WheelRailGeometry {
   double separation_at(const LocalPose& pose, double wheel_s) const;
 
   // The connected interpenetration region (Δz < 0) around wheel arc length s0, in strips of equal
-  // width for a non-Hertzian normal contact (kik_piotrowski.hpp): its edges are bracketed by
-  // walking out from s0 at the coarse spacing and placed where Δz interpolates linearly to 0, so
-  // they (and the strips, which divide [lo, hi] evenly) move continuously with the pose. Fills
+  // width for a non-Hertzian normal contact (kik_piotrowski.hpp). The edges are bracketed by
+  // walking out from s0 over the coarse pass's samples (each bracket confirmed on the splines) and
+  // solved for Δz = 0 on the splines to ~1e-11 m, so they (and the strips, which divide [lo, hi]
+  // evenly) move continuously with the pose and do not depend on where the samples fell. Fills
   // every element of `strips` (centres lo + (i + ½)·h, each with its full geometry); `region` gets
-  // lo, hi [m]. Returns false when Δz(s0) ≥ 0. No allocation.
-  // (Bounds: see below.)
-  // The walk stays within `bounds` (e.g. the cols that separate this region from its neighbours).
+  // lo, hi [m]. The walk stays within `bounds` (e.g. the cols that separate this region from its
+  // neighbours). Returns false when Δz(s0) ≥ 0. No allocation.
   bool sample_region(const LocalPose& pose, double s0, std::span<ContactPoint> strips,
                      std::array<double, 2>& region,
                      std::array<double, 2> bounds = {0.0, 1e300}) const;
@@ -173,6 +173,12 @@ class WheelRailGeometry {
   double refined_separation(const PoseCache& c, double s, double& rail_s, Hints& hints) const;
   double coarse_separation(const PoseCache& c, std::size_t i, std::size_t& hint) const;
   ContactPoint describe(const PoseCache& c, double wheel_s, double separation, Hints& hints) const;
+  // describe() from the wheel point, its trace and the rail point already evaluated.
+  ContactPoint describe(const PoseCache& c, double wheel_s, double separation,
+                        const ProfileSample& w, const Eval& t, const ProfileSample& r) const;
+  // The edge of the region between s_in (Δz < 0) and s_out (Δz ≥ 0 or off the rail).
+  double region_edge(const PoseCache& c, double s_in, double f_in, double s_out, double f_out,
+                     Hints& hints) const;
   void share_merged_penetration(const PoseCache& c, ContactGeometry& out) const;
 
   Profile wheel_, rail_;

@@ -6,8 +6,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "model/contact/elliptic.hpp"
-
 namespace ttdyn::contact {
 namespace {
 
@@ -97,8 +95,21 @@ std::size_t located_maxima(std::span<const KikPiotrowskiStrip> strips, double h,
 
 double kik_piotrowski_strip_influence(double a, double y) {
   if (!(a > 0.0)) return 0.0;
-  const double y2 = y * y, c2 = a * a + y2;
-  return (2.0 / 3.0) * a * a * c2 * carlson_rd(0.0, y2, c2);
+  // J = 2c·(K(k) − E(k)), k = a/c, by the arithmetic–geometric mean (Abramowitz & Stegun 17.6):
+  // a₀ = 1, b₀ = k' = |y|/c, c₀ = k; K = π/(2·a_N) and K − E = K·Σ 2ⁿ⁻¹·c_n², a sum of positive
+  // terms (no cancellation near the circle, k → 0). Quadratic convergence: 4–8 square roots, about
+  // a quarter of the cost of the duplication for R_D (the header's form, which the tests compare).
+  const double c = std::hypot(a, y);
+  double an = 1.0, bn = std::abs(y) / c, cn = a / c, power = 0.5, sum = 0.5 * cn * cn;
+  for (int i = 0; i < 40 && cn > 1e-17 * an; ++i) {
+    const double mean = 0.5 * (an + bn);
+    cn = 0.5 * (an - bn);
+    bn = std::sqrt(an * bn);
+    an = mean;
+    power *= 2.0;
+    sum += power * cn * cn;
+  }
+  return 2.0 * c * (0.5 * std::numbers::pi / an) * sum;
 }
 
 KikPiotrowskiResult kik_piotrowski(std::span<const KikPiotrowskiStrip> strips, double h,

@@ -24,9 +24,14 @@ struct Setup {
   }();
   contact::WheelRailPair left{wheel, rail, mounting, contact::Side::left, {}};
   contact::WheelRailPair right{wheel, rail, mounting, contact::Side::right, {}};
+  contact::WheelRailPair right_kik_piotrowski{wheel, rail, mounting, contact::Side::right, [] {
+    contact::ContactMaterial m;
+    m.normal_model = contact::NormalModel::kik_piotrowski;
+    return m;
+  }()};
 };
 
-void evaluate_wheel(benchmark::State& state, double y) {
+void evaluate_wheel(benchmark::State& state, double y, bool kik_piotrowski = false) {
   static const Setup s;
   contact::WheelOnRailKinematics k;
   // Pressed 60 µm below the rigid wheelset's touching height: tens of kN on the tread.
@@ -42,7 +47,7 @@ void evaluate_wheel(benchmark::State& state, double y) {
   contact::WheelRailContactResult r;
   double flip = 1.0;
   for (auto _ : state) {
-    s.right.evaluate(k, r);
+    (kik_piotrowski ? s.right_kik_piotrowski : s.right).evaluate(k, r);
     benchmark::DoNotOptimize(r.force_on_wheelset);
     k.y += (flip = -flip) * 1e-9;  // alternate by 1 nm: no caching, no drift of the pose
   }
@@ -51,7 +56,15 @@ void evaluate_wheel(benchmark::State& state, double y) {
 
 void BM_WheelContact_Tread(benchmark::State& state) { evaluate_wheel(state, 1.0e-3); }
 void BM_WheelContact_Flange(benchmark::State& state) { evaluate_wheel(state, 10.5e-3); }
+// Kik–Piotrowski (docs/model.md §7.2): on the tread, in the conformal root region (two minima, blended)
+// and in flange contact.
+void BM_WheelContactKikPiotrowski_Tread(benchmark::State& state) { evaluate_wheel(state, 1.0e-3, true); }
+void BM_WheelContactKikPiotrowski_Root(benchmark::State& state) { evaluate_wheel(state, 8.5e-3, true); }
+void BM_WheelContactKikPiotrowski_Flange(benchmark::State& state) { evaluate_wheel(state, 10.5e-3, true); }
 BENCHMARK(BM_WheelContact_Tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WheelContact_Flange)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WheelContactKikPiotrowski_Tread)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WheelContactKikPiotrowski_Root)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WheelContactKikPiotrowski_Flange)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -74,11 +74,14 @@ ttdyn_cli_test(run_runaway EXIT 3
 # The time-step guard with the contact on the rail (issue 15 item 4, docs/model.md §8): at 40 km/h
 # the lateral creep damping f22/v on the rail head's few-kg point bounds Δt below the track's own
 # shear-branch limit (2.33e-5 s); 1.3e-5 s is just above the guard (1.254e-5 s) and is refused,
-# naming the wheel and the term.
+# naming the wheel and the term. With the Hertz normal model, with which the limit was measured by
+# bisection (V1l-quick itself uses Kik–Piotrowski, whose larger static patch gives a 6 % larger f22 and
+# a guard of 1.185e-5 s).
 ttdyn_cli_test(run_dt_beyond_contact_guard EXIT 2
                MATCH "run.dt: dt = 1.3e-05 s is beyond the stability limit of the explicit Zhai method \\(contact on the rail: car1 ws[1-4] [LR]: lateral creep damping [0-9.e+]+ N.+ at the rail head .*use dt <= 1.25[0-9]*e-05 s"
                OUT_DIR contact-guard
-               COMMAND run suites/cases/V1l-quick.toml --set run.speed_kmh=40 run.dt=1.3e-5 --out @OUT_DIR@)
+               COMMAND run suites/cases/V1l-quick.toml --set run.speed_kmh=40 run.dt=1.3e-5
+                           contact.material.normal_model=hertz --out @OUT_DIR@)
 # The train's modes (issue 16): the lone car's bounce is listed with its frequency and damping.
 ttdyn_cli_test(modes_vehicle EXIT 0
                MATCH "car1 body z +1\\.00 +1\\.000"

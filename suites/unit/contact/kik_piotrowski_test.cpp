@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "model/contact/elliptic.hpp"
 #include "model/contact/kik_piotrowski.hpp"
 #include "reference/analytic/hertz_elliptic.hpp"
 #include "reference/analytic/kik_piotrowski_ellipse.hpp"
@@ -42,6 +43,20 @@ TEST(KikPiotrowski, StripInfluenceMatchesQuadratureAndItsFarField) {
   // |y| ≫ a: the half-ellipse's area π a²/2 seen from distance y.
   const double a = 1e-3, y = 1.0;
   EXPECT_NEAR(kik_piotrowski_strip_influence(a, y) / (0.5 * std::numbers::pi * a * a / y), 1.0, 1e-6);
+}
+
+// J is computed as 2c·(K − E) by the arithmetic–geometric mean; Carlson's duplication for R_D
+// (elliptic.hpp, Carlson 1995) is an independent algorithm for the same integral, J = (2/3)·a²·c²·
+// R_D(0, y², c²). Both are good to ~1e-15; 1e-12 leaves room for R_D's Taylor tail (1e-3 spread
+// ⇒ ~1e-14) over six decades of y/a, down to the near-singular strip (y/a = 1e-6, k' → 0).
+TEST(KikPiotrowski, StripInfluenceAgreesWithCarlsonsRD) {
+  const double a = 3e-3;
+  for (double ratio = 1e-6; ratio < 2e3; ratio *= 3.7) {
+    const double y = ratio * a, c2 = a * a + y * y;
+    const double carlson = (2.0 / 3.0) * a * a * c2 * carlson_rd(0.0, y * y, c2);
+    EXPECT_NEAR(kik_piotrowski_strip_influence(a, y) / carlson, 1.0, 1e-12) << "y/a = " << ratio;
+    EXPECT_EQ(kik_piotrowski_strip_influence(a, -y), kik_piotrowski_strip_influence(a, y));
+  }
 }
 
 struct QuadraticGap {

@@ -38,15 +38,15 @@ contact::ContactParameters load_contact_parameters(const ParamTree& t, const std
                             : model == "zhai-conical"   ? contact::NormalModel::zhai_conical
                             : model == "zhai-worn"      ? contact::NormalModel::zhai_worn
                                                         : contact::NormalModel::kik_piotrowski;
-  if (s.material.normal_model == contact::NormalModel::kik_piotrowski) {
-    // ε: Piotrowski & Kik (2008) bound it by the Hertzian limit (0.5 matches a circle's area;
-    // their 0.55 is a compromise over ellipse ratios), so (0, 1] is the meaningful range.
-    s.material.virtual_penetration = num("material.virtual_penetration", Range::between(0.3, 1.0));
-    // Strips per region: 8 resolve nothing finer than a tread patch's halves; the evaluation keeps
-    // at most 128 on the stack (wheel_rail_pair.cpp).
-    s.material.region_strips =
-        static_cast<std::size_t>(t.integer(key("material.region_strips"), Range::between(8, 128)));
-  }
+  // Read (and range-checked) whatever the normal model, so that a case or `--set` can switch to
+  // kik-piotrowski with the set's values; the other models do not use them.
+  // ε: Piotrowski & Kik (2008) bound it by the Hertzian limit (0.5 matches a circle's area;
+  // their 0.55 is a compromise over ellipse ratios), so (0, 1] is the meaningful range.
+  s.material.virtual_penetration = num("material.virtual_penetration", Range::between(0.3, 1.0));
+  // Strips per region: 8 resolve nothing finer than a tread patch's halves; the evaluation keeps
+  // at most 128 on the stack (wheel_rail_pair.cpp).
+  s.material.region_strips =
+      static_cast<std::size_t>(t.integer(key("material.region_strips"), Range::between(8, 128)));
   s.material.min_creep_speed = num("material.min_creep_speed", pos);
   s.material.min_curvature_ratio = num("material.min_curvature_ratio", Range::between(0.0, 1.0));
 
