@@ -5,7 +5,10 @@
 // Where two minima lie in one region (the tread's contact jumps) the region's two treatments are
 // blended by the depth of their col (wheel_rail_pair.cpp); without the blend the force stepped by
 // 5.8 kN at 8.31 mm and 7.3 kN at 8.77 mm of shift (60 µm press) as the col rose through Δz = 0.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -72,6 +75,65 @@ TEST(KikPiotrowskiPair, FlangePatchLiesInsideItsRegion) {
   EXPECT_LT(g.separation_at(pose, r.patches[0].point.wheel_s), 0.0);
   EXPECT_GT(r.patches[0].point.contact_angle, 0.5);   // leaning toward the flange …
   EXPECT_LT(r.patches[0].point.contact_angle, 1.25);  // … not beyond its flank (≈ 1.22 rad)
+}
+
+// The interpenetration regions (Δz < 0) along the wheel arc by an independent direct scan of the
+// distance every 5 µm: [first, last] penetrating arc length of each.
+std::vector<std::array<double, 2>> scanned_regions(const WheelRailGeometry& g, const LocalPose& pose) {
+  std::vector<std::array<double, 2>> regions;
+  const double ds = 5e-6, length = g.wheel_profile().length();
+  bool inside = false;
+  for (double s = 0.0; s <= length; s += ds) {
+    const bool penetrates = g.separation_at(pose, s) < 0.0;
+    if (penetrates && !inside) regions.push_back({s, s});
+    if (penetrates) regions.back()[1] = s;
+    inside = penetrates;
+  }
+  return regions;
+}
+
+// Over the tread, its jumps, the root and the flange, light to heavy presses, and with an angle of
+// attack (yaw up to 10 mrad; R 600 m asks ≈ 3 mrad of a leading wheelset): every region the scan
+// finds carries a patch (its load centroid inside it, a positive force), and no patch lies outside
+// every region: where the geometry shows two penetrations apart, the wheel carries both.
+TEST(KikPiotrowskiPair, EveryInterpenetrationRegionCarriesItsPatch) {
+  const RightWheel kp(vehicle_mounting(), kik_piotrowski_material());
+  int two_region_states = 0;
+  for (double yaw : {0.0, 5e-3, 10e-3})
+    for (double y = 0.0; y <= 11.5e-3; y += 0.25e-3)
+      for (double press : {10e-6, 30e-6, 100e-6}) {
+        WheelOnRailKinematics k;
+        k.y = y;
+        k.yaw = yaw;
+        WheelRailContactResult r;
+        kp.pair.evaluate(k, r);
+        k.z = r.geometry.separation + press;
+        kp.pair.evaluate(k, r);
+        const auto regions =
+            scanned_regions(kp.pair.geometry(), LocalPose{{y, k.z, 0.0, yaw}, {}});
+        SCOPED_TRACE(testing::Message() << "y = " << y << ", yaw = " << yaw << ", press = " << press);
+        ASSERT_GE(regions.size(), 1u);
+        // A patch's centroid within a region, allowing the scan's own 5 µm grid at its edges.
+        auto region_of = [&](double s) {
+          for (std::size_t j = 0; j < regions.size(); ++j)
+            if (s >= regions[j][0] - 5e-6 && s <= regions[j][1] + 5e-6) return static_cast<int>(j);
+          return -1;
+        };
+        std::vector<int> carried(regions.size(), 0);
+        for (std::size_t i = 0; i < r.patch_count; ++i) {
+          EXPECT_GT(r.patches[i].normal_force, 0.0);
+          const int j = region_of(r.patches[i].point.wheel_s);
+          EXPECT_GE(j, 0) << "patch " << i << " at wheel arc " << r.patches[i].point.wheel_s;
+          if (j >= 0) carried[static_cast<std::size_t>(j)] = 1;
+        }
+        for (std::size_t j = 0; j < regions.size(); ++j)
+          EXPECT_EQ(carried[j], 1) << "region " << regions[j][0] << "…" << regions[j][1] << " m";
+        if (regions.size() >= 2) ++two_region_states;
+      }
+  // The scan does meet separate regions (the tread's outer jump near 8.5 mm). Tread and flange do not
+  // penetrate apart on this pair up to 10 mrad: from 10.0 to 10.25 mm of shift one region reaches
+  // from the root (0.5 rad) onto the flank (1.22 rad), and its patch moves there continuously.
+  EXPECT_GE(two_region_states, 1);
 }
 
 }  // namespace
