@@ -82,6 +82,22 @@ ttdyn_cli_test(run_dt_beyond_contact_guard EXIT 2
                OUT_DIR contact-guard
                COMMAND run suites/cases/V1l-quick.toml --set run.speed_kmh=40 run.dt=1.3e-5
                            contact.material.normal_model=hertz --out @OUT_DIR@)
+# The inter-car sensitivity study (issue 16): a ×1 run must equal the baseline bit for bit (ratio
+# 1.0000 for every car), also when the two run at once (--jobs 2); the ×2 run is written beside it,
+# and the report's table reads the CSV.
+ttdyn_cli_test(sensitivity_three_cars EXIT 0
+               MATCH "sensitivity: 3 runs of three-cars-lateral"
+               OUT_DIR sensitivity
+               FILE_MATCH ride_sensitivity.csv "\"intercar.diaphragm.translational_stiffness ×1\",intercar.diaphragm.translational_stiffness,1,1,[^,]+,[^,]+,[^,]+,[^,]+,1.0000,1.0000,\n[^\n]+×1[^\n]+,2,[^,]+,[^,]+,[^,]+,[^,]+,1.0000,1.0000,\n[^\n]+×1[^\n]+,3,[^,]+,[^,]+,[^,]+,[^,]+,1.0000,1.0000,\n"
+                          ride_sensitivity.md "\\| car 3 P_lat"
+               COMMAND sensitivity suites/cli/sensitivity/three-cars-lateral.toml
+                       --params suites/cli/sensitivity/one-parameter.toml --factors 1,2 --from 0.2
+                       --segment 1 --sperling-window 1 --jobs 2 --out @OUT_DIR@)
+ttdyn_cli_test(sensitivity_unknown_key EXIT 2
+               MATCH "intercar\\.diaphragm\\.no_such_key"
+               OUT_DIR sensitivity-unknown-key
+               COMMAND sensitivity suites/cli/sensitivity/three-cars-lateral.toml
+                       --params suites/cli/sensitivity/unknown-key.toml --out @OUT_DIR@)
 # The train's modes (issue 16): the lone car's bounce is listed with its frequency and damping.
 ttdyn_cli_test(modes_vehicle EXIT 0
                MATCH "car1 body z +1\\.00 +1\\.000"

@@ -9,6 +9,7 @@
 #include "tools/harness/report/ctest_junit.hpp"
 #include "tools/harness/report/quick_audit.hpp"
 #include "tools/harness/report/ride_figures.hpp"
+#include "tools/harness/report/sensitivity_section.hpp"
 #include "tools/harness/report/track_figures.hpp"
 #include "tools/harness/report/v1_convergence.hpp"
 #include "tools/harness/report/v1_track_comparison.hpp"
@@ -67,6 +68,7 @@ const bool registered = ttdyn::cli::register_command(
           qo.extra.append(ttdyn::harness::report::ride_psd_section(
               qo.out_dir, opt->golden.empty() ? ttdyn::harness::golden::default_golden_root()
                                               : opt->golden));
+          qo.extra.append(ttdyn::harness::report::sensitivity_section(qo.out_dir));
         }
         for (const auto& f : opt->junit)
           ttdyn::harness::report::add_ctest_results(

@@ -47,6 +47,7 @@ void Report::append(const Report& o) {
   figures.insert(figures.end(), o.figures.begin(), o.figures.end());
   claims.insert(claims.end(), o.claims.begin(), o.claims.end());
   sections.insert(sections.end(), o.sections.begin(), o.sections.end());
+  tables.insert(tables.end(), o.tables.begin(), o.tables.end());
   notes.insert(notes.end(), o.notes.begin(), o.notes.end());
 }
 
@@ -92,6 +93,19 @@ std::string report_html(const Report& r, const std::string& out_dir) {
   for (const auto& s : r.sections) {
     h += fmt::format("<h2>{}</h2>\n", e(s.title));
     for (const auto& p : s.paragraphs) h += fmt::format("<p>{}</p>\n", e(p));
+  }
+
+  for (const auto& t : r.tables) {
+    h += fmt::format("<h2>{}</h2>\n<table>\n<tr>", e(t.title));
+    for (const auto& c : t.header) h += fmt::format("<th>{}</th>", e(c));
+    h += "</tr>\n";
+    for (const auto& row : t.rows) {
+      h += "<tr>";
+      for (const auto& c : row) h += fmt::format("<td>{}</td>", e(c));
+      h += "</tr>\n";
+    }
+    h += "</table>\n";
+    if (!t.caption.empty()) h += fmt::format("<p>{}</p>\n", e(t.caption));
   }
 
   if (!r.figures.empty()) {

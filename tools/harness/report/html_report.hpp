@@ -40,6 +40,13 @@ struct Section {          // free text section (preformatted or plain paragraphs
   std::vector<std::string> paragraphs;
 };
 
+struct DataTable {        // a table of results (study outputs): a header row and text cells
+  std::string title;
+  std::string caption;    // how the values were made, under the table
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
 struct Report {
   std::string title = "ttdyn audit";
   std::vector<std::string> header_lines;  // provenance: revision, compiler, date, command
@@ -47,6 +54,7 @@ struct Report {
   std::vector<FigureRef> figures;
   std::vector<ClaimsTable> claims;
   std::vector<Section> sections;
+  std::vector<DataTable> tables;
   std::vector<std::string> notes;
   // Appends every item of `other` (its title and header lines are ignored).
   void append(const Report& other);
