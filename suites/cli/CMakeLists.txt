@@ -82,6 +82,12 @@ ttdyn_cli_test(run_dt_beyond_contact_guard EXIT 2
                OUT_DIR contact-guard
                COMMAND run suites/cases/V1l-quick.toml --set run.speed_kmh=40 run.dt=1.3e-5
                            contact.material.normal_model=hertz --out @OUT_DIR@)
+# A bounded range says what it rests on (issue 18: every numeric key has a range with a why).
+ttdyn_cli_test(range_gives_its_reason EXIT 2
+               MATCH "contact.material.friction: value 3 out of range: expected <= 2 \\(measured wheel–rail adhesion 0.05–0.6"
+               OUT_DIR range-reason
+               COMMAND run suites/cases/VTM-rigid-tangent-quick.toml --set contact.material.friction=3
+                       --out @OUT_DIR@)
 # The inter-car sensitivity study (issue 16): a ×1 run must equal the baseline bit for bit (ratio
 # 1.0000 for every car), also when the two run at once (--jobs 2); the ×2 run is written beside it,
 # and the report's table reads the CSV.

@@ -22,13 +22,19 @@ struct ParamEntry {
   mutable bool used = false;
 };
 
-// Closed or open bounds for a numeric parameter.
+// Closed or open bounds for a numeric parameter, with the reason for them, which the out-of-range
+// message quotes. A magnitude (mass, stiffness, length, time) is positive by its nature; a bounded
+// range is a judgement and must say what it rests on (a standard, the physics, the model's own
+// validity or storage), so `between` requires the reason.
 struct Range {
   std::optional<double> min, max;
   bool min_exclusive = false, max_exclusive = false;
-  static Range positive() { return {0.0, std::nullopt, true, false}; }
-  static Range non_negative() { return {0.0, std::nullopt, false, false}; }
-  static Range between(double lo, double hi) { return {lo, hi, false, false}; }
+  const char* why = nullptr;
+  static Range positive() { return {0.0, std::nullopt, true, false, nullptr}; }
+  static Range non_negative() { return {0.0, std::nullopt, false, false, nullptr}; }
+  static Range between(double lo, double hi, const char* why) {
+    return {lo, hi, false, false, why};
+  }
   static Range any() { return {}; }
 };
 

@@ -13,6 +13,11 @@ track::TrackParameters load_track_parameters(const ParamTree& tree, const std::s
   track::TrackParameters p;
   auto key = [&](const char* k) { return prefix + "." + k; };
   const Range pos = Range::positive(), nonneg = Range::non_negative();
+  // Timoshenko's shear coefficient is the shear area over the area: ≤ 1 by definition, ≈ 0.4 for
+  // rail sections; 0.05 leaves room for any solid section.
+  constexpr const char* kKappaWhy = "shear area over area: at most 1, about 0.4 for a rail";
+  constexpr const char* kCantWhy =
+      "m over the 1.5 m gauge base; EN 13803 limits cant to about 0.18–0.20 m";
   auto& r = p.rail;
   r.E = tree.number(key("rail.E"), pos);
   r.G = tree.number(key("rail.G"), pos);
@@ -22,9 +27,9 @@ track::TrackParameters load_track_parameters(const ParamTree& tree, const std::s
   r.I_lateral = tree.number(key("rail.I_lateral"), pos);
   r.I_polar = tree.number(key("rail.I_polar"), pos);
   r.K_torsion = tree.number(key("rail.K_torsion"), pos);
-  r.kappa_vertical = tree.number(key("rail.kappa_vertical"), Range::between(0.05, 1.0));
-  r.kappa_lateral = tree.number(key("rail.kappa_lateral"), Range::between(0.05, 1.0));
-  r.cant = tree.number(key("rail.cant"), Range::between(0.0, 0.2));
+  r.kappa_vertical = tree.number(key("rail.kappa_vertical"), Range::between(0.05, 1.0, kKappaWhy));
+  r.kappa_lateral = tree.number(key("rail.kappa_lateral"), Range::between(0.05, 1.0, kKappaWhy));
+  r.cant = tree.number(key("rail.cant"), Range::between(0.0, 0.2, kCantWhy));
   r.torsion_centre_to_top = tree.number(key("rail.torsion_centre_to_top"), pos);
   auto& f = p.fastener;
   f.K_vertical = tree.number(key("fastener.K_vertical"), pos);

@@ -45,7 +45,8 @@ std::vector<SafetyRequest> safety_requests(const ParamTree& t) {
     SafetyRequest r;
     r.key = k;
     r.prefix = t.text(k + ".prefix");
-    r.wheelsets = static_cast<int>(t.integer_or(k + ".wheelsets", 4, Range::between(1, 1000)));
+    r.wheelsets = static_cast<int>(t.integer_or(k + ".wheelsets", 4, Range::between(1, 1000,
+        "the wheelsets of one car up to a long train's")));
     r.cutoff_hz = t.number_or(k + ".cutoff_hz", 0.0, Range::non_negative());
     r.from = t.number_or(k + ".from", 0.0, Range::non_negative());
     out.push_back(r);

@@ -49,7 +49,8 @@ track::Alignment load_line(const ParamTree& t) {
     s.length = t.number(k + ".length", Range::positive());
     if (s.kind == track::SegmentKind::circle) {
       s.radius = t.number(k + ".radius", Range::positive());
-      s.cant = t.number_or(k + ".cant", 0.0, Range::between(0.0, 0.2));
+      s.cant = t.number_or(k + ".cant", 0.0, Range::between(0.0, 0.2,
+          "m over the 1.5 m gauge base; EN 13803 limits cant to about 0.18–0.20 m"));
       s.hand = t.text(k + ".hand", {"left", "right"}) == "left" ? track::CurveHand::left
                                                                 : track::CurveHand::right;
     }
@@ -86,7 +87,11 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   disc.modes_lateral = static_cast<int>(t.integer_or("track.modes_lateral", disc.modes_lateral, Range::positive()));
   disc.modes_vertical = static_cast<int>(t.integer_or("track.modes_vertical", disc.modes_vertical, Range::positive()));
   disc.modes_torsion = static_cast<int>(t.integer_or("track.modes_torsion", disc.modes_torsion, Range::positive()));
-  disc.sleeper_modes = static_cast<int>(t.integer_or("track.sleeper_modes", disc.sleeper_modes, Range::between(2, 40)));
+  disc.sleeper_modes = static_cast<int>(t.integer_or(
+      "track.sleeper_modes", disc.sleeper_modes,
+      Range::between(2, 40,
+                     "rigid heave and roll at least; beyond 40 the sleeper's beam modes lie far "
+                     "above what the rail modes resolve")));
   disc.ballast_shear = t.flag_or("track.ballast_shear", disc.ballast_shear);
   system::CoupledPlacement place;
   place.front_clearance = t.number_or("track.front_clearance", 60.0, Range::positive());
@@ -107,7 +112,8 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   s->dt_guard_refuses = t.text_or("run.dt_guard", "refuse", {"refuse", "warn"}) == "refuse";
   s->runaway.force_factor = t.number_or("run.runaway_force_factor",
                                         system::RunAwayBounds::kDefaultForceFactor,
-                                        Range{1.0, std::nullopt, true, false});
+                                        Range{1.0, std::nullopt, true, false,
+                                              "a multiple of the static wheel load, above 1"});
   s->runaway.max_penetration = t.number_or(
       "run.runaway_penetration", system::RunAwayBounds::kDefaultPenetration, Range::positive());
   s->s0 = t.number_or("run.start", 0.0);
@@ -117,7 +123,8 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   // `intercar` set (car-centre spacing from it). No [formation]: one car (VTM). The intercar set
   // is read whenever its slot is present, so `--set formation.cars=1` on a train case leaves no
   // key unread.
-  s->cars = static_cast<int>(t.integer_or("formation.cars", 1, Range::between(1, 64)));
+  s->cars = static_cast<int>(t.integer_or("formation.cars", 1, Range::between(1, 64,
+      "one car to 64: the longest trains in service couple 16–20")));
   const bool has_intercar = !t.keys_under("intercar").empty();
   if (has_intercar) s->intercar = load_intercar_parameters(t);
   if (s->cars > 1 && !has_intercar)
@@ -127,7 +134,8 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
   // Car-loop threads (OpenMP; results do not depend on it): run.threads, else OMP_NUM_THREADS,
   // else 1 (the machine may be shared; docs/model.md §13 asks for one-core numbers).
   if (t.has("run.threads")) {
-    s->threads = static_cast<int>(t.integer("run.threads", Range::between(1, 256)));
+    s->threads = static_cast<int>(t.integer("run.threads", Range::between(1, 256,
+        "one thread per core of any machine this runs on")));
   } else if (const char* env = std::getenv("OMP_NUM_THREADS"); env && std::atoi(env) > 0) {
     s->threads = std::atoi(env);
   }
