@@ -88,6 +88,16 @@ ttdyn_cli_test(range_gives_its_reason EXIT 2
                OUT_DIR range-reason
                COMMAND run suites/cases/VTM-rigid-tangent-quick.toml --set contact.material.friction=3
                        --out @OUT_DIR@)
+# Ride quantities of a recorded series (issue 16): V2-quick's golden holds cars 1, 4 and 8.
+ttdyn_cli_test(ride_of_a_series EXIT 0
+               MATCH "car +P_lat.*\n +1 +[0-9.e+-]+ +[0-9.e+-]+ +[0-9.]+ +[0-9.]+\n +4 .*\n +8 "
+               COMMAND ride --in golden/V2-quick/series.csv --from 1.0 --segment 1 --sperling-window 1)
+ttdyn_cli_test(ride_without_floor_channels EXIT 2
+               MATCH "H0-quarter-car/series.csv: ride quantities: the series holds no car<N>.body.floor"
+               COMMAND ride --in golden/H0-quarter-car/series.csv)
+ttdyn_cli_test(ride_record_too_short EXIT 2
+               MATCH "V2-quick/series.csv: ride quantities: car1.body.floor1.ay: [0-9]+ samples after 1.5 s"
+               COMMAND ride --in golden/V2-quick/series.csv)
 # The inter-car sensitivity study (issue 16): a ×1 run must equal the baseline bit for bit (ratio
 # 1.0000 for every car), also when the two run at once (--jobs 2); the ×2 run is written beside it,
 # and the report's table reads the CSV.

@@ -13,6 +13,7 @@
 
 #include "tools/harness/report/figure.hpp"
 #include "tools/harness/report/html_report.hpp"
+#include "tools/harness/report/sensitivity_section.hpp"
 #include "suites/support/scratch_folder.hpp"
 
 namespace {
@@ -123,6 +124,31 @@ TEST(HtmlReport, ListsChecksFiguresAndClaimsWithRelativePaths) {
   EXPECT_THAT(html, HasSubstr("<span class=\"fail\">does not hold</span>"));
   EXPECT_THAT(html, HasSubstr("&lt;synth&gt;"));  // escaped
   EXPECT_EQ(r.failures(), 1u);
+}
+
+// The sensitivity study's CSV becomes a report table (one row per run and car, a refused run says
+// so) and its figure; an empty report folder gives nothing; the HTML escapes the cells.
+TEST(HtmlReport, ShowsTheSensitivityStudyWhenItsFolderHoldsOne) {
+  const fs::path out = report_scratch("sensitivity");
+  EXPECT_TRUE(report::sensitivity_section(out.string()).tables.empty());
+  fs::create_directories(out / "sensitivity");
+  std::ofstream(out / "sensitivity" / "ride_sensitivity.csv")
+      << "# ride sensitivity of V2-quick at revision abc; overrides: track.model=rigid\n"
+         "run,key,factor,car,a,b,c,d,e,f,refused\n"
+         "\"baseline\",,1,1,1.0e-03,2.0e-03,1.50,1.40,1.0000,1.0000,\n"
+         "\"k ×2\",k,2,1,2.0e-03,2.0e-03,1.60,1.40,2.0000,1.0000,\n"
+         "\"k ×0.5\",k,0.5,,,,,,,,static equilibrium not found <x>\n";
+  const auto r = report::sensitivity_section(out.string());
+  ASSERT_EQ(r.tables.size(), 1u);
+  const auto& t = r.tables[0];
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.rows[1], (std::vector<std::string>{"k ×2", "1", "2.0e-03", "2.0000", "2.0e-03",
+                                                 "1.0000", "1.60", "1.40"}));
+  EXPECT_THAT(t.rows[2][2], HasSubstr("did not complete: static equilibrium not found"));
+  EXPECT_THAT(t.caption, HasSubstr("V2-quick at revision abc; overrides: track.model=rigid"));
+  const std::string html = slurp(report::write_html_report(r, out.string()));
+  EXPECT_THAT(html, HasSubstr("<td>k ×2</td><td>1</td><td>2.0e-03</td><td>2.0000</td>"));
+  EXPECT_THAT(html, HasSubstr("not found &lt;x&gt;"));
 }
 
 }  // namespace

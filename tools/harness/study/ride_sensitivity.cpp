@@ -61,7 +61,7 @@ std::vector<RideQuantities> ride_quantities(const system::ChannelTable& series,
         if (a.size() < segment || a.size() < window)
           throw InputError(fmt::format(
               "ride quantities: {}{}.{}: {} samples after {} s, fewer than a {} s segment or a {} s "
-              "Sperling window; run longer (run.distance) or start later",
+              "Sperling window; run longer (run.distance) or evaluate from earlier",
               body, end, axis, a.size(), o.from_s, o.segment_s, o.sperling_window_s));
         metrics::WelchParameters wp;
         wp.segment_samples = segment;
