@@ -145,18 +145,24 @@ SensitivityStudy run_sensitivity(const SensitivityOptions& o) {
   return study;
 }
 
-void write_sensitivity(const SensitivityStudy& s, const std::string& dir) {
-  if (s.runs.empty() || s.runs.front().cars.empty())
-    throw InputError("sensitivity: the baseline run gave no ride quantities");
-  const auto& base = s.runs.front().cars;
-  auto base_of = [&](int car) -> const RideQuantities* {
-    for (const auto& q : base)
-      if (q.car == car) return &q;
-    return nullptr;
-  };
-  auto ratio = [](double v, double b) { return b > 0.0 ? v / b : kNaN; };
-  std::filesystem::create_directories(dir);
+namespace {
 
+// The baseline's quantities of `car`, or nullptr.
+const RideQuantities* baseline_of(const SensitivityStudy& s, int car) {
+  for (const auto& q : s.runs.front().cars)
+    if (q.car == car) return &q;
+  return nullptr;
+}
+
+double ratio(double v, double b) { return b > 0.0 ? v / b : kNaN; }
+
+const RideQuantities* car_of(const SensitivityRun& r, int car) {
+  for (const auto& q : r.cars)
+    if (q.car == car) return &q;
+  return nullptr;
+}
+
+std::string sensitivity_csv(const SensitivityStudy& s) {
   std::ostringstream csv;
   csv << "# ride sensitivity of " << s.case_id << " at revision " << s.revision << "; overrides:";
   for (const auto& ov : s.overrides) csv << ' ' << ov;
@@ -177,7 +183,7 @@ void write_sensitivity(const SensitivityStudy& s, const std::string& dir) {
       continue;
     }
     for (const auto& q : r.cars) {
-      const RideQuantities* b = base_of(q.car);
+      const RideQuantities* b = baseline_of(s, q.car);
       csv << fmt::format("\"{}\",{},{:g},{},{:.6e},{:.6e},{:.4f},{:.4f},{:.4f},{:.4f},\n", r.label,
                          r.key, r.factor, q.car, q.lateral_band_power, q.vertical_band_power,
                          q.lateral_sperling, q.vertical_sperling,
@@ -185,54 +191,65 @@ void write_sensitivity(const SensitivityStudy& s, const std::string& dir) {
                          b ? ratio(q.vertical_band_power, b->vertical_band_power) : kNaN);
     }
   }
-  write_file_atomically(dir + "/ride_sensitivity.csv", csv.str());
+  return csv.str();
+}
 
-  // The table as the report shows it: lateral band power and Sperling of the first, middle and
-  // last car of the baseline's formation.
-  std::vector<int> shown;
-  for (const auto& q : base) shown.push_back(q.car);
+// Lateral band power (with the ratio to the baseline) and Sperling of the baseline's cars.
+std::string sensitivity_markdown(const SensitivityStudy& s) {
   std::ostringstream md;
   md << "| run |";
-  for (int c : shown) md << fmt::format(" car {} P_lat(0.5–4 Hz) [(m/s²)²] | W_lat |", c);
+  for (const auto& q : s.runs.front().cars)
+    md << fmt::format(" car {} P_lat(0.5–4 Hz) [(m/s²)²] | W_lat |", q.car);
   md << "\n|---|";
-  for (std::size_t i = 0; i < shown.size(); ++i) md << "---|---|";
+  for (std::size_t i = 0; i < s.runs.front().cars.size(); ++i) md << "---|---|";
   md << "\n";
   for (const auto& r : s.runs) {
     md << "| " << r.label << " |";
-    for (int c : shown) {
-      const auto q = std::find_if(r.cars.begin(), r.cars.end(), [&](const auto& x) { return x.car == c; });
-      if (q == r.cars.end()) {
+    for (const auto& b : s.runs.front().cars) {
+      const RideQuantities* q = car_of(r, b.car);
+      if (q == nullptr) {
         md << (r.refused.empty() ? " – | – |" : " did not complete | – |");
         continue;
       }
       md << fmt::format(" {:.2e} (×{:.2f}) | {:.2f} |", q->lateral_band_power,
-                        ratio(q->lateral_band_power, base_of(c)->lateral_band_power), q->lateral_sperling);
+                        ratio(q->lateral_band_power, b.lateral_band_power), q->lateral_sperling);
     }
     md << "\n";
   }
-  write_file_atomically(dir + "/ride_sensitivity.md", md.str());
+  return md.str();
+}
 
-  // Figure: per car, the lateral band power of each run relative to the baseline (run index on x).
+// Per car, the lateral band power of each run relative to the baseline (run index on x).
+Figure sensitivity_figure(const SensitivityStudy& s) {
   Figure fig;
   fig.name = "ride_sensitivity_lateral";
   fig.title = "Lateral floor acceleration band power 0.5-4 Hz relative to the baseline, " + s.case_id;
   fig.xlabel = "run (see the table: 0 = baseline)";
   fig.ylabel = "P_lat / P_lat(baseline)";
   fig.logy = true;
-  for (int c : shown) {
+  for (const auto& b : s.runs.front().cars) {
     FigureSeries fs;
-    fs.title = fmt::format("car {}", c);
+    fs.title = fmt::format("car {}", b.car);
     fs.style = "linespoints";
-    for (std::size_t i = 0; i < s.runs.size(); ++i) {
-      const auto& cars = s.runs[i].cars;
-      const auto q = std::find_if(cars.begin(), cars.end(), [&](const auto& x) { return x.car == c; });
-      if (q == cars.end()) continue;
-      fs.x.push_back(static_cast<double>(i));
-      fs.y.push_back(ratio(q->lateral_band_power, base_of(c)->lateral_band_power));
-    }
+    for (std::size_t i = 0; i < s.runs.size(); ++i)
+      if (const RideQuantities* q = car_of(s.runs[i], b.car)) {
+        fs.x.push_back(static_cast<double>(i));
+        fs.y.push_back(ratio(q->lateral_band_power, b.lateral_band_power));
+      }
     fig.series.push_back(fs);
   }
-  write_figure(fig, dir);
+  return fig;
+}
+
+}  // namespace
+
+void write_sensitivity(const SensitivityStudy& s, const std::string& dir) {
+  if (s.runs.empty() || s.runs.front().cars.empty())
+    throw InputError("sensitivity: the baseline run gave no ride quantities");
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir + "/ride_sensitivity.csv", sensitivity_csv(s));
+  write_file_atomically(dir + "/ride_sensitivity.md", sensitivity_markdown(s));
+  write_figure(sensitivity_figure(s), dir);
 }
 
 }  // namespace ttdyn::harness::study
