@@ -53,8 +53,8 @@ TEST(RideQuantities, BandPowerIsTheMeanSquareOfTheTonesInsideTheBand) {
   ASSERT_EQ(q.size(), 1u);
   EXPECT_EQ(q[0].car, 2);
   EXPECT_NEAR(q[0].lateral_band_power, 0.5 * (0.10 * 0.10 / 2 + 0.20 * 0.20 / 2), 1e-9);
-  // 0.25 Hz's upper neighbour line 0.5 Hz is inside the band: a quarter of its power is counted
-  // (periodic Hann: lines k0 ± 1 carry 1/6 each of the power, k0 2/3... see below).
+  // The 0.25 Hz tone's upper neighbour line, 0.5 Hz, is inside the band: the periodic Hann window
+  // gives a tone on line k0 2/3 of its power there and 1/6 on each of k0 ± 1, so 1/6 is counted.
   const double tone_3hz = 0.05 * 0.05 / 2;
   const double tone_025hz_in_band = (1.0 / 6.0) * 0.30 * 0.30 / 2;  // its line at 0.5 Hz
   EXPECT_NEAR(q[0].vertical_band_power, 0.5 * (tone_3hz + tone_3hz + tone_025hz_in_band), 1e-9);
