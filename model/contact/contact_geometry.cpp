@@ -202,16 +202,26 @@ ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints) const {
   return e;
 }
 
+WheelRailGeometry::TracedPoint WheelRailGeometry::traced_point(const PoseCache& c, double s,
+                                                               Hints& hints) const {
+  TracedPoint p;
+  p.wheel = wheel_.at(s, hints.wheel);
+  p.trace = trace(c, p.wheel.y, p.wheel.z, p.wheel.ty, p.wheel.tz);
+  const auto& rs = rail_samples_.samples;
+  if (!p.trace.ok || p.trace.rail_y < rs.front().y || p.trace.rail_y > rs.back().y) {
+    p.separation = inf;
+    return p;
+  }
+  p.rail = rail_at_y(p.trace.rail_y, hints);
+  p.separation = p.rail.z - p.trace.rail_z;
+  return p;
+}
+
 double WheelRailGeometry::refined_separation(const PoseCache& c, double s, double& rail_s,
                                              Hints& hints) const {
-  const ProfileSample w = wheel_.at(s, hints.wheel);
-  const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
-  if (!t.ok) return inf;
-  const auto& rs = rail_samples_.samples;
-  if (t.rail_y < rs.front().y || t.rail_y > rs.back().y) return inf;
-  const ProfileSample r = rail_at_y(t.rail_y, hints);
-  rail_s = r.s;
-  return r.z - t.rail_z;
+  const TracedPoint p = traced_point(c, s, hints);
+  if (std::isfinite(p.separation)) rail_s = p.rail.s;
+  return p.separation;
 }
 
 double WheelRailGeometry::separation_at(const LocalPose& pose, double wheel_s) const {
@@ -294,12 +304,9 @@ bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
   const double h = (region[1] - region[0]) / static_cast<double>(strips.size());
   for (std::size_t i = 0; i < strips.size(); ++i) {
     const double s = region[0] + (static_cast<double>(i) + 0.5) * h;
-    const ProfileSample w = wheel_.at(s, hints.wheel);
-    const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
-    const auto& rs = rail_samples_.samples;
-    if (t.ok && t.rail_y >= rs.front().y && t.rail_y <= rs.back().y) {
-      const ProfileSample r = rail_at_y(t.rail_y, hints);
-      strips[i] = describe(c, s, r.z - t.rail_z, w, t, r);
+    const TracedPoint p = traced_point(c, s, hints);
+    if (std::isfinite(p.separation)) {
+      strips[i] = describe(c, s, p.separation, p.wheel, p.trace, p.rail);
     } else {
       strips[i] = ContactPoint{};
       strips[i].wheel_s = s;

@@ -170,6 +170,14 @@ class WheelRailGeometry {
   Eval trace(const PoseCache& c, double y_p, double z_p, double ty, double tz) const;
   double rail_z_linear(double y, std::size_t& hint) const;
   ProfileSample rail_at_y(double y, Hints& hints) const;
+  // The wheel's trace-line point at arc length s, its trace and the rail point under it; separation
+  // is +inf when the point is not over the rail profile (then `rail` is not set).
+  struct TracedPoint {
+    ProfileSample wheel, rail;
+    Eval trace;
+    double separation = 0.0;
+  };
+  TracedPoint traced_point(const PoseCache& c, double s, Hints& hints) const;
   double refined_separation(const PoseCache& c, double s, double& rail_s, Hints& hints) const;
   double coarse_separation(const PoseCache& c, std::size_t i, std::size_t& hint) const;
   ContactPoint describe(const PoseCache& c, double wheel_s, double separation, Hints& hints) const;

@@ -22,8 +22,9 @@
 //                         δ₀ = 2(1 − ν²)/(π E) · C · Σ_s J(x_f(s), s − s₀)·h,
 //   where J(a, y) = ∫_{−a}^{a} √(a² − x²)/√(x² + y²) dx = (2/3)·a²·c²·R_D(0, y², c²), c² = a² + y²
 //   (substituting x = a·sin θ gives 2c·(K(k) − E(k)), k = a/c; computed so, by the arithmetic–
-//   geometric mean with K − E as a sum of positive terms: no cancellation). J has a logarithmic singularity at y = 0: the strip through s₀ is integrated in
-//   closed form, ∫_{−h/2}^{h/2} J dy ≈ 2·a·h·ln(8a/h) for h ≪ a.
+//   geometric mean with K − E as a sum of positive terms: no cancellation). J has a logarithmic
+//   singularity at y = 0: the strip through s₀ is integrated in closed form,
+//   ∫_{−h/2}^{h/2} J dy ≈ 2·a·h·ln(8a/h) for h ≪ a.
 // Departure from the paper (continuity): when the region holds several local maxima of g of
 // nearly equal height, the paper's single compatibility point jumps from one to the other as they
 // swap order. Here the compatibility is imposed on the prominence-weighted mean over the local

@@ -1,7 +1,8 @@
 // ttdyn sensitivity CASE [--params FILE] [--factors 0.5,2] [--vtm] [--set k=v]… [--scale k=f]…
-//                        [--from S] [--segment S] [--sperling-window S] [--jobs N] [--out DIR] — the ride quantities of a train case
-// (lateral/vertical floor-acceleration band power 0.5–4 Hz and Sperling per car) with each declared
-// parameter scaled by each factor, one at a time (tools/harness/study/ride_sensitivity.hpp).
+//                        [--from S] [--segment S] [--sperling-window S] [--jobs N] [--out DIR]
+// — the ride quantities of a train case (lateral/vertical floor-acceleration band power 0.5–4 Hz
+// and Sperling per car) with each declared parameter scaled by each factor, one at a time
+// (tools/harness/study/ride_sensitivity.hpp).
 // Writes <out>/ride_sensitivity.{csv,md} and the figure ride_sensitivity_lateral.*, which
 // `ttdyn report` shows when <report out>/sensitivity/ holds them. Exit 0, or 2 on bad input.
 #include <iostream>

@@ -53,6 +53,22 @@ inline WheelRailContactResult loaded_at(const WheelRailPair& pair, double y, dou
   return r;
 }
 
+// The right wheel at lateral shift y and yaw, pressed `press` below first touch (the pose then
+// moves continuously with y, so a step of the force is the contact model's own); `z` gets its
+// height.
+inline WheelRailContactResult pressed_at(const WheelRailPair& pair, double y, double press,
+                                         double yaw = 0.0, double* z = nullptr) {
+  WheelOnRailKinematics k;
+  k.y = y;
+  k.yaw = yaw;
+  WheelRailContactResult r;
+  pair.evaluate(k, r);
+  k.z = r.geometry.separation + press;
+  pair.evaluate(k, r);
+  if (z) *z = k.z;
+  return r;
+}
+
 // A discontinuity of f stays in one half of a bracket while the continuous part shrinks with it:
 // follow the half with the larger step `levels` times and return the step left. For f continuous
 // (slope below ~1e3 N/µm here) 20 halvings of 0.01 mm leave ~0.01 N; a jump J leaves ≥ J.

@@ -25,19 +25,12 @@ ContactMaterial kik_piotrowski_material() {
   return m;
 }
 
-// The wheel pressed a fixed depth below first touch at each shift: the pose then moves continuously
-// with y (first touch is the minimum of a continuous distance), so a step of the force is the
-// contact model's own. 60 µm is about the static approach of a 65 kN wheel on the flange.
+// The wheel pressed a fixed depth below first touch at each shift (continuity_scan.hpp,
+// pressed_at). 60 µm is about the static approach of a 65 kN wheel on the flange.
 constexpr double kPress = 60e-6;
 
 double pressed_sum(const WheelRailPair& pair, double y) {
-  WheelOnRailKinematics k;
-  k.y = y;
-  WheelRailContactResult r;
-  pair.evaluate(k, r);
-  k.z = r.geometry.separation + kPress;
-  pair.evaluate(k, r);
-  return r.normal_force;
+  return pressed_at(pair, y, kPress).normal_force;
 }
 
 TEST(KikPiotrowskiPair, NormalForceSumIsContinuousThroughTheFlangeOnset) {
@@ -63,15 +56,12 @@ TEST(KikPiotrowskiPair, NormalForceSumIsContinuousAcrossTheTreadJumps) {
 // edges) and leans like the strips between its flattest and steepest.
 TEST(KikPiotrowskiPair, FlangePatchLiesInsideItsRegion) {
   const RightWheel kp(vehicle_mounting(), kik_piotrowski_material());
-  WheelOnRailKinematics k;
-  k.y = 10.3e-3;
-  WheelRailContactResult r;
-  kp.pair.evaluate(k, r);
-  k.z = r.geometry.separation + kPress;
-  kp.pair.evaluate(k, r);
+  const double y = 10.3e-3;
+  double z = 0.0;
+  const WheelRailContactResult r = pressed_at(kp.pair, y, kPress, 0.0, &z);
   ASSERT_EQ(r.patch_count, 1u);
   const auto& g = kp.pair.geometry();
-  const LocalPose pose{{k.y, k.z, 0.0, 0.0}, {}};
+  const LocalPose pose{{y, z, 0.0, 0.0}, {}};
   EXPECT_LT(g.separation_at(pose, r.patches[0].point.wheel_s), 0.0);
   EXPECT_GT(r.patches[0].point.contact_angle, 0.5);   // leaning toward the flange …
   EXPECT_LT(r.patches[0].point.contact_angle, 1.25);  // … not beyond its flank (≈ 1.22 rad)
@@ -102,15 +92,9 @@ TEST(KikPiotrowskiPair, EveryInterpenetrationRegionCarriesItsPatch) {
   for (double yaw : {0.0, 5e-3, 10e-3})
     for (double y = 0.0; y <= 11.5e-3; y += 0.25e-3)
       for (double press : {10e-6, 30e-6, 100e-6}) {
-        WheelOnRailKinematics k;
-        k.y = y;
-        k.yaw = yaw;
-        WheelRailContactResult r;
-        kp.pair.evaluate(k, r);
-        k.z = r.geometry.separation + press;
-        kp.pair.evaluate(k, r);
-        const auto regions =
-            scanned_regions(kp.pair.geometry(), LocalPose{{y, k.z, 0.0, yaw}, {}});
+        double z = 0.0;
+        const WheelRailContactResult r = pressed_at(kp.pair, y, press, yaw, &z);
+        const auto regions = scanned_regions(kp.pair.geometry(), LocalPose{{y, z, 0.0, yaw}, {}});
         SCOPED_TRACE(testing::Message() << "y = " << y << ", yaw = " << yaw << ", press = " << press);
         ASSERT_GE(regions.size(), 1u);
         // A patch's centroid within a region, allowing the scan's own 5 µm grid at its edges.

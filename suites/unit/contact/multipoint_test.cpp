@@ -89,14 +89,9 @@ TEST(MultiPointContact, OnePatchPerSeparatePenetration) {
   // Shifts over the tread, its outer jump and the flange; presses from light to heavy.
   for (double y = 0.0; y <= 11e-3; y += 0.25e-3) {
     for (double press : {10e-6, 30e-6, 100e-6}) {
-      WheelOnRailKinematics k;
-      k.y = y;
-      WheelRailContactResult r;
-      w.pair.evaluate(k, r);
-      k.z = r.geometry.separation + press;
-      w.pair.evaluate(k, r);
-      const auto minima =
-          separate_penetrations(w.pair.geometry(), LocalPose{{y, k.z, 0.0, 0.0}, {}});
+      double z = 0.0;
+      const WheelRailContactResult r = pressed_at(w.pair, y, press, 0.0, &z);
+      const auto minima = separate_penetrations(w.pair.geometry(), LocalPose{{y, z, 0.0, 0.0}, {}});
       SCOPED_TRACE(testing::Message() << "y = " << y << ", press = " << press);
       // Patches separated by a gap (no shared depth): exactly the scan's separate penetrations.
       std::vector<double> separate;

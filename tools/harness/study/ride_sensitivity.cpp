@@ -30,6 +30,27 @@ std::vector<double> tail(const std::vector<double>& t, const std::vector<double>
   return {values.begin() + first, values.end()};
 }
 
+// The cars N whose four floor channels car<N>.body.floor{1,2}.{ay,az} are in the series, ascending.
+std::vector<int> cars_with_floor_channels(const system::ChannelTable& series) {
+  const std::string head = "car", tail_name = ".body.floor1.ay";
+  std::vector<int> cars;
+  for (const auto& ch : series.channels) {
+    const std::string& n = ch.name;
+    if (n.size() <= head.size() + tail_name.size() || n.rfind(head, 0) != 0 ||
+        n.compare(n.size() - tail_name.size(), tail_name.size(), tail_name) != 0)
+      continue;
+    const std::string digits = n.substr(head.size(), n.size() - head.size() - tail_name.size());
+    if (digits.empty() ||
+        !std::all_of(digits.begin(), digits.end(), [](char d) { return d >= '0' && d <= '9'; }))
+      continue;
+    const std::string body = head + digits + ".body.floor";
+    if (series.has(body + "2.ay") && series.has(body + "1.az") && series.has(body + "2.az"))
+      cars.push_back(std::stoi(digits));
+  }
+  std::sort(cars.begin(), cars.end());
+  return cars;
+}
+
 std::string override_text(const Override& o) {
   return o.key + (o.kind == Override::Kind::set ? "=" : "*") + o.value;
 }
@@ -43,21 +64,17 @@ std::vector<RideQuantities> ride_quantities(const system::ChannelTable& series,
   if (series.channels.empty() || series.rows() < 2) throw InputError("ride quantities: empty series");
   const auto& t = series.channels.front().values;
   const double dt = t[1] - t[0];
+  const std::size_t segment = static_cast<std::size_t>(std::lround(o.segment_s / dt));
+  const std::size_t window = static_cast<std::size_t>(std::lround(o.sperling_window_s / dt));
   std::vector<RideQuantities> out;
-  for (int car = 1; car <= 64; ++car) {
+  for (const int car : cars_with_floor_channels(series)) {
     const std::string body = fmt::format("car{}.body.floor", car);
-    bool complete = true;
-    for (const char* end : {"1", "2"})
-      for (const char* axis : {"ay", "az"}) complete = complete && series.has(body + end + "." + axis);
-    if (!complete) continue;
     RideQuantities q;
     q.car = car;
     for (const char* axis : {"ay", "az"}) {
       double power = 0.0, sperling = 0.0;
       for (const char* end : {"1", "2"}) {
         const auto a = tail(t, series[body + end + "." + axis].values, o.from_s);
-        const std::size_t segment = static_cast<std::size_t>(std::lround(o.segment_s / dt));
-        const std::size_t window = static_cast<std::size_t>(std::lround(o.sperling_window_s / dt));
         if (a.size() < segment || a.size() < window)
           throw InputError(fmt::format(
               "ride quantities: {}{}.{}: {} samples after {} s, fewer than a {} s segment or a {} s "
