@@ -24,6 +24,9 @@ constexpr double kWeightBalance = 1e-6;
 // The defect starts 60 m ahead, the leading wheelset runs 10 m ahead of the car centre: it meets
 // the defect after 50 m, at 0.6 s (the case file says so).
 constexpr double kDefectReached = 0.6;  // s
+// The series is recorded through a centred anti-aliasing filter (docs/model.md §17): a row sees the
+// solver steps up to the filter's half-length ahead, 12.5 output periods: 25 ms at this case's 500 Hz.
+constexpr double kFilterReach = 0.026;  // s
 // Until then the track is smooth and the car starts from its static state: the wheel load moves
 // only by the start transient of the creep forces. A broken build, wrong data or a wheel off the
 // rail move it by far more.
@@ -55,7 +58,7 @@ int main() {
     const double p0 = st.wheel_loads[0][0][0];
     double smooth = 0.0, low = p0, high = p0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (t[i] < kDefectReached) smooth = std::max(smooth, std::abs(p[i] - p0) / p0);
+      if (t[i] < kDefectReached - kFilterReach) smooth = std::max(smooth, std::abs(p[i] - p0) / p0);
       low = std::min(low, p[i]);
       high = std::max(high, p[i]);
     }

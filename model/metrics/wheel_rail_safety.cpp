@@ -5,6 +5,7 @@
 #include <string>
 
 #include "model/metrics/low_pass.hpp"
+#include "model/metrics/sampled_peak.hpp"
 
 namespace ttdyn::metrics {
 namespace {
@@ -34,34 +35,61 @@ double uniform_step(const std::vector<double>& x) {
 
 SafetyMaxima maxima(const std::vector<WheelsetForceHistory>& wss, std::size_t i0, std::size_t i1,
                     double min_load) {
-  SafetyMaxima m;
-  bool have_qp = false;
+  SafetyMaximaTracker t(min_load);
   for (std::size_t w = 0; w < wss.size(); ++w) {
     const WheelsetForceHistory& ws = wss[w];
-    for (std::size_t i = i0; i < i1; ++i) {
-      for (Side side : {Side::left, Side::right}) {
-        const WheelForceHistory& wh = side == Side::left ? ws.left : ws.right;
-        if (wh.P[i] < min_load) {
-          ++m.q_over_p.excluded_samples;
-          continue;
-        }
-        const double qp = wh.Q[i] / wh.P[i];
-        if (!have_qp || qp > m.q_over_p.value) {
-          m.q_over_p.value = qp;
-          m.q_over_p.wheelset = w;
-          m.q_over_p.side = side;
-          m.q_over_p.sample = i;
-          have_qp = true;
-        }
-      }
-      const double dp = dp_ratio(ws.left.P[i], ws.right.P[i]);
-      if (dp > m.dp_over_p.value) m.dp_over_p = DPMaximum{dp, w, i};
-    }
+    for (std::size_t i = i0; i < i1; ++i)
+      t.offer(w, i, ws.left.P[i], ws.left.Q[i], ws.right.P[i], ws.right.Q[i]);
   }
-  return m;
+  return t.maxima();
+}
+
+// The maxima of a low-passed record between its samples (sampled_peak.hpp): the parabola through
+// the largest sample and its neighbours inside [i0, i1), where Q/P is defined at all three.
+void refine_between_samples(const std::vector<WheelsetForceHistory>& wss, std::size_t i0,
+                            std::size_t i1, double min_load, SafetyMaxima& m) {
+  auto around = [&](std::size_t i, auto value) {
+    if (i <= i0 || i + 1 >= i1) return value(i);
+    const double x[3] = {value(i - 1), value(i), value(i + 1)};
+    return interpolated_extreme(x, 3, 1);
+  };
+  if (m.q_over_p.found) {
+    const auto& ws = wss[m.q_over_p.wheelset];
+    const WheelForceHistory& w = m.q_over_p.side == Side::left ? ws.left : ws.right;
+    const std::size_t i = m.q_over_p.sample;
+    const bool loaded = i > i0 && i + 1 < i1 && w.P[i - 1] >= min_load && w.P[i + 1] >= min_load;
+    if (loaded) m.q_over_p.value = around(i, [&](std::size_t k) { return w.Q[k] / w.P[k]; });
+  }
+  const auto& ws = wss[m.dp_over_p.wheelset];
+  m.dp_over_p.value =
+      around(m.dp_over_p.sample, [&](std::size_t k) { return dp_ratio(ws.left.P[k], ws.right.P[k]); });
 }
 
 }  // namespace
+
+void SafetyMaximaTracker::offer_wheel(std::size_t w, Side side, std::size_t i, double P,
+                                      double Q) {
+  if (P < min_load_) {
+    ++m_.q_over_p.excluded_samples;
+    return;
+  }
+  const double qp = Q / P;
+  if (!m_.q_over_p.found || qp > m_.q_over_p.value) {
+    m_.q_over_p.value = qp;
+    m_.q_over_p.wheelset = w;
+    m_.q_over_p.side = side;
+    m_.q_over_p.sample = i;
+    m_.q_over_p.found = true;
+  }
+}
+
+void SafetyMaximaTracker::offer(std::size_t w, std::size_t i, double pl, double ql, double pr,
+                                double qr) {
+  offer_wheel(w, Side::left, i, pl, ql);
+  offer_wheel(w, Side::right, i, pr, qr);
+  const double dp = dp_ratio(pl, pr);
+  if (dp > m_.dp_over_p.value) m_.dp_over_p = DPMaximum{dp, w, i};
+}
 
 std::vector<double> derailment_coefficient(const WheelForceHistory& w, double min_load) {
   if (w.Q.size() != w.P.size()) throw std::invalid_argument("wheel: Q and P lengths differ");
@@ -117,6 +145,7 @@ SafetyResult evaluate_wheel_rail_safety(const std::vector<double>& x,
     filtered[w].right = {lp(wss[w].right.Q), lp(wss[w].right.P)};
   }
   r.filtered = maxima(filtered, i0, i1, opt.min_load_for_qp_N);
+  refine_between_samples(filtered, i0, i1, opt.min_load_for_qp_N, r.filtered);
   r.filter_applied = true;
   return r;
 }

@@ -9,8 +9,10 @@
 // the derailment risk; a negative Q/P (lateral force toward the track centre) is not one.
 // Both are reported as maxima over the wheelsets of a car and over the evaluation section (samples
 // with abscissa ≥ lead-in), on forces low-pass filtered zero-phase (low_pass.hpp; 20 Hz in docs/model.md §9,
-// none by default) and unfiltered, side by side. The filter runs over the whole record, lead-in
-// included, so its edge transient lies outside the evaluation section.
+// none by default) and unfiltered, side by side. A filtered maximum lies between samples: it is the
+// vertex of the parabola through the largest sample and its neighbours (sampled_peak.hpp). The
+// filter runs over the whole record, lead-in included, so its edge transient lies outside the
+// evaluation section.
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -44,6 +46,7 @@ struct QPMaximum {
   Side side = Side::left;
   std::size_t sample = 0;    // index into the record
   std::size_t excluded_samples = 0;  // samples in the section left out because P < min_load
+  bool found = false;                 // false when every sample was left out
 };
 
 struct DPMaximum {
@@ -62,6 +65,24 @@ struct SafetyResult {
   SafetyMaxima filtered;  // equal to unfiltered when cutoff_hz == 0
   bool filter_applied = false;
   std::size_t section_samples = 0;  // samples inside the evaluation section
+};
+
+// Running maxima over samples offered one at a time. evaluate_wheel_rail_safety uses it over a
+// record; a runner offers it every solver step, so the unfiltered maxima see the peaks that fall
+// between the recorded rows (docs/model.md §17).
+class SafetyMaximaTracker {
+ public:
+  explicit SafetyMaximaTracker(double min_load_for_qp_N = SafetyOptions{}.min_load_for_qp_N)
+      : min_load_(min_load_for_qp_N) {}
+  // The four forces of wheelset `wheelset` at sample `sample`.
+  void offer(std::size_t wheelset, std::size_t sample, double P_left, double Q_left,
+             double P_right, double Q_right);
+  const SafetyMaxima& maxima() const { return m_; }
+
+ private:
+  void offer_wheel(std::size_t wheelset, Side side, std::size_t sample, double P, double Q);
+  SafetyMaxima m_;
+  double min_load_;
 };
 
 // Per-sample histories (for channels and plots). Q/P is NaN where P < min_load.

@@ -1,7 +1,6 @@
 #pragma once
 // Named output channels of a run (docs/model.md §3): a time (or distance) column plus one column per
-// channel, each with its unit. The recorder decimates the solver's steps to the case's output
-// rate and never allocates inside the time loop once reserve() has been called.
+// channel, each with its unit. channel_recorder.hpp fills one from a solver's steps.
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -33,35 +32,6 @@ struct ChannelTable {
     return false;
   }
   const Channel& operator[](const std::string& name) const { return channels[index(name)]; }
-};
-
-// Collects rows at a fixed decimation of the solver's step.
-class ChannelRecorder {
- public:
-  // `every` = number of solver steps per recorded row (>= 1).
-  explicit ChannelRecorder(long every = 1) : every_(every < 1 ? 1 : every) {}
-
-  std::size_t add(std::string name, std::string unit) {
-    table_.channels.push_back(Channel{std::move(name), std::move(unit), {}});
-    return table_.channels.size() - 1;
-  }
-  void reserve(std::size_t rows) {
-    for (auto& c : table_.channels) c.values.reserve(rows);
-  }
-  bool due(long step) const { return step % every_ == 0; }
-  // Appends one row; `row` has one value per channel in add() order.
-  template <class Row>
-  void push(const Row& row) {
-    for (std::size_t i = 0; i < table_.channels.size(); ++i)
-      table_.channels[i].values.push_back(row[i]);
-  }
-  long every() const { return every_; }
-  const ChannelTable& table() const { return table_; }
-  ChannelTable& table() { return table_; }
-
- private:
-  long every_;
-  ChannelTable table_;
 };
 
 }  // namespace ttdyn::system

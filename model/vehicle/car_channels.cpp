@@ -32,7 +32,7 @@ CarChannels::CarChannels(const Car& car, std::string prefix, double floor_height
       specs_.push_back({w + "Mz", "N*m"});
       specs_.push_back({w + "contact_y", "m"});
       specs_.push_back({w + "separation", "m"});
-      specs_.push_back({w + "patches", "1"});    // loaded contact patches (multi-point contact)
+      specs_.push_back({w + "patches", "1", true});    // loaded contact patches (multi-point contact)
       specs_.push_back({w + "flange_N", "N"});   // normal force on the flange patch
     }
   // Elements: three axes for the springs (air spring, primary), one for the single-axis ones.

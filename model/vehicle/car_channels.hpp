@@ -16,6 +16,7 @@ namespace ttdyn::vehicle {
 struct ChannelSpec {
   std::string name;  // "car1.body.az"
   std::string unit;  // "m/s2"
+  bool count = false;  // an integer count (contact patches): recorded by point sampling, not filtered
 };
 
 class CarChannels {

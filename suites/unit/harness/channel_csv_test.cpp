@@ -18,20 +18,20 @@ namespace fs = std::filesystem;
 fs::path tmpdir() { return ttdyn::test::scratch_folder(); }
 
 TEST(ChannelCsv, RoundTripKeepsTenSignificantDigitsAndUnits) {
-  system::ChannelRecorder rec(2);
-  rec.add("t", "s");
-  rec.add("car1.ws1.L.Q", "N");
-  rec.reserve(10);
-  for (long n = 0; n < 10; ++n)
-    if (rec.due(n)) rec.push(std::array<double, 2>{n * 1e-3, std::sin(0.3 * n) * 6.47e4});
+  system::ChannelTable table;
+  table.channels = {{"t", "s", {}}, {"car1.ws1.L.Q", "N", {}}};
+  for (long n = 0; n < 5; ++n) {
+    table.channels[0].values.push_back(static_cast<double>(n) * 2e-3);
+    table.channels[1].values.push_back(std::sin(0.6 * static_cast<double>(n)) * 6.47e4);
+  }
   const auto path = (tmpdir() / "rt.csv").string();
-  harness::write_channel_csv(path, rec.table());
+  harness::write_channel_csv(path, table);
   const auto back = harness::read_channel_csv(path);
   ASSERT_EQ(back.channels.size(), 2u);
   EXPECT_EQ(back.channels[1].header(), "car1.ws1.L.Q[N]");
-  ASSERT_EQ(back.rows(), 5u);  // decimation by 2
+  ASSERT_EQ(back.rows(), 5u);
   for (std::size_t r = 0; r < 5; ++r)
-    EXPECT_NEAR(back.channels[1].values[r], rec.table().channels[1].values[r],
+    EXPECT_NEAR(back.channels[1].values[r], table.channels[1].values[r],
                 1e-10 * 6.47e4);  // %.10e: 11 significant digits
 }
 

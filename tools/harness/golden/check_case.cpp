@@ -130,6 +130,12 @@ CaseCheck check_case(const std::string& case_path, const CaseCheckOptions& opt) 
     out.comparison.notes.push_back(fmt::format("{}: run with --{} {}={}", c.id,
                                                o.kind == Override::Kind::set ? "set" : "scale",
                                                o.key, o.value));
+  if (g.manifest.info.series_filter != run.info.decimation)
+    out.comparison.notes.push_back(fmt::format(
+        "{}: the golden series was recorded {}; this run's {}", c.id,
+        g.manifest.info.series_filter.empty() ? "by point sampling (before docs/model.md §17)"
+                                               : "as: " + g.manifest.info.series_filter,
+        run.info.decimation));
   if (!opt.write_artifacts) return out;
 
   // Removed and rewritten below: it must be a child of <out>/check/, whatever the id says.
@@ -165,7 +171,7 @@ std::string describe(const CaseCheck& c, bool verbose) {
   std::string s;
   for (const auto& r : c.comparison.checks)
     if (!r.pass || verbose) s += r.message + "\n";
-  if (verbose)
+  if (verbose || !c.passed())  // a failure's notes say what else differed (overrides, recording)
     for (const auto& n : c.comparison.notes) s += "note: " + n + "\n";
   for (const auto& d : c.diff_files) s += "  diff: " + d + "\n";
   for (const auto& f : c.figures)

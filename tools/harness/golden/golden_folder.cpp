@@ -203,6 +203,7 @@ GoldenManifest make_manifest(const RunOutput& run, const GoldenManifest* previou
   i.date = utc_now();
   i.dt = r.dt;
   i.series_rows = static_cast<long>(run.series.rows());
+  i.series_filter = r.decimation;
   if (run.series.rows() >= 2) {
     const auto& t = run.series.channels.front().values;
     const double span = t.back() - t.front();

@@ -135,7 +135,8 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
   if (!g || !g->is_table()) throw InputError(file + ": golden: missing [golden] table");
   only_keys(file, *g, "golden.",
             {"case", "case_path", "case_hash", "params_hash", "git_revision", "compiler",
-             "build_type", "date", "dt", "series_rows", "series_rate", "series_decimation"});
+             "build_type", "date", "dt", "series_rows", "series_rate", "series_decimation",
+             "series_filter"});
 
   GoldenManifest m;
   m.file = file;
@@ -155,6 +156,7 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
   i.series_rate = non_negative(file, *g, "golden.", "series_rate", false, 0.0);
   i.series_decimation =
       static_cast<long>(non_negative(file, *g, "golden.", "series_decimation", false, 0.0));
+  i.series_filter = text(file, *g, "golden.", "series_filter", false);
 
   std::size_t k = 0;
   for (const auto& c : array_of_tables(file, root, "channel")) {
@@ -236,6 +238,7 @@ std::string manifest_text(const GoldenManifest& m) {
   s += fmt::format("series_rows = {}\n", i.series_rows);
   s += fmt::format("series_rate = {}  # rows per unit of the abscissa\n", real(i.series_rate));
   s += fmt::format("series_decimation = {}  # solver steps per row\n", i.series_decimation);
+  if (!i.series_filter.empty()) s += fmt::format("series_filter = {}\n", quoted(i.series_filter));
   for (const auto& c : m.channels) {
     s += "\n[[channel]]\n";
     s += fmt::format("name = {}\n", quoted(c.channel));

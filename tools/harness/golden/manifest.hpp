@@ -15,6 +15,7 @@
 //   series_rows = 2001
 //   series_rate = 1000.0         # rows per unit of the abscissa [1/s]
 //   series_decimation = 10       # solver steps per row
+//   series_filter = "anti-aliased: …"  # how the rows were taken from the steps (docs/model.md §17)
 //
 //   [[channel]]                  # one entry per (channel, norm); a channel may have several
 //   name = "body.z"
@@ -42,6 +43,7 @@ struct GoldenInfo {
   long series_rows = 0;
   double series_rate = 0.0;
   long series_decimation = 0;
+  std::string series_filter;  // ChannelRecorder::describe; "" in manifests older than the filter
 };
 
 struct GoldenManifest {

@@ -38,7 +38,7 @@ Report v1_convergence_section(const std::string& golden_root) {
     const std::vector<std::string> forces = {"car1.ws1.L." + f, "car1.ws1.R." + f};
     const PeakQuantity quantities[] = {
         {"wheelset 1 " + dir + " displacement", {"car1.ws1." + d}, "m", 0.0},
-        {"wheelset 1 wheel–rail force " + f + " (raw)", forces, "N", 0.0},
+        {"wheelset 1 wheel–rail force " + f + " (unfiltered series)", forces, "N", 0.0},
         {"wheelset 1 wheel–rail force " + f + " (30 Hz low-passed)", forces, "N", 30.0},
     };
     for (const auto& ref_step : refinements) {

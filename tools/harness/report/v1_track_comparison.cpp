@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "model/metrics/low_pass.hpp"
+#include "model/metrics/sampled_peak.hpp"
 #include "tools/harness/io/channel_csv.hpp"
 #include "tools/harness/report/figure.hpp"
 
@@ -19,9 +20,14 @@ double peak_magnitude(const system::ChannelTable& table, const PeakQuantity& q) 
   double peak = 0.0;
   for (const auto& name : q.channels) {
     std::vector<double> x = table[name].values;
-    if (q.low_pass_hz > 0.0 && x.size() > 1)
-      x = metrics::zero_phase_low_pass(x, t.at(1) - t.at(0), q.low_pass_hz);
-    for (double v : x) peak = std::max(peak, std::abs(v));
+    if (x.empty()) continue;
+    const bool low_passed = q.low_pass_hz > 0.0 && x.size() > 1;
+    if (low_passed) x = metrics::zero_phase_low_pass(x, t.at(1) - t.at(0), q.low_pass_hz);
+    std::size_t i = 0;
+    for (std::size_t k = 1; k < x.size(); ++k)
+      if (std::abs(x[k]) > std::abs(x[i])) i = k;
+    // A low-passed force is smooth at the series' rate: its peak lies between the samples.
+    peak = std::max(peak, std::abs(low_passed ? metrics::interpolated_extreme(x, i) : x[i]));
   }
   return peak;
 }
@@ -62,7 +68,7 @@ ClaimRow compare_peaks(const system::ChannelTable& flexible, const system::Chann
   const DisplayUnit u = display_unit(q.unit);
   ClaimRow row;
   const std::string filter = q.low_pass_hz > 0.0 ? fmt::format(" ({:g} Hz low-passed)", q.low_pass_hz)
-                             : q.unit == "N"     ? std::string(" (raw)")
+                             : q.unit == "N"     ? std::string(" (unfiltered series)")
                                                  : std::string();
   row.claim = fmt::format("{}: peak {}{} on the flexible track {}", case_label, q.label, filter,
                           q.kind == ClaimKind::slightly_larger ? "slightly larger"
@@ -71,7 +77,8 @@ ClaimRow compare_peaks(const system::ChannelTable& flexible, const system::Chann
   row.our_value = fmt::format("{:.4g} vs {:.4g} {} ({:+.1f} %)", pf * u.factor, pe * u.factor,
                               u.name, 100.0 * rel);
   row.holds = std::isfinite(rel) && claim_holds(q.kind, rel);
-  row.note = fmt::format("max |x| over {} and the whole record, flexible vs equivalent; holds if {}",
+  row.note = fmt::format("max |x| over {} and the whole anti-aliased series (docs/model.md §17), "
+                         "flexible vs equivalent; holds if {}",
                          fmt::join(q.channels, ", "), criterion(q.kind));
   return row;
 }

@@ -31,7 +31,8 @@ struct PeakQuantity {
   ClaimKind kind = ClaimKind::slightly_larger;
 };
 
-// max over the channels and samples of |x| (after the zero-phase low-pass when asked). Throws
+// max over the channels and samples of |x|; after the zero-phase low-pass when asked, taken between
+// the samples (model/metrics/sampled_peak.hpp). Throws
 // std::out_of_range naming a missing channel.
 double peak_magnitude(const system::ChannelTable& table, const PeakQuantity& q);
 

@@ -1,5 +1,7 @@
 #include "tools/harness/run/post_processing.hpp"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "model/metrics/sperling.hpp"
@@ -54,6 +56,11 @@ std::vector<SafetyRequest> safety_requests(const ParamTree& t) {
   return out;
 }
 
+std::string wheel_channel(const std::string& prefix, int wheelset, const char* side,
+                          const char* force) {
+  return fmt::format("{}.ws{}.{}.{}", prefix, wheelset, side, force);
+}
+
 const std::vector<double>& channel_of(const ParamTree& tree, const std::string& key,
                                       const system::ChannelTable& series, const std::string& name) {
   if (!series.has(name))
@@ -63,12 +70,47 @@ const std::vector<double>& channel_of(const ParamTree& tree, const std::string& 
 
 }  // namespace
 
+FullRateMetrics::FullRateMetrics(const ParamTree& tree, const system::ChannelTable& layout) {
+  for (const auto& r : safety_requests(tree)) {
+    Request q;
+    q.from = r.from;
+    for (int k = 1; k <= r.wheelsets; ++k)
+      for (const char* side : {"L", "R"})
+        for (const char* force : {"P", "Q"}) {
+          const std::string name = wheel_channel(r.prefix, k, side, force);
+          if (!layout.has(name))
+            throw InputError(fmt::format("{}: no output channel '{}'",
+                                         tree.where(r.key + ".prefix"), name));
+          q.columns.push_back(layout.index(name));
+        }
+    safety_.push_back(std::move(q));
+  }
+}
+
+void FullRateMetrics::observe(long step, const double* row) {
+  const auto sample = static_cast<std::size_t>(step);
+  for (auto& q : safety_) {
+    if (row[0] < q.from) continue;
+    const auto& c = q.columns;
+    for (std::size_t w = 0; 4 * w < c.size(); ++w)
+      q.tracker.offer(w, sample, row[c[4 * w]], row[c[4 * w + 1]], row[c[4 * w + 2]],
+                      row[c[4 * w + 3]]);
+  }
+}
+
+std::vector<metrics::SafetyMaxima> FullRateMetrics::safety_maxima() const {
+  std::vector<metrics::SafetyMaxima> out;
+  for (const auto& q : safety_) out.push_back(q.tracker.maxima());
+  return out;
+}
+
 void validate_post_processing(const ParamTree& tree) {
   (void)sperling_requests(tree);
   (void)safety_requests(tree);
 }
 
 void post_process(const ParamTree& tree, const system::ChannelTable& series,
+                  const std::vector<metrics::SafetyMaxima>& full_rate_safety,
                   system::ChannelTable& metrics) {
   for (const auto& r : sperling_requests(tree)) {
     if (!series.has(r.channel))
@@ -91,15 +133,19 @@ void post_process(const ParamTree& tree, const system::ChannelTable& series,
     }
     add_metric(metrics, r.channel + ".sperling_" + r.direction, "-", res.W_max);
   }
-  for (const auto& r : safety_requests(tree)) {
+  const auto safety = safety_requests(tree);
+  if (full_rate_safety.size() != safety.size())
+    throw std::logic_error("post_process: one full-rate maximum per safety request expected");
+  for (std::size_t i = 0; i < safety.size(); ++i) {
+    const auto& r = safety[i];
     std::vector<metrics::WheelsetForceHistory> ws(static_cast<std::size_t>(r.wheelsets));
     for (int k = 0; k < r.wheelsets; ++k) {
-      const std::string base = fmt::format("{}.ws{}.", r.prefix, k + 1);
       auto& w = ws[static_cast<std::size_t>(k)];
-      w.left.P = channel_of(tree, r.key + ".prefix", series, base + "L.P");
-      w.left.Q = channel_of(tree, r.key + ".prefix", series, base + "L.Q");
-      w.right.P = channel_of(tree, r.key + ".prefix", series, base + "R.P");
-      w.right.Q = channel_of(tree, r.key + ".prefix", series, base + "R.Q");
+      const std::string key = r.key + ".prefix";
+      w.left.P = channel_of(tree, key, series, wheel_channel(r.prefix, k + 1, "L", "P"));
+      w.left.Q = channel_of(tree, key, series, wheel_channel(r.prefix, k + 1, "L", "Q"));
+      w.right.P = channel_of(tree, key, series, wheel_channel(r.prefix, k + 1, "R", "P"));
+      w.right.Q = channel_of(tree, key, series, wheel_channel(r.prefix, k + 1, "R", "Q"));
     }
     metrics::SafetyOptions o;
     o.evaluation_start = r.from;
@@ -110,10 +156,13 @@ void post_process(const ParamTree& tree, const system::ChannelTable& series,
     } catch (const std::invalid_argument& e) {
       throw InputError(fmt::format("{}: {}", tree.where(r.key + ".prefix"), e.what()));
     }
-    add_metric(metrics, r.prefix + ".Q_over_P_max", "-", res.filtered.q_over_p.value);
-    add_metric(metrics, r.prefix + ".dP_over_P_max", "-", res.filtered.dp_over_p.value);
-    add_metric(metrics, r.prefix + ".Q_over_P_max_unfiltered", "-", res.unfiltered.q_over_p.value);
-    add_metric(metrics, r.prefix + ".dP_over_P_max_unfiltered", "-", res.unfiltered.dp_over_p.value);
+    // The unfiltered maxima of every solver step: the series' rows may miss an impact's peak.
+    const auto& full = full_rate_safety[i];
+    const auto& filtered = r.cutoff_hz > 0.0 ? res.filtered : full;
+    add_metric(metrics, r.prefix + ".Q_over_P_max", "-", filtered.q_over_p.value);
+    add_metric(metrics, r.prefix + ".dP_over_P_max", "-", filtered.dp_over_p.value);
+    add_metric(metrics, r.prefix + ".Q_over_P_max_unfiltered", "-", full.q_over_p.value);
+    add_metric(metrics, r.prefix + ".dP_over_P_max_unfiltered", "-", full.dp_over_p.value);
   }
 }
 

@@ -18,6 +18,13 @@
 //
 // Metrics: "<prefix>.Q_over_P_max", "<prefix>.dP_over_P_max" (filtered when cutoff_hz > 0) and
 // "<prefix>.Q_over_P_max_unfiltered", "<prefix>.dP_over_P_max_unfiltered" (unit "-").
+//
+// Where each comes from (docs/model.md §17): the Sperling index and the filtered maxima from the
+// anti-aliased series (their filters pass nothing near its band edge); the unfiltered maxima from
+// every solver step (FullRateMetrics), since the series' anti-aliasing lowers the peaks of impacts.
+#include <vector>
+
+#include "model/metrics/wheel_rail_safety.hpp"
 #include "model/system/channel_table.hpp"
 #include "tools/harness/params/param_tree.hpp"
 
@@ -26,9 +33,30 @@ namespace ttdyn::harness {
 // Reads and checks the post-processing keys (for `validate`), without channels.
 void validate_post_processing(const ParamTree& tree);
 
-// Computes the requested metrics from the run's series and appends them to `metrics`.
-// Throws InputError naming the key when a channel does not exist or the record is too short.
+// The part of the post-processing that runs in the time loop, on every solver step's row.
+class FullRateMetrics {
+ public:
+  // Finds the channels of the [[metrics.safety]] requests in `layout` (the recorder's channels, in
+  // row order, channels[0] the time [s]). Throws InputError naming the key when one is missing.
+  FullRateMetrics(const ParamTree& tree, const system::ChannelTable& layout);
+  void observe(long step, const double* row);
+  // One per [[metrics.safety]] request, in file order.
+  std::vector<metrics::SafetyMaxima> safety_maxima() const;
+
+ private:
+  struct Request {
+    double from = 0.0;
+    std::vector<std::size_t> columns;  // P_L, Q_L, P_R, Q_R of each wheelset in turn
+    metrics::SafetyMaximaTracker tracker;
+  };
+  std::vector<Request> safety_;
+};
+
+// Computes the requested metrics from the run's series and the loop's full-rate maxima (one per
+// [[metrics.safety]] request) and appends them to `metrics`. Throws InputError naming the key when
+// a channel does not exist or the record is too short.
 void post_process(const ParamTree& tree, const system::ChannelTable& series,
+                  const std::vector<metrics::SafetyMaxima>& full_rate_safety,
                   system::ChannelTable& metrics);
 
 }  // namespace ttdyn::harness

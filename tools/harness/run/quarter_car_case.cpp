@@ -1,16 +1,19 @@
 // Runner of case.kind = "quarter-car" (H0, the harness's smoke test; suites/cases/README.md).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include "model/integrator/stability.hpp"
 #include "model/integrator/zhai_explicit.hpp"
-#include "model/system/channel_table.hpp"
+#include "model/system/channel_recorder.hpp"
 #include "model/vehicle/quarter_car.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/run/case_kinds.hpp"
+#include "tools/harness/run/post_processing.hpp"
 #include "tools/harness/run/progress.hpp"
 
 namespace ttdyn::harness {
@@ -95,46 +98,56 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt) {
   const long steps = std::lround(duration / dt);
 
   system::ChannelRecorder rec(every);
-  rec.add("t", "s");
+  rec.add("t", "s", system::Sampling::point);
   rec.add("body.z", "m");
   rec.add("body.az", "m/s2");
   rec.add("wheel.z", "m");
   rec.add("wheel.az", "m/s2");
   rec.add("contact.P", "N");
   rec.add("irregularity.z", "m");
-  rec.reserve(static_cast<std::size_t>(steps / every + 2));
 
   integrator::ZhaiExplicit integ(2, dt);
   integ.initialize(model, 0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2));
   std::array<double, 7> row{};
-  auto record = [&] {
+  // The contact force's extremes from every step: the recorded series is anti-aliased.
+  double p_max = -std::numeric_limits<double>::infinity(), p_min = -p_max;
+  auto fill_row = [&] {
     const auto& x = integ.x();
     const auto& v = integ.v();
     const auto& a = integ.a();
     row = {integ.time(), x[0], a[0], x[1], a[1], model.contact_load(integ.time(), x, v),
            irr.z(speed * integ.time())};
-    rec.push(row);
+    p_max = std::max(p_max, row[5]);
+    p_min = std::min(p_min, row[5]);
   };
-  record();
+  FullRateMetrics full_rate(c.tree, rec.table());
+  fill_row();
+  rec.start(row.data(), steps);
+  full_rate.observe(0, row.data());
   Progress progress(c.id.c_str(), steps, speed * dt);
   const auto t_loop = std::chrono::steady_clock::now();
   long done = steps;
   for (long n = 1; n <= steps; ++n) {
     integ.step(model);
-    if (rec.due(n)) record();
+    fill_row();
+    rec.push(row.data());
+    full_rate.observe(n, row.data());
     if (progress.stop_requested(n) || n == opt.probe_steps) {  // SIGINT/SIGTERM: keep the rows
       done = n;
       break;
     }
   }
+  rec.finish();
   const auto t_end = std::chrono::steady_clock::now();
   progress.finish();
 
   RunOutput out;
+  out.info.decimation = rec.describe(dt);
   out.info.setup_s = std::chrono::duration<double>(t_loop - t_setup).count();
   out.info.loop_s = std::chrono::duration<double>(t_end - t_loop).count();
   out.info.dofs = 2;
-  out.series = rec.table();
+  out.series = std::move(rec.table());
+  out.full_rate_safety = full_rate.safety_maxima();
   out.info.dt = dt;
   out.info.steps = done;
   out.info.planned_steps = steps;
@@ -156,9 +169,8 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt) {
   add_metric(out.metrics, "contact.P.amplitude", "N",
              harmonic_amplitude(tt, out.series["contact.P"].values, first, omega));
   add_metric(out.metrics, "contact.P.static", "N", w);
-  const auto& P = out.series["contact.P"].values;
-  add_metric(out.metrics, "contact.P.max", "N", *std::max_element(P.begin(), P.end()));
-  add_metric(out.metrics, "contact.P.min", "N", *std::min_element(P.begin(), P.end()));
+  add_metric(out.metrics, "contact.P.max", "N", p_max);
+  add_metric(out.metrics, "contact.P.min", "N", p_min);
   return out;
 }
 

@@ -176,7 +176,7 @@ RunOutput run_case(const LoadedCase& c, const RunOptions& opt) {
     fill_provenance(c, t0, out.info);
     return out;
   }
-  post_process(c.tree, out.series, out.metrics);
+  post_process(c.tree, out.series, out.full_rate_safety, out.metrics);
   keep_channels(c.tree, out.series);
   c.tree.require_all_used();
   fill_provenance(c, t0, out.info);
@@ -195,13 +195,15 @@ std::string run_toml_text(const RunInfo& i) {
                      "[run]\ncase_id = \"{}\"\ncase_path = {}\ncase_hash = \"{}\"\n"
                      "params_hash = \"{}\"\ngit_revision = \"{}\"\ncompiler = \"{}\"\n"
                      "build_type = \"{}\"\ndt = {:.10e}\nsteps = {}\nsimulated_s = {:.10e}\n"
-                     "wall_s = {:.6f}\ncomplete = {}\n{}",
+                     "wall_s = {:.6f}\ncomplete = {}\n{}{}",
                      i.case_id, json_string(i.case_path), i.case_hash, i.params_hash,
                      i.git_revision, i.compiler, i.build_type, i.dt, i.steps, i.simulated_s,
                      i.wall_s, i.complete,
                      i.complete ? std::string()
                                 // JSON's string escapes are TOML basic-string escapes
-                                : "stopped = " + json_string(i.stopped) + "\n") +
+                                : "stopped = " + json_string(i.stopped) + "\n",
+                     i.decimation.empty() ? std::string()
+                                          : "series_decimation = " + json_string(i.decimation) + "\n") +
          diagnostics;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // What a run produces and writes to its output folder:
-//   series.csv   time histories, first column t[s] (decimated to the case's output rate)
+//   series.csv   time histories, first column t[s], at the case's output rate through the
+//                anti-aliasing filter (model/system/channel_recorder.hpp)
 //   metrics.csv  scalar results: one header row of name[unit] fields, one row of values
 //   run.toml     provenance: case hash, resolved-parameter hash, git revision, compiler, build type,
 //                dt, steps, wall time, whether the run completed (complete = false with the
@@ -13,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/metrics/wheel_rail_safety.hpp"
 #include "model/system/channel_table.hpp"
 #include "tools/harness/io/interruption.hpp"
 
@@ -33,12 +35,16 @@ struct RunInfo {
   std::vector<std::pair<std::string, std::string>> diagnostics;
   bool complete = true;  // false: stopped early (run-away, signal); series holds the rows up to then
   std::string stopped;   // why it stopped (the run-away report), empty when complete
+  std::string decimation;  // how series.csv was decimated (ChannelRecorder::describe)
 };
 
 struct RunOutput {
   RunInfo info;
   system::ChannelTable series;   // channels[0] = t[s]
   system::ChannelTable metrics;  // one row; no abscissa
+  // The unfiltered Q/P and ΔP/P̄ maxima of every solver step, one per [[metrics.safety]] request
+  // (post_processing.hpp: FullRateMetrics).
+  std::vector<metrics::SafetyMaxima> full_rate_safety;
 };
 
 // A run stopped by the run-away guard (issue 15 item 7): the message names the time, the car, the

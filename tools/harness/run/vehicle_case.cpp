@@ -14,6 +14,7 @@
 
 #include "model/contact/wheel_rail_pair.hpp"
 #include "model/integrator/zhai_explicit.hpp"
+#include "model/system/channel_recorder.hpp"
 #include "model/system/coupled_train_track.hpp"
 #include "model/system/threads.hpp"
 #include "model/system/train.hpp"
@@ -31,6 +32,7 @@
 #include "tools/harness/params/vehicle_case_checks.hpp"
 #include "tools/harness/params/vehicle_params.hpp"
 #include "tools/harness/run/case_kinds.hpp"
+#include "tools/harness/run/post_processing.hpp"
 #include "tools/harness/run/progress.hpp"
 
 namespace ttdyn::harness {
@@ -315,10 +317,11 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
   for (int k = 0; k < ncars; ++k)
     channels.emplace_back(train.car(k), fmt::format("car{}", k + 1), s->floor_height);
   system::ChannelRecorder rec(every);
-  rec.add("t", "s");
-  rec.add("s", "m");
+  rec.add("t", "s", system::Sampling::point);
+  rec.add("s", "m", system::Sampling::point);
   for (const auto& ch : channels)
-    for (const auto& spec : ch.specs()) rec.add(spec.name, spec.unit);
+    for (const auto& spec : ch.specs())
+      rec.add(spec.name, spec.unit, spec.count ? system::Sampling::point : system::Sampling::filtered);
   // Rail motion under each wheel (only with a moving track: the rigid cases keep their columns).
   if (moving_rails)
     for (int w = 0; w < sys.wheelsets(); ++w)
@@ -337,15 +340,15 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
     rec.add(fmt::format("diaphragm{}.Fy", k + 1), "N");  // on the front body, its frame
     rec.add(fmt::format("diaphragm{}.Fz", k + 1), "N");
   }
-  rec.reserve(static_cast<std::size_t>(steps / every + 2));
-  std::vector<double> row(rec.table().channels.size());
+  std::vector<double> row(rec.channels());
+  FullRateMetrics full_rate(c.tree, rec.table());
 
   integrator::ZhaiExplicit integ(sys.size(), s->dt);
   s->wheel_rail->reset_conformal_clamps();  // count the run's evaluations, not the static solve's
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
-  auto record = [&] {
-    // The car's diagnostics (contact, elements) belong to the recorded state: the integrator's
-    // last evaluation was at exactly this state.
+  auto fill_row = [&] {
+    // Every step's row (the recorder filters and decimates it). The car's diagnostics (contact,
+    // elements) belong to this state: the integrator's last evaluation was at exactly it.
     row[0] = integ.time();
     row[1] = train.car(0).body_track_position(vehicle::Car::kCarBody, integ.time());
     std::size_t col = 2;
@@ -372,9 +375,10 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
       row[col++] = L.diaphragm.force[1];
       row[col++] = L.diaphragm.force[2];
     }
-    rec.push(row);
   };
-  record();
+  fill_row();
+  rec.start(row.data(), steps);
+  full_rate.observe(0, row.data());
   Progress progress(c.id.c_str(), steps, s->speed * s->dt);
   // Run-away guard (issue 15 item 7): after every step; on a trip the loop stops at once and the
   // rows recorded so far are returned with the report (RunAwayError below).
@@ -389,17 +393,22 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
       done = n;
       break;
     }
-    if (rec.due(n)) record();
+    fill_row();
+    rec.push(row.data());
+    full_rate.observe(n, row.data());
     if (progress.stop_requested(n) || n == opt.probe_steps) {  // SIGINT/SIGTERM: keep the rows
       done = n;
       break;
     }
   }
+  rec.finish();
   const auto t_end = std::chrono::steady_clock::now();
   progress.finish();
 
   RunOutput out;
-  out.series = rec.table();
+  out.series = std::move(rec.table());
+  out.full_rate_safety = full_rate.safety_maxima();
+  out.info.decimation = rec.describe(s->dt);
   out.info.dt = s->dt;
   out.info.steps = done;
   out.info.planned_steps = steps;
