@@ -68,12 +68,14 @@ void ChannelRecorder::finish() {
   if (finished_ || last_step_ < 0) return;
   const long last = last_step_;
   const std::size_t nc = channels();
-  // The steps after the last one repeat it, until every kept step up to the last has its row.
+  auto slot = [&](long step) { return history_.begin() + (step % window_) * static_cast<long>(nc); };
+  // The steps after the last one are its odd reflection, x(last + k) = 2 x(last) − x(last − k):
+  // value and slope continue, so a smooth signal's rows near the end stay unbiased (the centred
+  // filter then returns the last row itself). last − k is still in the ring: k ≤ half_length.
   while (next_kept_ <= last) {
-    const long from = (last_step_ % window_) * static_cast<long>(nc);
-    const long to = ((last_step_ + 1) % window_) * static_cast<long>(nc);
-    std::copy(history_.begin() + from, history_.begin() + from + static_cast<long>(nc),
-              history_.begin() + to);
+    const long k = last_step_ + 1 - last;
+    const auto x_last = slot(last), mirrored = slot(last - k), next = slot(last_step_ + 1);
+    for (std::size_t c = 0; c < nc; ++c) next[c] = 2.0 * x_last[c] - mirrored[c];
     ++last_step_;
     emit_ready();
   }

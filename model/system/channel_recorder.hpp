@@ -5,9 +5,10 @@
 // the kept value of a signal channel is the decimation filter's output centred on that step
 // (model/metrics/decimation_filter.hpp), so the series holds no aliases and no delay. The filter
 // needs `half_length` steps on each side of a kept row: before step 0 the row of step 0 stands
-// (the run starts from its static state), and after the last step the last row stands (the rows
-// within half_length steps of the end see it held). Channels that are not signals (the abscissa,
-// counts of contact patches) are point-sampled: the value at the kept step itself.
+// (the run starts from its static state); after the last step the signal continues as its odd
+// reflection about the last step (value and slope kept, so the last row is the last step's value).
+// Channels that are not signals (the abscissa, counts of contact patches) are point-sampled: the
+// value at the kept step itself.
 //
 // All memory is taken in start(); push() and finish() never allocate.
 #include <cstddef>
@@ -37,7 +38,7 @@ class ChannelRecorder {
   // The row of the next step (1, 2, …).
   void push(const double* row);
   // Ends the record after the last pushed step: the rows still waiting for their filter window
-  // are completed with the last row held. The table is complete only after finish().
+  // are completed with the reflected steps. The table is complete only after finish().
   void finish();
 
   long every() const { return every_; }

@@ -124,7 +124,7 @@ TEST(ChannelRecorder, RecordsAPassbandToneUnchangedAndWithoutDelay) {
   }
 }
 
-TEST(ChannelRecorder, KeepsAConstantExactlyAndHoldsTheEnds) {
+TEST(ChannelRecorder, KeepsAConstantExactly) {
   ChannelRecorder rec(50);
   rec.add("t", "s", Sampling::point);
   rec.add("P", "N");
@@ -138,6 +138,30 @@ TEST(ChannelRecorder, KeepsAConstantExactlyAndHoldsTheEnds) {
   const auto& P = rec.table().channels[1].values;
   ASSERT_EQ(P.size(), 21u);
   for (double v : P) EXPECT_NEAR(v, 6.4747e4, 1e-10 * 6.4747e4);
+}
+
+TEST(ChannelRecorder, ContinuesAStraightLineThroughTheEndOfTheRecord) {
+  // After the last step the signal is its odd reflection: a line stays a line up to the last row,
+  // which is the last step's value (a held end would bend the last half-length of rows).
+  ChannelRecorder rec(71);
+  rec.add("x", "m");
+  const long steps = 20000, start = 5000;  // the ramp starts well after the held start
+  auto x = [&](long n) { return n < start ? 0.0 : 1e-3 * static_cast<double>(n - start); };
+  double v = x(0);
+  rec.start(&v, steps);
+  for (long n = 1; n <= steps; ++n) {
+    v = x(n);
+    rec.push(&v);
+  }
+  rec.finish();
+  const auto& r = rec.table().channels[0].values;
+  const long half = rec.filter().half_length;
+  ASSERT_EQ(r.size(), static_cast<std::size_t>(steps / 71 + 1));
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const long n = static_cast<long>(i) * 71;
+    if (n < start + half) continue;  // the ramp's own corner is not a line
+    EXPECT_NEAR(r[i], x(n), 1e-12 * x(steps)) << "row " << i << ", step " << n;
+  }
 }
 
 TEST(ChannelRecorder, AnInterruptedRecordEndsAtItsLastStep) {
