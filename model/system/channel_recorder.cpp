@@ -68,10 +68,13 @@ void ChannelRecorder::finish() {
   if (finished_ || last_step_ < 0) return;
   const long last = last_step_;
   const std::size_t nc = channels();
-  auto slot = [&](long step) { return history_.begin() + (step % window_) * static_cast<long>(nc); };
+  auto slot = [&](long step) {  // steps < 0 are step 0's row, as in emit_ready
+    return history_.begin() + ((step % window_ + window_) % window_) * static_cast<long>(nc);
+  };
   // The steps after the last one are its odd reflection, x(last + k) = 2 x(last) − x(last − k):
   // value and slope continue, so a smooth signal's rows near the end stay unbiased (the centred
-  // filter then returns the last row itself). last − k is still in the ring: k ≤ half_length.
+  // filter then returns the last row itself). last − k is still in the ring (k ≤ half_length),
+  // and where it is < 0 (a record shorter than half the filter) its slot still holds step 0's row.
   while (next_kept_ <= last) {
     const long k = last_step_ + 1 - last;
     const auto x_last = slot(last), mirrored = slot(last - k), next = slot(last_step_ + 1);

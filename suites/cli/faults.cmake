@@ -18,3 +18,6 @@ ttdyn_fault_test(interrupt interrupt.sh)
 ttdyn_fault_test(disk_full disk_full.sh)
 ttdyn_fault_test(unwritable_under_file unwritable.sh under-file)
 ttdyn_fault_test(unwritable_read_only unwritable.sh read-only)
+# Speed sweeps: byte-identical tables for any --jobs, reuse of complete points, SIGINT and resume.
+ttdyn_fault_test(sweep sweep.sh)
+set_tests_properties(cli.faults.sweep PROPERTIES TIMEOUT 300)

@@ -170,7 +170,7 @@ TEST(ChannelRecorder, AnInterruptedRecordEndsAtItsLastStep) {
   rec.add("x", "m");
   std::vector<double> row{0.0, 0.0};
   rec.start(row.data(), 1000);
-  for (long n = 1; n <= 35; ++n) {  // stopped at step 35 of 1000
+  for (long n = 1; n <= 35; ++n) {  // stopped at step 35 of 1000, within the filter's half-length
     row = {n * 1e-4, static_cast<double>(n)};
     rec.push(row.data());
   }
@@ -178,6 +178,13 @@ TEST(ChannelRecorder, AnInterruptedRecordEndsAtItsLastStep) {
   const auto& t = rec.table().channels[0].values;
   ASSERT_EQ(t.size(), 4u);  // steps 0, 10, 20, 30
   EXPECT_DOUBLE_EQ(t.back(), 30 * 1e-4);
+  ASSERT_GT(rec.filter().half_length, 35);
+  // Before step 0 the record holds 0, after step 35 it continues as 2·35 − x(35 − k), which is 35 + k
+  // for k ≤ 35 and 70 beyond: every row is finite and within [0, 70].
+  for (double x : rec.table().channels[1].values) {
+    EXPECT_GE(x, -1e-9);
+    EXPECT_LE(x, 70.0 + 1e-9);
+  }
 }
 
 }  // namespace decimation_filter_test

@@ -135,8 +135,12 @@ CaseSpec split_case_spec(const std::string& spec) {
 std::vector<std::string> expand_variants(const std::string& spec) {
   const CaseSpec s = split_case_spec(spec);
   if (!s.variant.empty()) return {spec};
-  std::vector<std::string> out{spec};
-  for (const auto& v : load_case(spec).variants) out.push_back(spec + "@" + v);
+  const LoadedCase c = load_case(spec);
+  // A sweep case stands for its points: its base (the file as written) is not one of them.
+  std::vector<std::string> out;
+  if (c.sweep.empty()) out.push_back(spec);
+  for (const auto& v : c.variants) out.push_back(spec + "@" + v);
+  for (const auto& p : c.sweep) out.push_back(spec + "@" + p.name);
   return out;
 }
 
@@ -151,6 +155,11 @@ LoadedCase load_case(const std::string& spec, const std::vector<Override>& overr
 
   const ParamTree raw = ParamTree::from_file(path);
   c.variants = variant_names(raw);
+  c.sweep = sweep_points(raw);
+  for (const auto& p : c.sweep)
+    if (std::find(c.variants.begin(), c.variants.end(), p.name) != c.variants.end())
+      throw InputError(fmt::format("{}: variant '{}' has the name of a sweep point",
+                                   raw.where("sweep.speeds_kmh"), p.name));
 
   // Split the case file into its own keys and the per-slot overrides of parameter sets.
   std::vector<std::string> slots;
@@ -158,6 +167,7 @@ LoadedCase load_case(const std::string& spec, const std::vector<Override>& overr
   ParamTree own, slot_overrides;
   for (const auto& [key, entry] : raw.entries()) {
     if (key.rfind("variants.", 0) == 0) continue;  // read by apply_variant only
+    if (key.rfind("sweep.", 0) == 0) continue;     // read by sweep_points only
     bool in_slot = false;
     for (const auto& s : slots) in_slot = in_slot || key.rfind(s + ".", 0) == 0;
     (in_slot ? slot_overrides : own).insert(key, entry);
@@ -174,8 +184,22 @@ LoadedCase load_case(const std::string& spec, const std::vector<Override>& overr
   }
   c.tree.merge(slot_overrides, true);
   std::string variant_description;
-  if (!c.variant.empty())
-    apply_variant(raw, path, c.variant, c.variants, c.tree, variant_description);
+  const auto point = std::find_if(c.sweep.begin(), c.sweep.end(),
+                                  [&](const SweepPoint& p) { return p.name == c.variant; });
+  if (point != c.sweep.end()) {
+    const auto& entry = raw.entries().at("sweep.speeds_kmh");
+    for (const auto& a : point->assignments()) {
+      const auto [key, value] = split_assignment(a);
+      c.tree.set(key, value, entry.file, entry.line);
+    }
+    variant_description = point->cars > 0
+                              ? fmt::format("sweep point {} km/h, {} cars", point->speed_kmh, point->cars)
+                              : fmt::format("sweep point {} km/h", point->speed_kmh);
+  } else if (!c.variant.empty()) {
+    std::vector<std::string> known = c.variants;
+    for (const auto& p : c.sweep) known.push_back(p.name);
+    apply_variant(raw, path, c.variant, known, c.tree, variant_description);
+  }
 
   for (const auto& o : overrides) {
     if (o.kind == Override::Kind::set) {

@@ -11,10 +11,13 @@
 //   set = ["track.model=equivalent", …]   # the same key=value form as --set
 // A case spec "<file>@<name>" (or "<id>@<name>" where a case id is accepted) loads that variant;
 // its id is "<case-id>@<name>" (so its golden folder is golden/<case-id>@<name>/). The [variants]
-// tables never reach the model's tree.
+// tables never reach the model's tree. The points of a [sweep] (sweep_points.hpp) load the same
+// way, "<file>@v300-c8", and neither does [sweep]. A sweep case stands for its points: where a case
+// is expanded to its variants (check, golden update, the quick audit) its base is left out.
 #include <string>
 #include <vector>
 
+#include "tools/harness/case/sweep_points.hpp"
 #include "tools/harness/params/param_tree.hpp"
 
 namespace ttdyn::harness {
@@ -31,6 +34,7 @@ struct LoadedCase {
   std::string base_id;     // case.id without the variant
   std::string variant;     // the variant loaded ("" = the case as written)
   std::vector<std::string> variants;  // every variant the file declares, in file order
+  std::vector<SweepPoint> sweep;      // the points of its [sweep] (sweep_points.hpp), CASE@<point>
   std::string kind;        // case.kind: which runner builds it ("quarter-car", ...)
   std::string description;
   std::vector<std::string> tags;

@@ -1,5 +1,6 @@
 #include "tools/harness/run/post_processing.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -7,14 +8,16 @@
 #include "model/metrics/sperling.hpp"
 #include "model/metrics/wheel_rail_safety.hpp"
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/run/channel_glob.hpp"
 #include "tools/harness/run/run_output.hpp"
 
 namespace ttdyn::harness {
 namespace {
 
 struct SperlingRequest {
-  std::string key, channel, direction;
+  std::string key, channel, direction;  // channel: a name or a pattern (channel_glob.hpp)
   double window_s = 5.0, from = 0.0;
+  bool per_car = false;
 };
 
 std::vector<SperlingRequest> sperling_requests(const ParamTree& t) {
@@ -28,6 +31,7 @@ std::vector<SperlingRequest> sperling_requests(const ParamTree& t) {
     r.direction = t.text(k + ".direction", {"vertical", "lateral"});
     r.window_s = t.number_or(k + ".window_s", 5.0, Range::positive());
     r.from = t.number_or(k + ".from", 0.0, Range::non_negative());
+    r.per_car = t.flag_or(k + ".per_car", false);
     out.push_back(r);
   }
   return out;
@@ -61,6 +65,91 @@ std::string wheel_channel(const std::string& prefix, int wheelset, const char* s
   return fmt::format("{}.ws{}.{}.{}", prefix, wheelset, side, force);
 }
 
+// The safety requests with each prefix pattern ("car*") replaced by the prefixes it matches in
+// `table` (those with a channel <prefix>.ws1.L.P), in channel order; a plain prefix stays as it is.
+std::vector<SafetyRequest> resolved_safety(const ParamTree& tree, const system::ChannelTable& table) {
+  std::vector<SafetyRequest> out;
+  for (const auto& r : safety_requests(tree)) {
+    if (r.prefix.find('*') == std::string::npos) {
+      out.push_back(r);
+      continue;
+    }
+    const std::string pattern = wheel_channel(r.prefix, 1, "L", "P");
+    const std::string suffix = wheel_channel("", 1, "L", "P");  // ".ws1.L.P"
+    std::size_t found = 0;
+    for (const auto& c : table.channels)
+      if (glob_match(pattern, c.name) && c.name.size() > suffix.size()) {
+        SafetyRequest q = r;
+        q.prefix = c.name.substr(0, c.name.size() - suffix.size());
+        out.push_back(q);
+        ++found;
+      }
+    if (found == 0)
+      throw InputError(fmt::format("{}: no output channel matches '{}'", tree.where(r.key + ".prefix"),
+                                   pattern));
+  }
+  return out;
+}
+
+// The car of a channel name "carK.…" ("carK"), or "" when it belongs to none.
+std::string car_of(const std::string& name) {
+  if (name.rfind("car", 0) != 0) return {};
+  const auto dot = name.find('.');
+  if (dot == std::string::npos || dot == 3) return {};
+  for (std::size_t i = 3; i < dot; ++i)
+    if (name[i] < '0' || name[i] > '9') return {};
+  return name.substr(0, dot);
+}
+
+double sperling_of(const ParamTree& tree, const SperlingRequest& r, const system::ChannelTable& series,
+                   const std::string& channel) {
+  const auto& t = series.channels.at(0).values;
+  if (t.size() < 2) throw InputError(fmt::format("{}: record too short", tree.where(r.key + ".channel")));
+  const auto& a = series[channel].values;
+  std::vector<double> tail;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= r.from) tail.push_back(a[i]);
+  const auto dir = r.direction == "vertical" ? metrics::RideDirection::vertical
+                                             : metrics::RideDirection::lateral;
+  try {
+    return metrics::sperling_index(tail, t[1] - t[0], dir,
+                                   {r.window_s, metrics::SperlingMethod::spectral})
+        .W_max;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: {}: {}", tree.where(r.key + ".channel"), channel, e.what()));
+  }
+}
+
+// Sperling indices of one request: one per matching channel, or with per_car the largest of each
+// car's matching channels (both bogie ends, all windows).
+void add_sperling(const ParamTree& tree, const SperlingRequest& r, const system::ChannelTable& series,
+                  system::ChannelTable& metrics) {
+  std::vector<std::string> matches;
+  for (std::size_t i = 1; i < series.channels.size(); ++i)
+    if (glob_match(r.channel, series.channels[i].name)) matches.push_back(series.channels[i].name);
+  if (matches.empty())
+    throw InputError(fmt::format("{}: no output channel {} '{}'", tree.where(r.key + ".channel"),
+                                 r.channel.find('*') == std::string::npos ? "named" : "matches",
+                                 r.channel));
+  const std::string suffix = ".sperling_" + r.direction;
+  if (!r.per_car) {
+    for (const auto& m : matches) add_metric(metrics, m + suffix, "-", sperling_of(tree, r, series, m));
+    return;
+  }
+  std::vector<std::pair<std::string, double>> cars;  // in the order the cars first match
+  for (const auto& m : matches) {
+    const std::string car = car_of(m);
+    if (car.empty())
+      throw InputError(fmt::format("{}: per_car: channel '{}' belongs to no car (carK.…)",
+                                   tree.where(r.key + ".per_car"), m));
+    const double w = sperling_of(tree, r, series, m);
+    auto it = std::find_if(cars.begin(), cars.end(), [&](const auto& c) { return c.first == car; });
+    if (it == cars.end()) cars.emplace_back(car, w);
+    else it->second = std::max(it->second, w);
+  }
+  for (const auto& [car, w] : cars) add_metric(metrics, car + suffix, "-", w);
+}
+
 const std::vector<double>& channel_of(const ParamTree& tree, const std::string& key,
                                       const system::ChannelTable& series, const std::string& name) {
   if (!series.has(name))
@@ -71,7 +160,7 @@ const std::vector<double>& channel_of(const ParamTree& tree, const std::string& 
 }  // namespace
 
 FullRateMetrics::FullRateMetrics(const ParamTree& tree, const system::ChannelTable& layout) {
-  for (const auto& r : safety_requests(tree)) {
+  for (const auto& r : resolved_safety(tree, layout)) {
     Request q;
     q.from = r.from;
     for (int k = 1; k <= r.wheelsets; ++k)
@@ -112,28 +201,8 @@ void validate_post_processing(const ParamTree& tree) {
 void post_process(const ParamTree& tree, const system::ChannelTable& series,
                   const std::vector<metrics::SafetyMaxima>& full_rate_safety,
                   system::ChannelTable& metrics) {
-  for (const auto& r : sperling_requests(tree)) {
-    if (!series.has(r.channel))
-      throw InputError(fmt::format("{}: no output channel '{}'", tree.where(r.key + ".channel"),
-                                   r.channel));
-    const auto& t = series.channels.at(0).values;
-    const auto& a = series[r.channel].values;
-    std::vector<double> tail;
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] >= r.from) tail.push_back(a[i]);
-    if (t.size() < 2) throw InputError(fmt::format("{}: record too short", tree.where(r.key + ".channel")));
-    const double dt = t[1] - t[0];
-    const auto dir = r.direction == "vertical" ? metrics::RideDirection::vertical
-                                               : metrics::RideDirection::lateral;
-    metrics::SperlingResult res;
-    try {
-      res = metrics::sperling_index(tail, dt, dir, {r.window_s, metrics::SperlingMethod::spectral});
-    } catch (const std::invalid_argument& e) {
-      throw InputError(fmt::format("{}: {}", tree.where(r.key + ".channel"), e.what()));
-    }
-    add_metric(metrics, r.channel + ".sperling_" + r.direction, "-", res.W_max);
-  }
-  const auto safety = safety_requests(tree);
+  for (const auto& r : sperling_requests(tree)) add_sperling(tree, r, series, metrics);
+  const auto safety = resolved_safety(tree, series);
   if (full_rate_safety.size() != safety.size())
     throw std::logic_error("post_process: one full-rate maximum per safety request expected");
   for (std::size_t i = 0; i < safety.size(); ++i) {

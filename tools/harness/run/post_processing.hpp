@@ -3,15 +3,20 @@
 // that are computed from its output channels (model/metrics/), appended to metrics.csv.
 //
 //   [[metrics.sperling]]            # Sperling ride index (docs/model.md §9), maximum over windows
-//   channel = "body.az"             # an acceleration channel [m/s2] of series.csv
+//   channel = "body.az"             # an acceleration channel [m/s2] of series.csv, or a pattern
+//                                   # ("car*.body.floor*.ay", '*' as in output.channels)
 //   direction = "vertical"          # vertical | lateral
 //   window_s = 5.0                  # optional (GB/T 5599-2019; 18 as in GB 5599-85)
 //   from = 0.0                      # optional: evaluation starts at this time [s]
 //
-// Metric name: "<channel>.sperling_<direction>" (unit "-").
+//   per_car = false                 # optional: the largest index of each car's matching channels
+//
+// Metric name: "<channel>.sperling_<direction>" per matching channel (unit "-"); with per_car,
+// "carK.sperling_<direction>" per car (the maximum over both bogie ends and all windows).
 //
 //   [[metrics.safety]]              # derailment coefficient Q/P and wheel-load reduction ΔP/P̄
-//   prefix = "car1"                 # channels <prefix>.ws<k>.<L|R>.P and .Q, k = 1..wheelsets
+//   prefix = "car1"                 # channels <prefix>.ws<k>.<L|R>.P and .Q, k = 1..wheelsets;
+//                                   # a pattern ("car*") stands for every car of the run
 //   wheelsets = 4                   # optional
 //   cutoff_hz = 20.0                # optional zero-phase low-pass (docs/model.md §9: 20 Hz); 0 = none
 //   from = 0.0                      # optional: evaluation section starts at this time [s]

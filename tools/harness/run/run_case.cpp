@@ -16,6 +16,7 @@
 #include "tools/harness/io/output_error.hpp"
 #include "tools/harness/io/text_quoting.hpp"
 #include "tools/harness/run/case_kinds.hpp"
+#include "tools/harness/run/channel_glob.hpp"
 #include "tools/harness/run/post_processing.hpp"
 
 namespace ttdyn::harness {
@@ -52,30 +53,6 @@ std::string git_revision() {
 }
 
 namespace {
-
-// '*' matches any run of characters (including dots); everything else literally. Iterative with
-// one backtrack point (the last '*'), so a pattern from a case file costs O(|p|·|s|) at worst,
-// never the exponential time of the recursive form.
-bool glob_match(const char* p, const char* s) {
-  const char* star = nullptr;  // position after the last '*' seen in p
-  const char* resume = nullptr;  // where in s that '*' would next extend to
-  while (*s) {
-    if (*p == '*') {
-      star = ++p;
-      resume = s;
-    } else if (*p == *s) {
-      ++p;
-      ++s;
-    } else if (star) {
-      p = star;
-      s = ++resume;
-    } else {
-      return false;
-    }
-  }
-  while (*p == '*') ++p;
-  return *p == '\0';
-}
 
 // output.channels (optional): the channels of series.csv to keep, as glob patterns; the abscissa
 // is always kept. Applied after post-processing, which may use any channel.

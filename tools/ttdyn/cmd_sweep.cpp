@@ -1,0 +1,103 @@
+// ttdyn sweep run CASE [--jobs N] [--out DIR] [--set k=v]… [--scale k=f]… — runs the points of a
+// case's [sweep] (speeds, formations), each an ordinary run in its own folder, reusing the points
+// already complete, and writes <out>/<case-id>/sweep.csv (tools/harness/study/speed_sweep.hpp).
+// ttdyn sweep list CASE — the points and whether their folders are current.
+// Exit 0; 1 when a point failed (its log named); 2 on bad input; 128 + signal when stopped.
+#include <unistd.h>
+
+#include <climits>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "tools/harness/golden/check_case.hpp"
+#include "tools/harness/input_error.hpp"
+#include "tools/harness/io/interruption.hpp"
+#include "tools/harness/study/speed_sweep.hpp"
+#include "tools/ttdyn/case_options.hpp"
+#include "tools/ttdyn/command_registry.hpp"
+
+namespace {
+
+struct Options {
+  std::string case_file;
+  int jobs = 1;
+  std::string out = "reports/out/sweeps";
+  ttdyn::cli::OverrideOptions overrides;
+};
+
+// This program, to run the points (argv[0] need not be a path).
+std::string this_program() {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw ttdyn::harness::InputError("sweep: cannot find this program (/proc/self/exe)");
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+int run_command(const Options& o) {
+  namespace st = ttdyn::harness::study;
+  ttdyn::harness::install_interruption_handlers();
+  st::SweepOptions so;
+  so.case_path = ttdyn::harness::golden::resolve_case_path(o.case_file);
+  so.overrides = o.overrides.overrides();
+  so.out_root = o.out;
+  so.jobs = o.jobs;
+  so.program = this_program();
+  so.progress = &std::cerr;
+  const st::SweepRun r = st::run_sweep(so);
+  if (!r.complete()) {
+    std::cout << fmt::format("sweep {}: incomplete, no table written; failed points:\n", r.case_id);
+    for (const auto& p : r.points)
+      if (p.exit_code != 0)
+        std::cout << fmt::format("  {} (exit {}): {}\n", p.point.name, p.exit_code, p.log);
+    return ttdyn::cli::exit_check_failed;
+  }
+  std::size_t reused = 0;
+  for (const auto& p : r.points) reused += p.reused ? 1 : 0;
+  std::cout << fmt::format("sweep {}: {} points ({} reused); wrote {}\n", r.case_id,
+                           r.points.size(), reused, r.table);
+  return ttdyn::cli::exit_ok;
+}
+
+int list_command(const Options& o) {
+  namespace h = ttdyn::harness;
+  const std::string path = h::golden::resolve_case_path(o.case_file);
+  const h::LoadedCase base = h::load_case(path, o.overrides.overrides());
+  if (base.sweep.empty())
+    throw h::InputError(fmt::format("{}: the case declares no [sweep]", path));
+  const std::string folder = o.out + "/" + base.base_id;
+  for (const auto& p : base.sweep) {
+    const auto c = h::load_case(path + "@" + p.name, o.overrides.overrides());
+    std::cout << fmt::format("{}@{}\t{}\n", base.base_id, p.name,
+                             ttdyn::harness::study::point_is_current(c, folder + "/" + p.name)
+                                 ? "current"
+                                 : "to run");
+  }
+  return ttdyn::cli::exit_ok;
+}
+
+const bool registered = ttdyn::cli::register_command(
+    "sweep", "Speed sweeps: `sweep run CASE` runs a case's [sweep] points and merges their metrics",
+    [](CLI::App& sub) -> ttdyn::cli::Runner {
+      auto opt = std::make_shared<Options>();
+      sub.require_subcommand(1);
+      CLI::App* run = sub.add_subcommand(
+          "run", "run the points not yet current (each `ttdyn run CASE@point`), then write "
+                 "<out>/<case-id>/sweep.csv");
+      CLI::App* list = sub.add_subcommand("list", "the points of a case's sweep and their state");
+      for (CLI::App* s : {run, list}) {
+        s->add_option("case", opt->case_file, "case file (TOML) or case id")->required();
+        s->add_option("--out", opt->out, "sweeps folder (default reports/out/sweeps)");
+        opt->overrides.add_to(*s);
+      }
+      run->add_option("--jobs", opt->jobs, "points run at once, each its own process")
+          ->check(CLI::Range(1, 64));
+      return [opt, run, list]() -> int {
+        if (run->parsed()) return run_command(*opt);
+        if (list->parsed()) return list_command(*opt);
+        return ttdyn::cli::exit_bad_input;
+      };
+    });
+
+}  // namespace
