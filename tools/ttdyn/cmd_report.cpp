@@ -12,6 +12,7 @@
 #include "tools/harness/report/sensitivity_section.hpp"
 #include "tools/harness/report/track_figures.hpp"
 #include "tools/harness/report/v1_convergence.hpp"
+#include "tools/harness/report/v3_ride_comfort.hpp"
 #include "tools/harness/report/v1_track_comparison.hpp"
 #include "tools/harness/golden/check_case.hpp"
 #include "tools/harness/io/interruption.hpp"
@@ -62,6 +63,8 @@ const bool registered = ttdyn::cli::register_command(
           qo.extra.append(ttdyn::harness::report::v1_track_comparison_section(qo.out_dir, golden_root));
           throw_if_interrupted(stop);
           qo.extra.append(ttdyn::harness::report::v1_convergence_section(golden_root));
+          throw_if_interrupted(stop);
+          qo.extra.append(ttdyn::harness::report::v3_ride_comfort_section(qo.out_dir, golden_root));
           throw_if_interrupted(stop);
           qo.extra.append(ttdyn::harness::report::track_receptance_section(qo.out_dir));
           throw_if_interrupted(stop);
