@@ -43,6 +43,12 @@ ttdyn_bad_input_test(case_nan
 ttdyn_bad_input_test(case_inf
   MATCH "inf.toml:[0-9]+: run.speed_kmh: value must be finite"
   COMMAND run ${BI}/case/inf.toml --out @WORK@/out)
+ttdyn_bad_input_test(case_sweep_without_points
+  MATCH "sweep-empty.toml:[0-9]+: sweep.speeds_kmh: a sweep with no points"
+  COMMAND validate ${BI}/case/sweep-empty.toml)
+ttdyn_bad_input_test(case_sweep_repeated_speed
+  MATCH "sweep-repeated-speed.toml:[0-9]+: sweep.speeds_kmh: entry 3 repeats entry 1 \\(200\\)"
+  COMMAND sweep run ${BI}/case/sweep-repeated-speed.toml --out @WORK@/sweeps)
 ttdyn_bad_input_test(case_unknown_kind
   MATCH "unknown-kind.toml:[0-9]+: case.kind: unknown case kind 'quarter-carr'"
   COMMAND validate ${BI}/case/unknown-kind.toml)

@@ -54,7 +54,7 @@ const bool registered = ttdyn::cli::register_command(
             ov.push_back({ttdyn::harness::Override::Kind::set, "run.distance",
                           fmt::format("{}", opt->distance)});
           } else if (probe.tree.has("run.duration") && probe.tree.has("run.speed_kmh")) {
-            const double v = probe.tree.number("run.speed_kmh") / 3.6;
+            const double v = probe.tree.number("run.speed_kmh", ttdyn::harness::Range::positive()) / 3.6;
             ov.push_back({ttdyn::harness::Override::Kind::set, "run.duration",
                           fmt::format("{}", opt->distance / v)});
           } else {

@@ -8,6 +8,7 @@
 #include "reference/analytic/quarter_car_transfer.hpp"
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/run/run_case.hpp"
+#include "suites/support/read_back.hpp"
 
 namespace {
 
@@ -17,15 +18,18 @@ struct H0Expected {
   double sprung, unsprung, force;
 };
 
+double value(const LoadedCase& c, const char* key) {
+  return c.tree.number(key, ttdyn::test::kReadBack);
+}
+
 H0Expected closed_form(const LoadedCase& c) {
-  const auto& t = c.tree;
-  const double v = t.number("run.speed_kmh") / 3.6;
-  const double omega = 2.0 * M_PI * v / t.number("irregularity.wavelength");
-  const double A = std::abs(t.number("irregularity.amplitude"));
+  const double v = value(c, "run.speed_kmh") / 3.6;
+  const double omega = 2.0 * M_PI * v / value(c, "irregularity.wavelength");
+  const double A = std::abs(value(c, "irregularity.amplitude"));
   const auto r = ttdyn::reference::quarter_car_transfer(
-      t.number("quarter_car.sprung_mass"), t.number("quarter_car.unsprung_mass"),
-      t.number("quarter_car.suspension_stiffness"), t.number("quarter_car.suspension_damping"),
-      t.number("quarter_car.contact_stiffness"), t.number("quarter_car.contact_damping"), omega);
+      value(c, "quarter_car.sprung_mass"), value(c, "quarter_car.unsprung_mass"),
+      value(c, "quarter_car.suspension_stiffness"), value(c, "quarter_car.suspension_damping"),
+      value(c, "quarter_car.contact_stiffness"), value(c, "quarter_car.contact_damping"), omega);
   return {A * std::abs(r.sprung), A * std::abs(r.unsprung), A * std::abs(r.contact_force)};
 }
 
@@ -49,8 +53,8 @@ TEST(H0QuarterCar, SteadyStateAmplitudesMatchTheTransferFunction) {
 TEST(H0QuarterCar, StaticContactLoadIsTheWeight) {
   const auto c = load_case(std::string(TTDYN_SOURCE_DIR) + "/suites/cases/H0-quarter-car.toml");
   const auto run = run_case(c);
-  const double w = (c.tree.number("quarter_car.sprung_mass") +
-                    c.tree.number("quarter_car.unsprung_mass")) * c.tree.number("quarter_car.gravity");
+  const double w = (value(c, "quarter_car.sprung_mass") + value(c, "quarter_car.unsprung_mass")) *
+                   value(c, "quarter_car.gravity");
   EXPECT_DOUBLE_EQ(metric(run, "contact.P.static"), w);
   // The mean contact load over the steady state equals the weight (a sine has zero mean): 0.1 %.
   const auto& t = run.series["t"].values;

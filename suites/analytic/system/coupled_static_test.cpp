@@ -11,6 +11,7 @@
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/params/track_params.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
+#include "suites/support/read_back.hpp"
 
 namespace {
 
@@ -74,11 +75,12 @@ TEST(CoupledStatic, RailDeflectionUnderTheWheelsMatchesTheTrackAlone) {
   auto c = harness::load_case(kCase);
   const track::TrackParameters p = harness::load_track_parameters(c.tree);
   track::TrackDiscretization d;
-  d.window_length = c.tree.number("track.window_length");
-  d.modes_lateral = static_cast<int>(c.tree.integer("track.modes_lateral"));
-  d.modes_vertical = static_cast<int>(c.tree.integer("track.modes_vertical"));
-  d.modes_torsion = static_cast<int>(c.tree.integer("track.modes_torsion"));
-  d.sleeper_modes = static_cast<int>(c.tree.integer("track.sleeper_modes"));
+  d.window_length = c.tree.number("track.window_length", ttdyn::test::kReadBack);
+  d.modes_lateral = static_cast<int>(c.tree.integer("track.modes_lateral", ttdyn::test::kReadBack));
+  d.modes_vertical =
+      static_cast<int>(c.tree.integer("track.modes_vertical", ttdyn::test::kReadBack));
+  d.modes_torsion = static_cast<int>(c.tree.integer("track.modes_torsion", ttdyn::test::kReadBack));
+  d.sleeper_modes = static_cast<int>(c.tree.integer("track.sleeper_modes", ttdyn::test::kReadBack));
   track::FlexibleTrackOptions o;
   o.speed = st.s->speed;
   track::FlexibleTrack alone(p, d, o);

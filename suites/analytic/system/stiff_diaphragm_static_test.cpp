@@ -15,6 +15,7 @@
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/params/param_tree.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
+#include "suites/support/read_back.hpp"
 
 namespace {
 
@@ -33,13 +34,15 @@ double weight_from_parameter_file(int cars) {
   const auto p = harness::ParamTree::from_file(std::string(TTDYN_SOURCE_DIR) +
                                                "/reference/data/params/crh380a.toml");
   const double car_mass =
-      p.number("carbody.mass") + 2.0 * p.number("bogie.mass") + 4.0 * p.number("wheelset.mass");
+      p.number("carbody.mass", ttdyn::test::kReadBack) +
+      2.0 * p.number("bogie.mass", ttdyn::test::kReadBack) +
+      4.0 * p.number("wheelset.mass", ttdyn::test::kReadBack);
   return cars * car_mass * kGravity;
 }
 
 void scale_key(harness::LoadedCase& c, const std::string& key, double factor) {
   char v[64];
-  std::snprintf(v, sizeof v, "%.17g", c.tree.number(key) * factor);
+  std::snprintf(v, sizeof v, "%.17g", c.tree.number(key, ttdyn::test::kReadBack) * factor);
   c.tree.set(key, v);
 }
 

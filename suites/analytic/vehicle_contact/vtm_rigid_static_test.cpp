@@ -4,6 +4,7 @@
 
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
+#include "suites/support/read_back.hpp"
 
 namespace {
 
@@ -13,8 +14,9 @@ TEST(VtmRigidStatic, WheelLoadsSumToTheWeightAndEachIsP0) {
   const auto c = load_case(std::string(TTDYN_SOURCE_DIR) + "/suites/cases/VTM-rigid-tangent-quick.toml");
   const auto r = static_vehicle_case(c);
   // P0 = (Mc + 2Mb + 4Mw)·g/8 from the parameter set (≈ 64.7 kN, docs/model.md §4.1).
-  const double mc = c.tree.number("vehicle.carbody.mass"), mb = c.tree.number("vehicle.bogie.mass"),
-               mw = c.tree.number("vehicle.wheelset.mass");
+  const auto mass = [&](const char* key) { return c.tree.number(key, ttdyn::test::kReadBack); };
+  const double mc = mass("vehicle.carbody.mass"), mb = mass("vehicle.bogie.mass"),
+               mw = mass("vehicle.wheelset.mass");
   const double g = 9.81;  // VehicleParameters::gravity default (the set has no gravity key)
   const double weight = (mc + 2 * mb + 4 * mw) * g;
   EXPECT_NEAR(r.total_weight / weight, 1.0, 1e-12);

@@ -6,6 +6,7 @@
 
 #include "model/excitation/track_spectra.hpp"
 #include "tools/harness/params/param_tree.hpp"
+#include "suites/support/read_back.hpp"
 
 namespace ex = ttdyn::excitation;
 using ttdyn::harness::ParamTree;
@@ -15,20 +16,20 @@ TEST(SpectraData, CodeMatchesTheProvenanceFile) {
   const ex::ChineseHsrSpectrum cn;
   for (ex::Component c : ex::all_components) {
     const std::string p = std::string("chinese_hsr.") + ex::component_name(c);
-    EXPECT_EQ(t.numbers(p + ".breaks"), cn.law(c).breaks) << p;
-    EXPECT_EQ(t.numbers(p + ".A"), cn.law(c).A) << p;
-    EXPECT_EQ(t.numbers(p + ".k"), cn.law(c).k) << p;
+    EXPECT_EQ(t.numbers(p + ".breaks", ttdyn::test::kReadBack), cn.law(c).breaks) << p;
+    EXPECT_EQ(t.numbers(p + ".A", ttdyn::test::kReadBack), cn.law(c).A) << p;
+    EXPECT_EQ(t.numbers(p + ".k", ttdyn::test::kReadBack), cn.law(c).k) << p;
   }
   for (const auto& [key, k] : {std::pair{"low_disturbance", ex::GermanSpectrumCoefficients::low_disturbance()},
                                std::pair{"high_disturbance", ex::GermanSpectrumCoefficients::high_disturbance()}}) {
     const std::string p = std::string("german.") + key;
-    EXPECT_EQ(t.number(p + ".A_v"), k.A_v) << p;
-    EXPECT_EQ(t.number(p + ".A_a"), k.A_a) << p;
-    EXPECT_EQ(t.number(p + ".A_g"), k.A_g) << p;
-    EXPECT_EQ(t.number("german.omega_c"), k.omega_c);
-    EXPECT_EQ(t.number("german.omega_r"), k.omega_r);
-    EXPECT_EQ(t.number("german.omega_s"), k.omega_s);
-    EXPECT_EQ(t.number("german.b"), k.b);
+    EXPECT_EQ(t.number(p + ".A_v", ttdyn::test::kReadBack), k.A_v) << p;
+    EXPECT_EQ(t.number(p + ".A_a", ttdyn::test::kReadBack), k.A_a) << p;
+    EXPECT_EQ(t.number(p + ".A_g", ttdyn::test::kReadBack), k.A_g) << p;
+    EXPECT_EQ(t.number("german.omega_c", ttdyn::test::kReadBack), k.omega_c);
+    EXPECT_EQ(t.number("german.omega_r", ttdyn::test::kReadBack), k.omega_r);
+    EXPECT_EQ(t.number("german.omega_s", ttdyn::test::kReadBack), k.omega_s);
+    EXPECT_EQ(t.number("german.b", ttdyn::test::kReadBack), k.b);
   }
   t.require_all_used();  // no coefficient in the file that the code does not carry
 }

@@ -8,6 +8,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/run/run_case.hpp"
 #include "suites/support/scratch_folder.hpp"
+#include "suites/support/read_back.hpp"
 
 namespace {
 
@@ -51,7 +52,7 @@ TEST(CaseFile, H0ResolvesWithItsParameterSetAndSources) {
   EXPECT_EQ(c.id, "H0-quarter-car");
   EXPECT_EQ(c.kind, "quarter-car");
   EXPECT_EQ(c.tags, (std::vector<std::string>{"quick", "harness"}));
-  EXPECT_DOUBLE_EQ(c.tree.number("quarter_car.sprung_mass"), 5105.0);
+  EXPECT_DOUBLE_EQ(c.tree.number("quarter_car.sprung_mass", ttdyn::test::kReadBack), 5105.0);
   const auto& e = c.tree.entries().at("quarter_car.sprung_mass");
   EXPECT_NE(e.file.find("reference/data/params/quarter-car-h0.toml"), std::string::npos);
   EXPECT_GT(e.line, 0);
@@ -62,8 +63,9 @@ TEST(CaseFile, H0ResolvesWithItsParameterSetAndSources) {
 TEST(CaseFile, SetAndScaleOverrideByPath) {
   const auto c = load_case(h0, {{Override::Kind::scale, "quarter_car.contact_stiffness", "1.01"},
                                 {Override::Kind::set, "run.speed_kmh", "250"}});
-  EXPECT_DOUBLE_EQ(c.tree.number("quarter_car.contact_stiffness"), 1.37e9 * 1.01);
-  EXPECT_DOUBLE_EQ(c.tree.number("run.speed_kmh"), 250.0);
+  EXPECT_DOUBLE_EQ(c.tree.number("quarter_car.contact_stiffness", ttdyn::test::kReadBack),
+                   1.37e9 * 1.01);
+  EXPECT_DOUBLE_EQ(c.tree.number("run.speed_kmh", ttdyn::test::kReadBack), 250.0);
   EXPECT_NE(c.params_hash, load_case(h0).params_hash);
   EXPECT_EQ(c.case_hash, load_case(h0).case_hash);
 }
@@ -145,7 +147,7 @@ TEST(CaseVariant, DeclaredVariantsAreListedInFileOrderAndNeverReachTheTree) {
   EXPECT_EQ(c.id, "H0-quarter-car");
   EXPECT_TRUE(c.variant.empty());
   EXPECT_TRUE(c.tree.keys_under("variants").empty());
-  EXPECT_DOUBLE_EQ(c.tree.number("run.speed_kmh"), 300.0);
+  EXPECT_DOUBLE_EQ(c.tree.number("run.speed_kmh", ttdyn::test::kReadBack), 300.0);
   EXPECT_NO_THROW(validate_case(c));  // every key read: the variant tables are not "unknown"
   EXPECT_EQ(expand_variants(p), (std::vector<std::string>{p, p + "@slow", p + "@stiff"}));
   EXPECT_EQ(expand_variants(p + "@stiff"), (std::vector<std::string>{p + "@stiff"}));
@@ -158,8 +160,8 @@ TEST(CaseVariant, VariantAppliesItsSettingsWithTheVariantsLineAndItsOwnId) {
   EXPECT_EQ(c.id, "H0-quarter-car@stiff");
   EXPECT_EQ(c.base_id, "H0-quarter-car");
   EXPECT_EQ(c.variant, "stiff");
-  EXPECT_DOUBLE_EQ(c.tree.number("quarter_car.contact_stiffness"), 2.0e9);
-  EXPECT_DOUBLE_EQ(c.tree.number("run.dt"), 5e-5);
+  EXPECT_DOUBLE_EQ(c.tree.number("quarter_car.contact_stiffness", ttdyn::test::kReadBack), 2.0e9);
+  EXPECT_DOUBLE_EQ(c.tree.number("run.dt", ttdyn::test::kReadBack), 5e-5);
   const auto& e = c.tree.entries().at("run.dt");
   EXPECT_NE(e.file.find("with_variants.toml"), std::string::npos);
   EXPECT_GT(e.line, 20);  // the variant's `set` line, after the run table
@@ -167,7 +169,7 @@ TEST(CaseVariant, VariantAppliesItsSettingsWithTheVariantsLineAndItsOwnId) {
   EXPECT_NE(c.params_hash, base.params_hash);
   // CLI overrides come after the variant's.
   const auto o = load_case(p + "@slow", {{Override::Kind::set, "run.speed_kmh", "200"}});
-  EXPECT_DOUBLE_EQ(o.tree.number("run.speed_kmh"), 200.0);
+  EXPECT_DOUBLE_EQ(o.tree.number("run.speed_kmh", ttdyn::test::kReadBack), 200.0);
   EXPECT_NE(load_case(p + "@slow").description.find("250 km/h"), std::string::npos);
 }
 

@@ -5,6 +5,7 @@
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/params/intercar_params.hpp"
+#include "suites/support/read_back.hpp"
 
 namespace {
 
@@ -36,12 +37,22 @@ TEST(ParamSets, IntercarValueOutOfRangeIsRefusedByName) {
   EXPECT_THROW((void)load_intercar_parameters(tree2), InputError);
 }
 
+// Every numeric read states its key's range (issue 18: "every numeric key needs a range that says
+// why"): a read without one does not compile.
+template <class Tree>
+concept ReadsANumberWithoutARange =
+    requires(const Tree& t, const std::string& k) { t.number(k); } ||
+    requires(const Tree& t, const std::string& k) { t.number_or(k, 0.0); } ||
+    requires(const Tree& t, const std::string& k) { t.integer(k); } ||
+    requires(const Tree& t, const std::string& k) { t.numbers(k); };
+static_assert(!ReadsANumberWithoutARange<ttdyn::harness::ParamTree>);
+
 TEST(ParamTree, ScaleMultipliesAndSetKeepsKinds) {
   auto t = ParamTree::from_string("a = 2.0\nb = [1.0, 2.0]\nc = \"x\"\n", "mem");
   t.scale("a", 1.5);
   t.scale("b", 2.0);
-  EXPECT_DOUBLE_EQ(t.number("a"), 3.0);
-  EXPECT_EQ(t.numbers("b"), (std::vector<double>{2.0, 4.0}));
+  EXPECT_DOUBLE_EQ(t.number("a", ttdyn::test::kReadBack), 3.0);
+  EXPECT_EQ(t.numbers("b", ttdyn::test::kReadBack), (std::vector<double>{2.0, 4.0}));
   EXPECT_THROW(t.scale("c", 2.0), InputError);
   EXPECT_THROW(t.set("c", "3.0"), InputError);
   t.set("c", "y");
@@ -54,7 +65,7 @@ TEST(ParamTree, ArraysOfTablesFlattenToIndexedPaths) {
       "[[line.segment]]\nkind = \"circle\"\nradius = 600.0\n", "mem");
   EXPECT_EQ(t.count_elements("line.segment"), 2u);
   EXPECT_EQ(t.text("line.segment.0.kind"), "tangent");
-  EXPECT_DOUBLE_EQ(t.number("line.segment.1.radius"), 600.0);
+  EXPECT_DOUBLE_EQ(t.number("line.segment.1.radius", ttdyn::test::kReadBack), 600.0);
   EXPECT_EQ(t.where("line.segment.1.radius"), "mem:6: line.segment.1.radius");
 }
 

@@ -80,7 +80,7 @@ std::vector<std::string> code_paths(const LoadedCase& c) {
   std::vector<std::string> p{"kind=" + c.kind};
   if (c.kind == "vehicle") {
     p.push_back("track=" + t.text_or("track.model", "rigid"));
-    const bool train = t.has("formation.cars") && t.integer("formation.cars") > 1;
+    const bool train = t.has("formation.cars") && t.integer("formation.cars", Range::positive()) > 1;
     p.push_back(train ? "formation=train" : "formation=one car");
   }
   if (t.has("irregularity.kind")) p.push_back("irregularity=" + t.text("irregularity.kind"));

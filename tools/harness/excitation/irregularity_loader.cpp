@@ -47,7 +47,7 @@ std::unique_ptr<ex::Irregularity> load_irregularity(const ParamTree& t, const st
     if (kind == "none") return std::make_unique<ex::NoIrregularity>();
     if (kind == "periodic-sine") {
       const ex::HarmonicIrregularity h(t.number(key("wavelength"), Range::positive()),
-                                       t.number(key("amplitude"), Range::any()));
+                                       t.number(key("amplitude"), Range::irregularity_amplitude()));
       return std::make_unique<ex::PeriodicSineIrregularity>(h, direction(t, key("direction")));
     }
     if (kind == "sine-defect" || kind == "versine-defect") {
@@ -55,8 +55,8 @@ std::unique_ptr<ex::Irregularity> load_irregularity(const ParamTree& t, const st
       p.shape = kind == "sine-defect" ? ex::DefectShape::sine : ex::DefectShape::versine;
       p.direction = direction(t, key("direction"));
       p.wavelength = t.number(key("wavelength"), Range::positive());
-      p.amplitude = t.number(key("amplitude"), Range::any());
-      p.start = t.number(key("start"), Range::any());
+      p.amplitude = t.number(key("amplitude"), Range::irregularity_amplitude());
+      p.start = t.number(key("start"), Range::along_line());
       return std::make_unique<ex::LocalDefect>(p);
     }
     if (kind == "random") {

@@ -35,7 +35,16 @@ struct Range {
   static Range between(double lo, double hi, const char* why) {
     return {lo, hi, false, false, why};
   }
-  static Range any() { return {}; }
+  // A chainage or position along the line [m] (signed: a line may start before 0).
+  static Range along_line() {
+    return between(-1.0e7, 1.0e7, "a position along the line within 10 000 km of its origin");
+  }
+  // A signed irregularity amplitude [m] (+ = a dip, or toward the right).
+  static Range irregularity_amplitude() {
+    return between(-0.1, 0.1,
+                   "a defect beyond 100 mm derails any vehicle; the largest isolated defects of "
+                   "EN 13848-5's limits are about 30 mm");
+  }
 };
 
 class ParamTree {
@@ -62,17 +71,17 @@ class ParamTree {
 
   // Typed reads. Each marks the key used; a missing key, wrong type or out-of-range value throws
   // InputError naming file:line and the key.
-  double number(const std::string& key, Range r = Range::any()) const;
-  double number_or(const std::string& key, double fallback, Range r = Range::any()) const;
-  std::int64_t integer(const std::string& key, Range r = Range::any()) const;
-  std::int64_t integer_or(const std::string& key, std::int64_t fallback,
-                          Range r = Range::any()) const;
+  // Every numeric read states the key's valid range (a range is part of the key's declaration).
+  double number(const std::string& key, Range r) const;
+  double number_or(const std::string& key, double fallback, Range r) const;
+  std::int64_t integer(const std::string& key, Range r) const;
+  std::int64_t integer_or(const std::string& key, std::int64_t fallback, Range r) const;
   bool flag(const std::string& key) const;
   bool flag_or(const std::string& key, bool fallback) const;
   std::string text(const std::string& key, const std::vector<std::string>& choices = {}) const;
   std::string text_or(const std::string& key, const std::string& fallback,
                       const std::vector<std::string>& choices = {}) const;
-  std::vector<double> numbers(const std::string& key, Range r = Range::any()) const;
+  std::vector<double> numbers(const std::string& key, Range r) const;
   std::vector<std::string> texts(const std::string& key) const;
 
   // --set key=value: value is parsed as a TOML value (bare words become strings); the key must

@@ -17,7 +17,7 @@ namespace {
 constexpr double kChainageTolerance = 1e-6;
 
 void check_start(const ParamTree& t, const std::string& key, double expected, std::size_t i) {
-  const double s = t.number(key);
+  const double s = t.number(key, Range::along_line());
   if (std::abs(s - expected) <= kChainageTolerance) return;
   if (i == 0)
     throw InputError(fmt::format("{}: segment 0 starts at {} m but the line starts at line.start = "
@@ -39,12 +39,13 @@ void check_line_segments(const ParamTree& t) {
   for (std::size_t i = 1; i < n; ++i) {
     const std::string k = fmt::format("line.segment.{}.start", i);
     const std::string prev = fmt::format("line.segment.{}.start", i - 1);
-    if (t.has(k) && t.has(prev) && t.number(k) < t.number(prev))
+    if (t.has(k) && t.has(prev) && t.number(k, Range::along_line()) < t.number(prev, Range::along_line()))
       throw InputError(fmt::format("{}: segment {} starts at {} m, before segment {} (at {} m): "
                                    "segments must be listed rear to front",
-                                   t.where(k), i, t.number(k), i - 1, t.number(prev)));
+                                   t.where(k), i, t.number(k, Range::along_line()), i - 1,
+                                   t.number(prev, Range::along_line())));
   }
-  double end = t.number_or("line.start", 0.0);
+  double end = t.number_or("line.start", 0.0, Range::along_line());
   for (std::size_t i = 0; i < n; ++i) {
     const std::string k = fmt::format("line.segment.{}", i);
     const std::string kind = t.text(k + ".kind", {"tangent", "transition", "circle"});

@@ -57,7 +57,7 @@ QuarterCarSetup read_setup(const LoadedCase& c) {
   s.params = load_quarter_car(t);
   t.text("irregularity.kind", {"periodic-sine"});
   s.irr = excitation::HarmonicIrregularity(t.number("irregularity.wavelength", Range::positive()),
-                                           t.number("irregularity.amplitude", Range::any()));
+                                           t.number("irregularity.amplitude", Range::irregularity_amplitude()));
   s.speed = t.number("run.speed_kmh", Range::positive()) / 3.6;
   s.duration = t.number("run.duration", Range::positive());
   s.dt = t.number("run.dt", Range::positive());

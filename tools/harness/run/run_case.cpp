@@ -118,7 +118,7 @@ RunOutput interrupted_without_rows(const LoadedCase& c, const Interrupted& e) {
     return out;
   }
   i.steps = e.step();
-  i.dt = c.tree.has("run.dt") ? c.tree.number("run.dt") : 0.0;
+  i.dt = c.tree.has("run.dt") ? c.tree.number("run.dt", Range::positive()) : 0.0;
   i.simulated_s = static_cast<double>(e.step()) * i.dt;
   i.stopped = fmt::format("{} (step {} of {}; this runner keeps no rows of an interrupted run)",
                           interruption_reason(e.signal(), i.simulated_s), e.step(), e.total_steps());

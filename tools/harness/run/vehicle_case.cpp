@@ -61,7 +61,7 @@ track::Alignment load_line(const ParamTree& t) {
   const auto ramp = t.text_or("line.ramp", "half-cosine", {"half-cosine", "linear"}) == "linear"
                         ? track::RampShape::linear
                         : track::RampShape::half_cosine;
-  const double start = t.number_or("line.start", 0.0);
+  const double start = t.number_or("line.start", 0.0, Range::along_line());
   try {
     return segs.empty() ? track::Alignment() : track::Alignment(segs, ramp, start);
   } catch (const std::invalid_argument& e) {
@@ -118,7 +118,7 @@ std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
                                               "a multiple of the static wheel load, above 1"});
   s->runaway.max_penetration = t.number_or(
       "run.runaway_penetration", system::RunAwayBounds::kDefaultPenetration, Range::positive());
-  s->s0 = t.number_or("run.start", 0.0);
+  s->s0 = t.number_or("run.start", 0.0, Range::along_line());
   s->rate = t.number("output.rate_hz", Range::positive());
   s->floor_height = t.number("output.floor_height", Range::positive());
   // Formation (issue 5): formation.cars identical cars of the `vehicle` set, joined by the
