@@ -34,23 +34,34 @@ double metric(const harness::RunOutput& r, const std::string& name) {
   return r.metrics[name].values.at(0);
 }
 
-class OutputRate : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    slow_ = new harness::RunOutput(run_at(1000.0));
-    fast_ = new harness::RunOutput(run_at(10000.0));
-  }
-  static void TearDownTestSuite() {
-    delete slow_;
-    delete fast_;
-  }
-  static harness::RunOutput* slow_;
-  static harness::RunOutput* fast_;
+// One test for the three checks: CTest runs each TEST in its own process, and the two runs are
+// what costs (≈ 30 s).
+struct Runs {
+  const harness::RunOutput* slow_;
+  const harness::RunOutput* fast_;
+  void wheel_force_extremes() const;
+  void safety_maxima() const;
+  void floor_sperling() const;
 };
-harness::RunOutput* OutputRate::slow_ = nullptr;
-harness::RunOutput* OutputRate::fast_ = nullptr;
 
-TEST_F(OutputRate, LowPassedWheelForceExtremesAgreeAt1And10kHz) {
+TEST(OutputRate, DerivedQuantitiesAgreeAt1And10kHz) {
+  const harness::RunOutput slow = run_at(1000.0), fast = run_at(10000.0);
+  const Runs r{&slow, &fast};
+  {
+    SCOPED_TRACE("30 Hz low-passed wheel-force extremes");
+    r.wheel_force_extremes();
+  }
+  {
+    SCOPED_TRACE("Q/P and dP/P maxima");
+    r.safety_maxima();
+  }
+  {
+    SCOPED_TRACE("floor Sperling indices");
+    r.floor_sperling();
+  }
+}
+
+void Runs::wheel_force_extremes() const {
   for (const char* force : {"P", "Q"})
     for (int ws = 1; ws <= 4; ++ws)
       for (const char* side : {"L", "R"}) {
@@ -62,7 +73,7 @@ TEST_F(OutputRate, LowPassedWheelForceExtremesAgreeAt1And10kHz) {
       }
 }
 
-TEST_F(OutputRate, SafetyMaximaAgreeAndTheUnfilteredOnesAreTheSolverSteps) {
+void Runs::safety_maxima() const {
   const double qp_slow = metric(*slow_, "car1.Q_over_P_max");
   const double qp_fast = metric(*fast_, "car1.Q_over_P_max");
   EXPECT_NEAR(qp_slow / qp_fast, 1.0, kAgreement) << "1 kHz " << qp_slow << ", 10 kHz " << qp_fast;
@@ -88,13 +99,13 @@ TEST_F(OutputRate, SafetyMaximaAgreeAndTheUnfilteredOnesAreTheSolverSteps) {
   EXPECT_GE(metric(*slow_, "car1.dP_over_P_max_unfiltered"), rows.unfiltered.dp_over_p.value);
 }
 
-TEST_F(OutputRate, FloorSperlingIndexAgreesAt1And10kHz) {
+void Runs::floor_sperling() const {
   // One 1 s window after the run-in (the record is 2.04 s): a check of the recording, not a ride
   // judgement (GB/T 5599 uses 5 s windows).
   for (const char* ch : {"car1.body.floor1.az", "car1.body.floor2.az"}) {
     double w[2];
     int i = 0;
-    for (const auto* r : {slow_, fast_}) {
+    for (const harness::RunOutput* r : {slow_, fast_}) {
       const auto& t = r->series.channels.at(0).values;
       const auto& a = r->series[ch].values;
       std::vector<double> tail;
