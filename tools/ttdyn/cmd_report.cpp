@@ -60,11 +60,11 @@ const bool registered = ttdyn::cli::register_command(
           const std::string golden_root =
               opt->golden.empty() ? ttdyn::harness::golden::default_golden_root() : opt->golden;
           const std::string stop = "during the report's model figures; index.html not written";
-          qo.extra.append(ttdyn::harness::report::v1_track_comparison_section(qo.out_dir, golden_root));
+          qo.extra.append(ttdyn::harness::report::v1_track_comparison_section(qo.out_dir, {golden_root}));
           throw_if_interrupted(stop);
-          qo.extra.append(ttdyn::harness::report::v1_convergence_section(golden_root));
+          qo.extra.append(ttdyn::harness::report::v1_convergence_section({golden_root}));
           throw_if_interrupted(stop);
-          qo.extra.append(ttdyn::harness::report::v3_ride_comfort_section(qo.out_dir, golden_root));
+          qo.extra.append(ttdyn::harness::report::v3_ride_comfort_section(qo.out_dir, {golden_root}));
           throw_if_interrupted(stop);
           qo.extra.append(ttdyn::harness::report::track_receptance_section(qo.out_dir));
           throw_if_interrupted(stop);

@@ -36,12 +36,12 @@ cmp "$T1" "$T2" || fail "the table changed when every point was reused"
 
 rm "$WORK/two/$ID/v250/run.toml"
 sweep "$WORK/one-missing.log" --out "$WORK/two" --jobs 2
-expect_match "$WORK/one-missing.log" '4 points, 3 reused, 1 to run' "an incomplete point"
+expect_match "$WORK/one-missing.log" '4 cases, 3 reused, 1 to run' "an incomplete point"
 expect_match "$WORK/one-missing.log" '\[4/4\] v250 done' "an incomplete point"
 cmp "$T1" "$T2" || fail "the table changed when one point was rerun"
 
 sweep "$WORK/other.log" --out "$WORK/two" --jobs 2 --set run.duration=9
-expect_match "$WORK/other.log" '4 points, 0 reused, 4 to run' "other parameters"
+expect_match "$WORK/other.log" '4 cases, 0 reused, 4 to run' "other parameters"
 
 # Interruption: points of ≈ 1.7 s (10⁷ steps of 1e-4 s) in a release build.
 OUT=$WORK/stopped LOG=$WORK/stopped.log
@@ -67,6 +67,6 @@ expect_match "$OUT/$ID/v250/run.toml" '^complete = false$' "the interrupted poin
 [ ! -e "$OUT/$ID/sweep.csv" ] || fail "an interrupted sweep wrote its table"
 no_temporaries "$WORK"
 sweep "$WORK/resumed.log" --out "$OUT" --jobs 2 --set run.duration=1000 output.rate_hz=20
-expect_match "$WORK/resumed.log" '4 points, 1 reused, 3 to run' "the resumed sweep"
+expect_match "$WORK/resumed.log" '4 cases, 1 reused, 3 to run' "the resumed sweep"
 [ -e "$OUT/$ID/sweep.csv" ] || fail "the resumed sweep wrote no table"
 echo "sweep: ok"

@@ -39,7 +39,8 @@ ttdyn::harness::report::Report section_with(const Indices& v300, const Indices& 
   write_point(root, "v400-c1", v400, 1);
   write_point(root, "v300-c8", v300, 8);
   write_point(root, "v400-c8", v400, 8);
-  return v3_ride_comfort_section(ttdyn::test::empty_scratch_folder("out").string(), root.string());
+  return v3_ride_comfort_section(ttdyn::test::empty_scratch_folder("out").string(),
+                                 {root.string()});
 }
 
 TEST(V3RideComfort, ThePapersOwnNumbersSatisfyEveryClaim) {

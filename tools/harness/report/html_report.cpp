@@ -64,10 +64,10 @@ std::string report_html(const Report& r, const std::string& out_dir) {
   for (const auto& l : r.header_lines) h += fmt::format("<p>{}</p>\n", e(l));
 
   const std::size_t failed = r.failures();
-  h += fmt::format("<h2 id=\"checks\">Checks</h2>\n<p>{} checks, {} passed, {} failed: {}</p>\n",
-                   r.checks.size(), r.checks.size() - failed, failed,
-                   verdict(failed == 0, "ALL PASS", "FAILURES"));
-  if (!r.checks.empty()) {
+  if (!r.checks.empty()) {  // a page of results without checks (`ttdyn paper`) has no verdict
+    h += fmt::format("<h2 id=\"checks\">Checks</h2>\n<p>{} checks, {} passed, {} failed: {}</p>\n",
+                     r.checks.size(), r.checks.size() - failed, failed,
+                     verdict(failed == 0, "ALL PASS", "FAILURES"));
     h += "<table>\n<tr><th>case</th><th>check</th><th>norm</th><th>value</th><th>tolerance</th>"
          "<th>result</th><th>message</th></tr>\n";
     for (const auto& c : r.checks)

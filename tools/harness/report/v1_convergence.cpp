@@ -11,14 +11,15 @@
 namespace ttdyn::harness::report {
 namespace fs = std::filesystem;
 
-Report v1_convergence_section(const std::string& golden_root) {
+Report v1_convergence_section(const SeriesSource& source) {
   Report r;
+  const std::string& golden_root = source.root;
   ClaimsTable table;
   table.title = "V1 convergence: time step and rail modes (full cases, 420 m window)";
   table.source = fmt::format(
-      "peaks of the golden series of V1v-full / V1l-full against their @dt-half (0.7e−5 s) and "
+      "peaks of the {} series of V1v-full / V1l-full against their @dt-half (0.7e−5 s) and "
       "@modes-2000 variants; converged when the peak moves by at most {:g} %",
-      100.0 * kConvergedPeakChange);
+      source.name, 100.0 * kConvergedPeakChange);
   struct Refinement {
     std::string variant, what;
   };
@@ -28,8 +29,8 @@ Report v1_convergence_section(const std::string& golden_root) {
     const std::string base = vertical ? "V1v-full" : "V1l-full";
     const fs::path ref = fs::path(golden_root) / base / "series.csv";
     if (!fs::exists(ref)) {
-      r.notes.push_back(fmt::format("V1 convergence: golden/{} absent (`ttdyn golden update {}`)",
-                                    base, base));
+      r.notes.push_back(fmt::format("V1 convergence: {} absent ({})", source.folder(base),
+                                    source.remedy_for(base)));
       continue;
     }
     const auto reference = read_channel_csv(ref.string());
@@ -45,8 +46,8 @@ Report v1_convergence_section(const std::string& golden_root) {
       const std::string id = base + "@" + ref_step.variant;
       const fs::path p = fs::path(golden_root) / id / "series.csv";
       if (!fs::exists(p)) {
-        r.notes.push_back(fmt::format("V1 convergence: golden/{} absent (`ttdyn golden update {}`)",
-                                      id, id));
+        r.notes.push_back(fmt::format("V1 convergence: {} absent ({})", source.folder(id),
+                                      source.remedy_for(id)));
         continue;
       }
       const auto refined = read_channel_csv(p.string());
@@ -61,7 +62,7 @@ Report v1_convergence_section(const std::string& golden_root) {
         row.our_value = fmt::format("{:.4g} → {:.4g} {} ({:+.2f} %)", a * scale, b * scale,
                                     q.unit == "m" ? "mm" : "kN", 100.0 * rel);
         row.holds = std::isfinite(rel) && std::abs(rel) <= kConvergedPeakChange;
-        row.note = fmt::format("golden/{} vs golden/{}", base, id);
+        row.note = fmt::format("{} vs {}", source.folder(base), source.folder(id));
         table.rows.push_back(row);
       }
     }

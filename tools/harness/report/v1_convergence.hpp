@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tools/harness/report/html_report.hpp"
+#include "tools/harness/report/series_source.hpp"
 
 namespace ttdyn::harness::report {
 
@@ -13,6 +14,6 @@ namespace ttdyn::harness::report {
 inline constexpr double kConvergedPeakChange = 0.02;
 
 // The table (empty rows and a note naming the command when the golden folders are absent).
-Report v1_convergence_section(const std::string& golden_root);
+Report v1_convergence_section(const SeriesSource& source);
 
 }  // namespace ttdyn::harness::report

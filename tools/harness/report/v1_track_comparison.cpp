@@ -161,15 +161,16 @@ std::optional<FigureRef> draw_pair(const system::ChannelTable& flex, const syste
 
 }  // namespace
 
-Report v1_track_comparison_section(const std::string& out_dir, const std::string& golden_root) {
+Report v1_track_comparison_section(const std::string& out_dir, const SeriesSource& source) {
   Report r;
+  const std::string& golden_root = source.root;
   ClaimsTable table;
   table.title = "V1: flexible vs equivalent track (paper Figs. 9–10)";
   table.source =
       "Ling et al. §3: \"the vertical displacement calculated by HSTTSD is a little larger\", "
       "\"the relative errors [of the wheel/rail forces] are approximately 10 %\" — HSTTSD's flexible "
       "track against SIMPACK's simplified one; here the same model on the flexible vs the "
-      "equivalent single-layer track (docs/model.md §6), from the golden series";
+      "equivalent single-layer track (docs/model.md §6), from the " + source.name + " series";
   const std::string figure_dir = (fs::path(out_dir) / "v1").string();
   // The figures show the longest tier whose four sine-defect golden series all exist.
   auto sine_pair_exists = [&](const std::string& tier) {
@@ -182,6 +183,7 @@ Report v1_track_comparison_section(const std::string& out_dir, const std::string
   };
   const std::string figure_tier = sine_pair_exists("full") ? "full" : "quick";
   for (const std::string tier : {"quick", "full"}) {
+    if (!(tier == "quick" ? source.quick_tier : source.full_tier)) continue;
     for (const bool vertical : {true, false}) {
       const std::string base = fmt::format("V1{}-{}", vertical ? "v" : "l", tier);
       for (const std::string shape : {"", "versine"}) {
@@ -193,9 +195,9 @@ Report v1_track_comparison_section(const std::string& out_dir, const std::string
         if (!flex || !eq) {
           if (shape.empty())
             r.notes.push_back(fmt::format(
-                "V1 comparison {}: golden/{} or golden/{} absent (`ttdyn golden update {}` makes "
-                "both)",
-                p.label, p.flexible_id, p.equivalent_id, base));
+                "V1 comparison {}: {} or {} absent ({} makes both)", p.label,
+                source.folder(p.flexible_id), source.folder(p.equivalent_id),
+                source.remedy_for(base)));
           continue;
         }
         try {
@@ -209,9 +211,9 @@ Report v1_track_comparison_section(const std::string& out_dir, const std::string
         const std::string fig = vertical ? "9" : "10";
         const std::string what = vertical ? "vertical" : "lateral";
         const std::string caption = fmt::format(
-            "golden series of {} and {}: one CRH380A-type car at 300 km/h over the 20 m / 10 mm "
+            "{} series of {} and {}: one CRH380A-type car at 300 km/h over the 20 m / 10 mm "
             "{} sine defect; leading wheelset, left wheel",
-            p.flexible_id, p.equivalent_id, what);
+            source.name, p.flexible_id, p.equivalent_id, what);
         const std::string disp = vertical ? "car1.ws1.z" : "car1.ws1.y";
         const std::string force = vertical ? "car1.ws1.L.P" : "car1.ws1.L.Q";
         if (auto f = draw_pair(*flex, *eq, disp, "fig" + fig + "a_" + base,

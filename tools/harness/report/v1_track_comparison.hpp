@@ -14,6 +14,7 @@
 
 #include "model/system/channel_table.hpp"
 #include "tools/harness/report/html_report.hpp"
+#include "tools/harness/report/series_source.hpp"
 
 namespace ttdyn::harness::report {
 
@@ -46,6 +47,6 @@ ClaimRow compare_peaks(const system::ChannelTable& flexible, const system::Chann
 // The report fragment: Figs. 9a, 9b, 10a, 10b (written under <out_dir>/v1/) from the full tier's
 // golden folders when they exist, else the quick tier's, and the claims table for every tier and
 // defect variant found. Absent golden folders become notes naming the command that makes them.
-Report v1_track_comparison_section(const std::string& out_dir, const std::string& golden_root);
+Report v1_track_comparison_section(const std::string& out_dir, const SeriesSource& source);
 
 }  // namespace ttdyn::harness::report

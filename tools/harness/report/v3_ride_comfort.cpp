@@ -32,14 +32,14 @@ struct Ride {
 // speed → model ("VTM" or car number of the TTM) → indices
 using Table = std::map<double, std::map<int, Ride>>;  // key 0 = VTM, k = TTM car k
 
-std::optional<Table> read_points(const LoadedCase& base, const std::string& golden_root,
+std::optional<Table> read_points(const LoadedCase& base, const SeriesSource& source,
                                  std::vector<std::string>& notes) {
   Table t;
   for (const auto& p : base.sweep) {
-    const fs::path f = fs::path(golden_root) / (base.base_id + "@" + p.name) / "metrics.csv";
+    const fs::path f = fs::path(source.root) / (base.base_id + "@" + p.name) / "metrics.csv";
     if (!fs::exists(f)) {
-      notes.push_back(fmt::format("V3: golden/{}@{} absent (`ttdyn golden update {}@{}`)",
-                                  base.base_id, p.name, base.path, p.name));
+      notes.push_back(fmt::format("V3: {} absent ({})", source.folder(base.base_id + "@" + p.name),
+                                  source.remedy_for(base.path + "@" + p.name)));
       return std::nullopt;
     }
     const auto m = read_channel_csv(f.string());
@@ -145,24 +145,25 @@ std::vector<ClaimRow> claims(const Table& t, const std::string& provenance) {
 
 }  // namespace
 
-Report v3_ride_comfort_section(const std::string& out_dir, const std::string& golden_root) {
+Report v3_ride_comfort_section(const std::string& out_dir, const SeriesSource& source) {
   Report r;
   std::optional<Table> table;
   std::optional<LoadedCase> base;
   for (const char* id : {"V3-full", "V3-quick"}) {
+    if (!(std::string(id) == "V3-quick" ? source.quick_tier : source.full_tier)) continue;
     const fs::path file = fs::path(source_dir()) / "suites" / "cases" / (std::string(id) + ".toml");
     if (!fs::exists(file)) continue;
     base = load_case(file.string());
     std::vector<std::string> notes;
-    table = read_points(*base, golden_root, notes);
+    table = read_points(*base, source, notes);
     if (table) break;
     r.notes.insert(r.notes.end(), notes.begin(), notes.end());
   }
   if (!table || !base) return r;
   const std::string provenance = fmt::format(
-      "{} ({}): the Sperling indices of its golden folders, the largest over both bogie ends and all "
+      "{} ({}): the Sperling indices of its {} folders, the largest over both bogie ends and all "
       "5 s windows after the run-in, from the anti-aliased series",
-      base->base_id, base->description);
+      base->base_id, base->description, source.name);
   const std::string dir = (fs::path(out_dir) / "v3").string();
   fs::create_directories(dir);
   for (bool lateral : {true, false}) {

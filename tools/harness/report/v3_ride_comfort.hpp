@@ -6,11 +6,12 @@
 #include <string>
 
 #include "tools/harness/report/html_report.hpp"
+#include "tools/harness/report/series_source.hpp"
 
 namespace ttdyn::harness::report {
 
 // The V3 case the section reads: V3-full when all its points have golden folders, else V3-quick.
 // Absent folders become notes naming the command that makes them.
-Report v3_ride_comfort_section(const std::string& out_dir, const std::string& golden_root);
+Report v3_ride_comfort_section(const std::string& out_dir, const SeriesSource& source);
 
 }  // namespace ttdyn::harness::report

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "tools/harness/case/case_file.hpp"
+#include "tools/harness/study/case_processes.hpp"
 
 namespace ttdyn::harness::study {
 
@@ -47,9 +48,6 @@ struct SweepRun {
 // Throws InputError when the case has no [sweep] or a point does not validate; Interrupted when a
 // signal arrives (the running points get it too and keep what they recorded, complete = false).
 SweepRun run_sweep(const SweepOptions& options);
-
-// Whether the run folder holds a complete run of `point_case` made by this revision.
-bool point_is_current(const LoadedCase& point_case, const std::string& folder);
 
 // sweep.csv from the point folders (all must be complete): columns speed[km/h], cars, model (VTM
 // for one car, TTM for a train), car (the car a metric belongs to: "carK." names; "-" for the
