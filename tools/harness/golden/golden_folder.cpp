@@ -10,6 +10,7 @@
 
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/io/utc_time.hpp"
 #include "tools/harness/io/atomic_file.hpp"
 #include "tools/harness/io/atomic_folder.hpp"
 #include "tools/harness/io/channel_csv.hpp"
@@ -19,15 +20,6 @@
 namespace ttdyn::harness::golden {
 namespace fs = std::filesystem;
 namespace {
-
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 ChannelTolerance default_tolerance(const system::ChannelTable& series, std::size_t index) {
   const auto& ch = series.channels[index];

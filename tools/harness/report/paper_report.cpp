@@ -8,6 +8,7 @@
 
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/io/output_error.hpp"
+#include "tools/harness/io/utc_time.hpp"
 #include "tools/harness/report/html_report.hpp"
 #include "tools/harness/report/v1_convergence.hpp"
 #include "tools/harness/report/v1_track_comparison.hpp"
@@ -42,15 +43,6 @@ std::vector<Part> parts(bool quick) {
        "not reproduced yet: V4 has no case file"},
       {"Fig. 15: V5, the 600 m curve", {}, PaperSection::none, "not reproduced yet: V5 has no case file"},
   };
-}
-
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char date[32];
-  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", &tm);
-  return date;
 }
 
 // The runs of one part: every case and variant (a sweep case: its points).
@@ -88,7 +80,7 @@ PaperResult build_paper(const PaperOptions& o) {
                           o.quick ? "quick" : "full");
   rep.header_lines.push_back(fmt::format("git revision {}, compiler {}, build type {}, written {}",
                                          git_revision(), TTDYN_COMPILER, TTDYN_BUILD_TYPE,
-                                         utc_now()));
+                                         utc_now_readable()));
   rep.header_lines.push_back(
       "Every figure and claim below is drawn from the run folders under runs/ made by this "
       "command (each case's run.toml gives its case hash, parameter hash and revision), not from "

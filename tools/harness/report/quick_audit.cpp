@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "tools/harness/io/utc_time.hpp"
 #include "tools/harness/run/run_case.hpp"
 
 namespace ttdyn::harness::report {
@@ -28,13 +29,9 @@ QuickAuditResult build_quick_audit_report(const QuickAuditOptions& opt) {
   QuickAuditResult out;
   Report& rep = out.report;
   rep.title = fmt::format("ttdyn audit — {} tier", opt.tier.empty() ? "every" : opt.tier);
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char date[32];
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", &tm);
   rep.header_lines.push_back(fmt::format("git revision {}, compiler {}, build type {}, written {}",
-                                         git_revision(), TTDYN_COMPILER, TTDYN_BUILD_TYPE, date));
+                                         git_revision(), TTDYN_COMPILER, TTDYN_BUILD_TYPE,
+                                         utc_now_readable()));
   rep.header_lines.push_back(
       "Each case is run and compared with its golden folder (golden/<case-id>/manifest.toml holds "
       "the norm and tolerance of every channel); failures leave a diff CSV and an overlay figure "
