@@ -11,10 +11,11 @@ EXE=$1 SRC=$2 WORK=$3
 CASE=suites/cases/VTM-rigid-tangent-quick.toml  # rigid track: set-up ≪ 1 s, ≈ 10⁴ steps/s
 # Well inside the time loop: 1 s after the time the case's set-up takes (`ttdyn validate` builds the
 # model, solves its static state and computes the time-step limit, as a run does before its loop),
-# at least 1.5 s — a sanitizer build's set-up takes several times the release build's.
+# at least 1.5 s — a sanitizer build's set-up takes several times the release build's. Twice the
+# calibration: a concurrent test (ctest -j2) can slow the run's set-up against the validate's.
 t_start=$(now_ms)
 "$EXE" validate "$CASE" >/dev/null 2>&1 || fail "calibration (ttdyn validate) failed"
-SIGNAL_AFTER_S=$(awk -v ms=$(($(now_ms) - t_start)) 'BEGIN { s = ms / 1000 + 1; print (s < 1.5 ? 1.5 : s) }')
+SIGNAL_AFTER_S=$(awk -v ms=$(($(now_ms) - t_start)) 'BEGIN { s = 2 * ms / 1000 + 1; print (s < 1.5 ? 1.5 : s) }')
 MAX_STOP_MS=1000                                 # the promise: stopped within a second
 
 # interrupt SIGNAL EXPECTED_EXIT LOG COMMAND…: starts COMMAND, sends SIGNAL after SIGNAL_AFTER_S

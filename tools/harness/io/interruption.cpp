@@ -81,6 +81,8 @@ void install_interruption_handlers() {
 OutputSection::OutputSection() : lock_(output_mutex()) {}
 OutputSection::~OutputSection() = default;
 
+void acknowledge_interruption() { acknowledged.store(true); }
+
 Interrupted::Interrupted(int sig, std::string message, long step, long total_steps)
     : signal_(sig), message_(std::move(message)), step_(step), total_steps_(total_steps) {
   acknowledged.store(true);

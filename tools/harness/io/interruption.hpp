@@ -59,6 +59,11 @@ inline int interruption_signal() noexcept {
   return detail::interruption_signal.load(std::memory_order_relaxed);
 }
 
+// Tells the watchdog that the work has noticed the signal and is finishing its partial outputs
+// (what constructing an Interrupted does), for a loop that stops on the signal and throws later:
+// from then on the cleanup may take what it takes.
+void acknowledge_interruption();
+
 // "SIGINT", "SIGTERM", else "signal N".
 std::string signal_name(int sig);
 

@@ -42,6 +42,7 @@ class Progress {
   bool stop_requested(long step) {
     if (const int sig = interruption_signal(); sig != 0) {
       stop_signal_ = sig;
+      acknowledge_interruption();  // the rows kept so far are being completed and written
       return true;
     }
     update(step);
