@@ -11,11 +11,16 @@ EXE=$1 SRC=$2 WORK=$3
 CASE=suites/cases/VTM-rigid-tangent-quick.toml  # rigid track: set-up ≪ 1 s, ≈ 10⁴ steps/s
 # Well inside the time loop: 1 s after the time the case's set-up takes (`ttdyn validate` builds the
 # model, solves its static state and computes the time-step limit, as a run does before its loop),
-# at least 1.5 s — a sanitizer build's set-up takes several times the release build's. Twice the
-# calibration: a concurrent test (ctest -j2) can slow the run's set-up against the validate's.
+# at least 1.5 s — a sanitizer build's set-up takes several times the release build's.
 t_start=$(now_ms)
 "$EXE" validate "$CASE" >/dev/null 2>&1 || fail "calibration (ttdyn validate) failed"
-SIGNAL_AFTER_S=$(awk -v ms=$(($(now_ms) - t_start)) 'BEGIN { s = 2 * ms / 1000 + 1; print (s < 1.5 ? 1.5 : s) }')
+CALIBRATION_MS=$(($(now_ms) - t_start))
+signal_after() {  # signal_after FACTOR: FACTOR × the calibration + 1 s, at least 1.5 s
+  awk -v ms="$CALIBRATION_MS" -v f="$1" 'BEGIN { s = f * ms / 1000 + 1; print (s < 1.5 ? 1.5 : s) }'
+}
+# The run (800 m) is long: twice the calibration. golden update and check run the case as written
+# (160 m), which a sanitizer build finishes in a few seconds: once the calibration.
+SIGNAL_AFTER_S=$(signal_after 1)
 MAX_STOP_MS=1000                                 # the promise: stopped within a second
 
 # interrupt SIGNAL EXPECTED_EXIT LOG COMMAND…: starts COMMAND, sends SIGNAL after SIGNAL_AFTER_S
@@ -45,7 +50,9 @@ interrupt() {
 
 # run: SIGINT (exit 130)
 OUT=$WORK/run
+SIGNAL_AFTER_S=$(signal_after 2)
 interrupt INT 130 "$WORK/run.log" run "$CASE" --out "$OUT" --set run.distance=800
+SIGNAL_AFTER_S=$(signal_after 1)
 no_temporaries "$WORK"
 expect_match "$OUT/run.toml" '^complete = false$' "run.toml"
 expect_match "$OUT/run.toml" '^stopped = "SIGINT at t = [0-9.e+-]+ s' "run.toml"
