@@ -2,9 +2,6 @@
 // figures and claims and writes <out>/paper/index.html (tools/harness/report/paper_report.hpp).
 // Exit 0 when every run completed (a claim that does not hold is a finding on the page, not a
 // failure); 1 when a run failed (its log is named); 2 on bad input; 128 + signal when stopped.
-#include <unistd.h>
-
-#include <climits>
 #include <iostream>
 #include <memory>
 
@@ -14,6 +11,7 @@
 #include "tools/harness/io/interruption.hpp"
 #include "tools/harness/report/paper_report.hpp"
 #include "tools/ttdyn/command_registry.hpp"
+#include "tools/ttdyn/this_program.hpp"
 
 namespace {
 
@@ -22,13 +20,6 @@ struct Options {
   int jobs = 1;
   std::string out = "reports/out";
 };
-
-std::string this_program() {
-  char buf[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw ttdyn::harness::InputError("paper: cannot find this program (/proc/self/exe)");
-  return std::string(buf, static_cast<std::size_t>(n));
-}
 
 const bool registered = ttdyn::cli::register_command(
     "paper", "Run every case behind the paper's figures and claims; write <out>/paper/index.html",
@@ -44,7 +35,7 @@ const bool registered = ttdyn::cli::register_command(
         po.quick = opt->quick;
         po.jobs = opt->jobs;
         po.out_dir = opt->out;
-        po.program = this_program();
+        po.program = ttdyn::cli::this_program();
         po.progress = &std::cerr;
         const auto r = ttdyn::harness::report::build_paper(po);
         for (const auto& [part, s] : r.part_wall_s)

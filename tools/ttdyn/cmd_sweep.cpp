@@ -3,9 +3,6 @@
 // already complete, and writes <out>/<case-id>/sweep.csv (tools/harness/study/speed_sweep.hpp).
 // ttdyn sweep list CASE — the points and whether their folders are current.
 // Exit 0; 1 when a point failed (its log named); 2 on bad input; 128 + signal when stopped.
-#include <unistd.h>
-
-#include <climits>
 #include <iostream>
 #include <memory>
 
@@ -17,6 +14,7 @@
 #include "tools/harness/study/speed_sweep.hpp"
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
+#include "tools/ttdyn/this_program.hpp"
 
 namespace {
 
@@ -27,14 +25,6 @@ struct Options {
   ttdyn::cli::OverrideOptions overrides;
 };
 
-// This program, to run the points (argv[0] need not be a path).
-std::string this_program() {
-  char buf[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw ttdyn::harness::InputError("sweep: cannot find this program (/proc/self/exe)");
-  return std::string(buf, static_cast<std::size_t>(n));
-}
-
 int run_command(const Options& o) {
   namespace st = ttdyn::harness::study;
   ttdyn::harness::install_interruption_handlers();
@@ -43,7 +33,7 @@ int run_command(const Options& o) {
   so.overrides = o.overrides.overrides();
   so.out_root = o.out;
   so.jobs = o.jobs;
-  so.program = this_program();
+  so.program = ttdyn::cli::this_program();
   so.progress = &std::cerr;
   const st::SweepRun r = st::run_sweep(so);
   if (!r.complete()) {
