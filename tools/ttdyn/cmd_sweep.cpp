@@ -25,17 +25,21 @@ struct Options {
   ttdyn::cli::OverrideOptions overrides;
 };
 
-int run_command(const Options& o) {
-  namespace st = ttdyn::harness::study;
-  ttdyn::harness::install_interruption_handlers();
-  st::SweepOptions so;
+ttdyn::harness::study::SweepOptions sweep_options(const Options& o) {
+  ttdyn::harness::study::SweepOptions so;
   so.case_path = ttdyn::harness::golden::resolve_case_path(o.case_file);
   so.overrides = o.overrides.overrides();
   so.out_root = o.out;
   so.jobs = o.jobs;
   so.program = ttdyn::cli::this_program();
   so.progress = &std::cerr;
-  const st::SweepRun r = st::run_sweep(so);
+  return so;
+}
+
+int run_command(const Options& o) {
+  namespace st = ttdyn::harness::study;
+  ttdyn::harness::install_interruption_handlers();
+  const st::SweepRun r = st::run_sweep(sweep_options(o));
   if (!r.complete()) {
     std::cout << fmt::format("sweep {}: incomplete, no table written; failed points:\n", r.case_id);
     for (const auto& p : r.points)
@@ -51,18 +55,13 @@ int run_command(const Options& o) {
 }
 
 int list_command(const Options& o) {
-  namespace h = ttdyn::harness;
-  const std::string path = h::golden::resolve_case_path(o.case_file);
-  const h::LoadedCase base = h::load_case(path, o.overrides.overrides());
-  if (base.sweep.empty())
-    throw h::InputError(fmt::format("{}: the case declares no [sweep]", path));
-  const std::string folder = o.out + "/" + base.base_id;
-  for (const auto& p : base.sweep) {
-    const auto c = h::load_case(path + "@" + p.name, o.overrides.overrides());
-    std::cout << fmt::format("{}@{}\t{}\n", base.base_id, p.name,
-                             ttdyn::harness::study::point_is_current(c, folder + "/" + p.name)
-                                 ? "current"
-                                 : "to run");
+  namespace st = ttdyn::harness::study;
+  const st::SweepOptions so = sweep_options(o);
+  const ttdyn::harness::LoadedCase base = st::load_sweep_case(so);
+  for (const auto& r : st::sweep_layout(so, base).runs) {
+    const auto c = ttdyn::harness::load_case(r.spec, so.overrides);
+    std::cout << fmt::format("{}@{}\t{}\n", base.base_id, r.name,
+                             st::point_is_current(c, r.folder) ? "current" : "to run");
   }
   return ttdyn::cli::exit_ok;
 }

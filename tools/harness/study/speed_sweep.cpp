@@ -20,19 +20,31 @@ bool SweepRun::complete() const {
   return !points.empty();
 }
 
-SweepRun run_sweep(const SweepOptions& o) {
-  const LoadedCase base = load_case(o.case_path, o.overrides);
+LoadedCase load_sweep_case(const SweepOptions& o) {
+  LoadedCase base = load_case(o.case_path, o.overrides);
   if (base.sweep.empty())
     throw InputError(fmt::format("{}: the case declares no [sweep] (speeds_kmh = [...])", o.case_path));
+  return base;
+}
+
+SweepLayout sweep_layout(const SweepOptions& o, const LoadedCase& base) {
+  SweepLayout l;
+  l.folder = contained_path(o.out_root, base.base_id, "case id");
+  for (const auto& p : base.sweep) {
+    const std::string folder = (fs::path(l.folder) / p.name).string();
+    l.runs.push_back({o.case_path + "@" + p.name, p.name, folder, folder + ".log"});
+  }
+  return l;
+}
+
+SweepRun run_sweep(const SweepOptions& o) {
+  const LoadedCase base = load_sweep_case(o);
+  SweepLayout layout = sweep_layout(o, base);
   SweepRun out;
   out.case_id = base.base_id;
-  out.folder = contained_path(o.out_root, base.base_id, "case id");
+  out.folder = layout.folder;
   create_output_folder(out.folder);
-  std::vector<CaseProcess> runs;
-  for (const auto& p : base.sweep) {
-    const std::string folder = (fs::path(out.folder) / p.name).string();
-    runs.push_back({o.case_path + "@" + p.name, p.name, folder, folder + ".log"});
-  }
+  std::vector<CaseProcess>& runs = layout.runs;
   CaseProcessOptions po;
   po.program = o.program;
   po.overrides = o.overrides;

@@ -49,6 +49,17 @@ struct SweepRun {
 // signal arrives (the running points get it too and keep what they recorded, complete = false).
 SweepRun run_sweep(const SweepOptions& options);
 
+// The case with its overrides; InputError when it declares no [sweep].
+LoadedCase load_sweep_case(const SweepOptions& options);
+
+// Where the points of a sweep run (the layout above): shared by `sweep run`, `sweep point` (one
+// point, e.g. a task of a job array) and `sweep list`, so that each finds what the others wrote.
+struct SweepLayout {
+  std::string folder;              // <out_root>/<case-id>/ (not created here)
+  std::vector<CaseProcess> runs;   // one per point, in point order
+};
+SweepLayout sweep_layout(const SweepOptions& options, const LoadedCase& base);
+
 // sweep.csv from the point folders (all must be complete): columns speed[km/h], cars, model (VTM
 // for one car, TTM for a train), car (the car a metric belongs to: "carK." names; "-" for the
 // others), metric (the name without the car), unit, value (%.10e). Returns its text.
