@@ -2,6 +2,8 @@
 // case's [sweep] (speeds, formations), each an ordinary run in its own folder, reusing the points
 // already complete, and writes <out>/<case-id>/sweep.csv (tools/harness/study/speed_sweep.hpp).
 // ttdyn sweep list CASE — the points and whether their folders are current.
+// ttdyn sweep point CASE --index I — point I alone, into the folder `sweep run` gives it (a task
+// of a job array; tools/harness/study/sweep_point.hpp). Exit codes as `ttdyn run`.
 // Exit 0; 1 when a point failed (its log named); 2 on bad input; 128 + signal when stopped.
 #include <iostream>
 #include <memory>
@@ -12,6 +14,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/interruption.hpp"
 #include "tools/harness/study/speed_sweep.hpp"
+#include "tools/harness/study/sweep_point.hpp"
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 #include "tools/ttdyn/this_program.hpp"
@@ -23,6 +26,7 @@ struct Options {
   int jobs = 1;
   std::string out = "reports/out/sweeps";
   ttdyn::cli::OverrideOptions overrides;
+  long long index = -1;               // sweep point
 };
 
 ttdyn::harness::study::SweepOptions sweep_options(const Options& o) {
@@ -66,6 +70,20 @@ int list_command(const Options& o) {
   return ttdyn::cli::exit_ok;
 }
 
+int point_command(const Options& o) {
+  namespace st = ttdyn::harness::study;
+  ttdyn::harness::install_interruption_handlers();
+  const st::SweepPointRun r = st::run_sweep_point(sweep_options(o), o.index);
+  if (r.exit_code != 0) {
+    std::cout << fmt::format("point {} (index {}): exit {}; see {}\n", r.point.name, o.index,
+                             r.exit_code, r.log);
+    return r.exit_code;  // the run's own: 1 … 4, or 128 + signal
+  }
+  std::cout << fmt::format("point {} (index {}): {} {}\n", r.point.name, o.index,
+                           r.reused ? "current, reused:" : "wrote", r.folder);
+  return ttdyn::cli::exit_ok;
+}
+
 const bool registered = ttdyn::cli::register_command(
     "sweep", "Speed sweeps: `sweep run CASE` runs a case's [sweep] points and merges their metrics",
     [](CLI::App& sub) -> ttdyn::cli::Runner {
@@ -75,16 +93,21 @@ const bool registered = ttdyn::cli::register_command(
           "run", "run the points not yet current (each `ttdyn run CASE@point`), then write "
                  "<out>/<case-id>/sweep.csv");
       CLI::App* list = sub.add_subcommand("list", "the points of a case's sweep and their state");
-      for (CLI::App* s : {run, list}) {
+      CLI::App* point = sub.add_subcommand(
+          "point", "run point --index I alone (0-based, in `sweep list` order) into the folder "
+                   "`sweep run` gives it, reusing it when current; exit codes as `ttdyn run`");
+      for (CLI::App* s : {run, list, point}) {
         s->add_option("case", opt->case_file, "case file (TOML) or case id")->required();
         s->add_option("--out", opt->out, "sweeps folder (default reports/out/sweeps)");
         opt->overrides.add_to(*s);
       }
       run->add_option("--jobs", opt->jobs, "points run at once, each its own process")
           ->check(CLI::Range(1, 64));
-      return [opt, run, list]() -> int {
+      point->add_option("--index", opt->index, "the point's index: 0 for the first")->required();
+      return [opt, run, list, point]() -> int {
         if (run->parsed()) return run_command(*opt);
         if (list->parsed()) return list_command(*opt);
+        if (point->parsed()) return point_command(*opt);
         return ttdyn::cli::exit_bad_input;
       };
     });
