@@ -4,6 +4,9 @@
 // ttdyn sweep list CASE — the points and whether their folders are current.
 // ttdyn sweep point CASE --index I — point I alone, into the folder `sweep run` gives it (a task
 // of a job array; tools/harness/study/sweep_point.hpp). Exit codes as `ttdyn run`.
+// ttdyn sweep submit CASE --slurm [--partition P] [--time T] [--now] — writes a slurm job array of
+// the points and a merge job that writes the table; --now submits both
+// (tools/harness/study/slurm_sweep_submission.hpp).
 // Exit 0; 1 when a point failed (its log named); 2 on bad input; 128 + signal when stopped.
 #include <iostream>
 #include <memory>
@@ -13,6 +16,7 @@
 #include "tools/harness/golden/check_case.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/interruption.hpp"
+#include "tools/harness/study/slurm_sweep_submission.hpp"
 #include "tools/harness/study/speed_sweep.hpp"
 #include "tools/harness/study/sweep_point.hpp"
 #include "tools/ttdyn/case_options.hpp"
@@ -27,6 +31,8 @@ struct Options {
   std::string out = "reports/out/sweeps";
   ttdyn::cli::OverrideOptions overrides;
   long long index = -1;               // sweep point
+  bool slurm = false, now = false;    // sweep submit
+  std::string partition, time;        // sweep submit
 };
 
 ttdyn::harness::study::SweepOptions sweep_options(const Options& o) {
@@ -84,8 +90,34 @@ int point_command(const Options& o) {
   return ttdyn::cli::exit_ok;
 }
 
+int submit_command(const Options& o) {
+  namespace st = ttdyn::harness::study;
+  if (!o.slurm)
+    throw ttdyn::harness::InputError(
+        "sweep submit: name the engine to submit to; supported: --slurm (a slurm job array)");
+  st::SlurmSubmitOptions so;
+  so.sweep = sweep_options(o);
+  so.partition = o.partition;
+  so.time = o.time;
+  st::SlurmSubmission s = st::write_slurm_sweep_scripts(so);
+  std::cout << fmt::format("sweep {}: {} points as a slurm job array and a merge job\n"
+                           "  array script: {}\n  merge script: {}\n",
+                           s.case_id, s.points, s.array_script, s.merge_script);
+  if (!o.now) {
+    std::cout << "submit with:\n  " << st::slurm_submit_commands(s)
+              << fmt::format("the merge job writes {}\n", s.table);
+    return ttdyn::cli::exit_ok;
+  }
+  st::submit_slurm_sweep(s);
+  std::cout << fmt::format("  array job: {}\n  merge job: {} (after every point succeeded; writes "
+                           "{})\n",
+                           s.array_job, s.merge_job, s.table);
+  return ttdyn::cli::exit_ok;
+}
+
 const bool registered = ttdyn::cli::register_command(
-    "sweep", "Speed sweeps: `sweep run CASE` runs a case's [sweep] points and merges their metrics",
+    "sweep", "Speed sweeps: `sweep run CASE` runs a case's [sweep] points and merges their metrics; "
+    "`sweep submit CASE --slurm` runs them as a job array on a cluster",
     [](CLI::App& sub) -> ttdyn::cli::Runner {
       auto opt = std::make_shared<Options>();
       sub.require_subcommand(1);
@@ -96,7 +128,10 @@ const bool registered = ttdyn::cli::register_command(
       CLI::App* point = sub.add_subcommand(
           "point", "run point --index I alone (0-based, in `sweep list` order) into the folder "
                    "`sweep run` gives it, reusing it when current; exit codes as `ttdyn run`");
-      for (CLI::App* s : {run, list, point}) {
+      CLI::App* submit = sub.add_subcommand(
+          "submit", "write batch scripts that run the points as a job array and then merge "
+                    "them (sweep run), and the commands that submit them; --now submits");
+      for (CLI::App* s : {run, list, point, submit}) {
         s->add_option("case", opt->case_file, "case file (TOML) or case id")->required();
         s->add_option("--out", opt->out, "sweeps folder (default reports/out/sweeps)");
         opt->overrides.add_to(*s);
@@ -104,10 +139,18 @@ const bool registered = ttdyn::cli::register_command(
       run->add_option("--jobs", opt->jobs, "points run at once, each its own process")
           ->check(CLI::Range(1, 64));
       point->add_option("--index", opt->index, "the point's index: 0 for the first")->required();
-      return [opt, run, list, point]() -> int {
+      submit->add_flag("--slurm", opt->slurm, "submit to slurm (the only engine supported)");
+      submit->add_option("--partition", opt->partition, "slurm partition (default: the cluster's)");
+      submit->add_option("--time", opt->time,
+                         "time limit of each job, e.g. 30 or 1:00:00 (default: the partition's)");
+      submit->add_flag("--now", opt->now,
+                       "submit with sbatch at once (the merge depending on the array) and print "
+                       "the job ids");
+      return [opt, run, list, point, submit]() -> int {
         if (run->parsed()) return run_command(*opt);
         if (list->parsed()) return list_command(*opt);
         if (point->parsed()) return point_command(*opt);
+        if (submit->parsed()) return submit_command(*opt);
         return ttdyn::cli::exit_bad_input;
       };
     });
