@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The test command of the README: installs what is missing, builds (release), and runs the
-# CI tiers unit + analytic + quick with CTest. Usage: bash tools/run-tests.sh [extra ctest args]
+# CI tiers unit + analytic + quick + cluster with CTest. Usage: bash tools/run-tests.sh [extra ctest args]
 # CTest's JUnit XML (one <testcase> per test, verification.<case> per golden case) lands in
 # reports/out/junit/ctest.xml for a CI server (GitLab artifacts:reports:junit, Jenkins junit).
 set -euo pipefail

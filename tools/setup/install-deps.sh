@@ -16,6 +16,7 @@ PACKAGES=(
   libfmt-dev               # formatting
   libbenchmark-dev         # micro-benchmarks (never in the CI gate)
   libxml2-utils            # xmllint: the tests read the JUnit files back (suites/cli/check_junit.cmake)
+  slurmctld slurmd slurm-client munge  # the cluster test: a single-node slurm (suites/cli/cluster/)
 )
 # `--fuzz`: also what the fuzz preset needs (tools/fuzz-campaign.sh).
 if [ "${1:-}" = "--fuzz" ]; then
