@@ -7,11 +7,17 @@
 
 #include "model/contact/rigid_wheelset.hpp"
 #include "reference/analytic/conical_wheelset.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace conical_wheelset_test {
 using namespace ttdyn::contact;
 
 constexpr double lambda = 0.05;  // cone slope
+
+// The rolled closed forms neglect the crown's own shift R·φ and O(φ²) at φ ≈ 4e-4 rad.
+constexpr double kRolledEquilibrium = 2e-4;
+// RK4 in x with 0.2 m steps and zero crossings by linear interpolation: each < 1e-6 at ~40 m.
+constexpr double kKlingelIntegration = 1e-5;
 
 Profile cone() {  // wheel radius falls toward the field side: z (down) = −λ·y
   std::vector<ProfilePoint> pts;
@@ -77,13 +83,14 @@ TEST(ConicalWheelset, EquilibriumRollShiftsTheContacts) {
     // cones by r0·φ: Δr = 2λy/(1 − λ r0/b0), 3.2 % above 2λy. Neglected: the crown's own shift R·φ
     // and O(φ²) → bound 2e-4 relative.
     const double expected = ttdyn::reference::conical_rolled_radius_difference(lambda, y, r0, b0);
-    EXPECT_NEAR(st.rolling_radius_difference() / expected, 1.0, 2e-4);
+    EXPECT_REL_NEAR(st.rolling_radius_difference(), expected, kRolledEquilibrium);
     EXPECT_GT(expected / (2 * lambda * y), 1.03);
     EXPECT_LT(st.pose.roll * y, 0.0);  // the wheel on the larger radius lifts its end of the axle
     EXPECT_NEAR(st.pose.roll, -st.rolling_radius_difference() / (2 * b0), 2e-3 * std::abs(st.pose.roll));
   }
   // The harmonic equivalent conicity of a pure cone at its rolled equilibrium: λ/(1 − λ r0/b0).
-  EXPECT_NEAR(ws.equivalent_conicity(3e-3, 32) / (lambda / (1.0 - lambda * r0 / b0)), 1.0, 2e-4);
+  EXPECT_REL_NEAR(ws.equivalent_conicity(3e-3, 32), lambda / (1.0 - lambda * r0 / b0),
+                  kRolledEquilibrium);
 }
 
 TEST(ConicalWheelset, KlingelWavelength) {
@@ -121,7 +128,8 @@ TEST(ConicalWheelset, KlingelWavelength) {
   }
   ASSERT_EQ(crossings.size(), 3u);
   const double wavelength = 0.5 * (crossings[2] - crossings[0]);
-  EXPECT_NEAR(wavelength / ttdyn::reference::klingel_wavelength(r0, b0, lambda), 1.0, 1e-5);
+  EXPECT_REL_NEAR(wavelength, ttdyn::reference::klingel_wavelength(r0, b0, lambda),
+                  kKlingelIntegration);
 }
 
-}  // namespace
+}  // namespace conical_wheelset_test

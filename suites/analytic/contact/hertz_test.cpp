@@ -7,11 +7,14 @@
 
 #include "model/contact/hertz.hpp"
 #include "reference/analytic/hertz_elliptic.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace hertz_test {
 using namespace ttdyn;
 
 constexpr double E = 2.1e11, nu = 0.28;
+// Zhai's empirical G of a conical tread against Hertz's for a 300 mm crown: the same order only.
+constexpr double kZhaiAgainstHertz = 0.25;
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
@@ -68,7 +71,7 @@ TEST(Hertz, ContactConstantAndUnilateralSpring) {
   // Order of magnitude: Zhai's empirical G for a 0.43 m conical tread (≈ 5.2e-8) and the Hertz G
   // of a wheel (r 0.43 m) on a 300 mm crown agree within 25 %.
   const double hertz_G = contact::hertz_shape(0.5 / 0.43, 0.5 / 0.3, e_star).G;
-  EXPECT_NEAR(hertz_G / contact::zhai_G_conical(0.43), 1.0, 0.25);
+  EXPECT_REL_NEAR(hertz_G, contact::zhai_G_conical(0.43), kZhaiAgainstHertz);
   EXPECT_NEAR(contact::zhai_G_conical(0.43), 4.57e-8 * std::pow(0.43, -0.149), 1e-22);
   EXPECT_NEAR(contact::zhai_G_worn(0.43), 3.86e-8 * std::pow(0.43, -0.115), 1e-22);
 }
@@ -78,9 +81,9 @@ TEST(Hertz, NonHertzianCurvaturesAreRefused) {
   EXPECT_THROW(contact::hertz_shape(0.0, 1.0, 1e11), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace hertz_test
 
-namespace {
+namespace hertz_test {
 
 TEST(Hertz, RadiiInterfaceOfTheCommand) {
   // `ttdyn hertz --load 80000 --wheel-rolling-radius 0.46 --wheel-transverse-radius inf
@@ -96,4 +99,4 @@ TEST(Hertz, RadiiInterfaceOfTheCommand) {
   EXPECT_THROW(contact::hertz_from_radii(8e4, 0.46, -0.2, inf, 0.3, E, nu), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace hertz_test

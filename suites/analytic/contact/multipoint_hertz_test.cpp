@@ -11,8 +11,9 @@
 #include "model/contact/wheel_rail_pair.hpp"
 #include "reference/analytic/hertz_elliptic.hpp"
 #include "tools/harness/profiles/profile_reader.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace multipoint_hertz_test {
 using namespace ttdyn;
 
 // The reference's own solve (200 bisections of e, K and E of the standard library): 1e-6 relative
@@ -53,9 +54,9 @@ TEST(MultiPointHertz, EachPatchIsItsOwnHertzContact) {
         EXPECT_NEAR(p.normal_approach, -g.separation * std::cos(g.contact_angle_rail), 1e-12);
         const auto ref = reference::hertz_elliptic(std::min(A, B), std::max(A, B), p.normal_force,
                                                    e_star);
-        EXPECT_NEAR(p.normal_approach / ref.approach, 1.0, kHertzTolerance);
-        EXPECT_NEAR(std::max(p.hertz.a, p.hertz.b) / ref.major, 1.0, kHertzTolerance);
-        EXPECT_NEAR(std::min(p.hertz.a, p.hertz.b) / ref.minor, 1.0, kHertzTolerance);
+        EXPECT_REL_NEAR(p.normal_approach, ref.approach, kHertzTolerance);
+        EXPECT_REL_NEAR(std::max(p.hertz.a, p.hertz.b), ref.major, kHertzTolerance);
+        EXPECT_REL_NEAR(std::min(p.hertz.a, p.hertz.b), ref.minor, kHertzTolerance);
         ++patches_checked;
       }
     }
@@ -64,4 +65,4 @@ TEST(MultiPointHertz, EachPatchIsItsOwnHertzContact) {
   EXPECT_GT(patches_checked, 20);
 }
 
-}  // namespace
+}  // namespace multipoint_hertz_test

@@ -11,9 +11,13 @@
 #include "model/contact/wheel_rail_pair.hpp"
 #include "reference/analytic/hertz_elliptic.hpp"
 #include "tools/harness/profiles/profile_reader.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace static_approach_test {
 using namespace ttdyn;
+
+// The reference's own solve (bisection for e, the standard library's K and E) is good to ≈ 1e-6.
+constexpr double kHertzTolerance = 1e-6;
 
 TEST(StaticApproach, VehicleWheelAtItsStaticLoad) {
   const std::string dir = std::string(TTDYN_REFERENCE_DATA_DIR) + "/profiles/";
@@ -55,11 +59,11 @@ TEST(StaticApproach, VehicleWheelAtItsStaticLoad) {
   const auto ref = reference::hertz_elliptic(std::min(A, B), std::max(A, B), P_static, e_star);
   // The approach along the normal equals Hertz's δ at the static load (≤ 1e-6 relative, the
   // reference's own solve), and the vertical penetration is δ / cos δ_rail.
-  EXPECT_NEAR(r.patches[0].normal_approach / ref.approach, 1.0, 1e-6);
-  EXPECT_NEAR(-g.separation * std::cos(g.contact_angle_rail) / ref.approach, 1.0, 1e-6);
+  EXPECT_REL_NEAR(r.patches[0].normal_approach, ref.approach, kHertzTolerance);
+  EXPECT_REL_NEAR(-g.separation * std::cos(g.contact_angle_rail), ref.approach, kHertzTolerance);
   // Semi-axes and peak pressure of the ellipse likewise.
-  EXPECT_NEAR(std::max(r.patches[0].hertz.a, r.patches[0].hertz.b) / ref.major, 1.0, 1e-6);
-  EXPECT_NEAR(r.patches[0].hertz.max_pressure / ref.max_pressure, 1.0, 1e-6);
+  EXPECT_REL_NEAR(std::max(r.patches[0].hertz.a, r.patches[0].hertz.b), ref.major, kHertzTolerance);
+  EXPECT_REL_NEAR(r.patches[0].hertz.max_pressure, ref.max_pressure, kHertzTolerance);
   // A plausible tread contact: ~0.1 mm approach, ~1 GPa.
   EXPECT_GT(ref.approach, 3e-5);
   EXPECT_LT(ref.approach, 2e-4);
@@ -67,4 +71,4 @@ TEST(StaticApproach, VehicleWheelAtItsStaticLoad) {
   EXPECT_LT(ref.max_pressure, 2e9);
 }
 
-}  // namespace
+}  // namespace static_approach_test

@@ -19,11 +19,17 @@
 #include "model/excitation/track_spectra.hpp"
 #include "tools/harness/excitation/irregularity_report.hpp"
 #include "tools/harness/excitation/welch_psd.hpp"
+#include "suites/support/rel_near.hpp"
 
 namespace ex = ttdyn::excitation;
 namespace hn = ttdyn::harness;
 
-namespace {
+namespace synthesized_psd_test {
+
+// The 10 % for the RMS over the 2–200 m band against sqrt(∫_band S dn).
+constexpr double kBandRms = 0.10;
+// A 20 km sample holds ~200 independent 100 m-scale waves: its RMS scatters by a few per cent.
+constexpr double kShortSampleRms = 0.10;
 
 void check_spectrum(const char* name, std::uint64_t seed) {
   const auto spectrum = ex::make_track_spectrum(name);
@@ -49,15 +55,13 @@ void check_spectrum(const char* name, std::uint64_t seed) {
       EXPECT_LE(std::abs(rel), 0.20) << name << " " << ex::component_name(c) << " band " << b.n_lo
                                      << "–" << b.n_hi << " 1/m";
     }
-    EXPECT_NEAR(r.rms[i] / r.target_rms[i], 1.0, 0.10) << name << " " << ex::component_name(c);
+    EXPECT_REL_NEAR(r.rms[i], r.target_rms[i], kBandRms) << name << " " << ex::component_name(c);
     // The series carries exactly the band's variance over one period (random_track.hpp).
     EXPECT_NEAR(track.target_variance(c), r.target_rms[i] * r.target_rms[i], 1e-12 * track.target_variance(c));
   }
   std::printf("  %s: worst band deviation %.1f %%; rms/target vertical %.4f, cross-level %.4f\n", name,
               100.0 * worst, r.rms[0] / r.target_rms[0], r.rms[2] / r.target_rms[2]);
 }
-
-}  // namespace
 
 TEST(SynthesizedTrack, ChinesePsdMatchesTarget) { check_spectrum("chinese-hsr", 2014); }
 TEST(SynthesizedTrack, GermanLowPsdMatchesTarget) { check_spectrum("german-low", 7); }
@@ -78,7 +82,8 @@ TEST(SynthesizedTrack, ShortSampleRmsIsNearTheSpectrumIntegral) {
       const std::size_t n = static_cast<std::size_t>(20000.0 / st.ds);
       double ms = 0.0;
       for (std::size_t j = 0; j < n; ++j) ms += x[j] * x[j];
-      EXPECT_NEAR(std::sqrt(ms / static_cast<double>(n)) / std::sqrt(track.target_variance(c)), 1.0, 0.10)
+      EXPECT_REL_NEAR(std::sqrt(ms / static_cast<double>(n)), std::sqrt(track.target_variance(c)),
+                      kShortSampleRms)
           << "seed " << seed << " " << ex::component_name(c);
     }
   }
@@ -103,3 +108,5 @@ TEST(WelchPsd, ParsevalOnAPureHarmonic) {
   EXPECT_NEAR(p.psd[36] / p.psd[35], 4.0, 1e-9);
   EXPECT_NEAR(p.psd[36] / p.psd[37], 4.0, 1e-9);
 }
+
+}  // namespace synthesized_psd_test

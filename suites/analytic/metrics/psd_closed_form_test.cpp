@@ -11,11 +11,19 @@
 
 #include "model/metrics/spectrum.hpp"
 #include "reference/analytic/spectral_moments.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace psd_closed_form_test {
 
 using namespace ttdyn::metrics;
 namespace ref = ttdyn::reference::spectral;
+
+// The 2 % for Parseval on white noise (the scatter of the Welch integral: suites/unit/metrics).
+constexpr double kWhiteNoiseParseval = 0.02;
+// A 64-line band mean of the AR(1) estimate scatters ≈ 1 % (K = 255 segments): 4 % is ≈ 4σ.
+constexpr double kAr1BandMean = 0.04;
+// AR(1) sample variance scatters ≈ 0.9 %, removing each segment's mean takes ≈ 0.5 % more: 2 %.
+constexpr double kAr1Variance = 0.02;
 
 // x_n = φ x_{n−1} + e_n, e ~ N(0, σe²). Closed forms: variance σe²/(1 − φ²); one-sided density at
 // spacing h: S(f) = 2 h σe² / (1 − 2φ cos(2π f h) + φ²).
@@ -40,9 +48,9 @@ TEST(PsdClosedForm, ParsevalWhiteNoise) {
   std::vector<double> x(1 << 16);
   for (auto& v : x) v = d(gen);
   const auto S = welch_psd(x, 1.0 / 500.0, {2000, 0.5});  // 4 s segments at 500 Hz
-  const double ratio = band_power(S, 0.0, 1e9) / ref::variance(x);
-  std::printf("[white noise] Welch integral / variance = %.5f\n", ratio);
-  EXPECT_NEAR(ratio, 1.0, 0.02);
+  const double integral = band_power(S, 0.0, 1e9);
+  std::printf("[white noise] Welch integral / variance = %.5f\n", integral / ref::variance(x));
+  EXPECT_REL_NEAR(integral, ref::variance(x), kWhiteNoiseParseval);
 }
 
 // AR(1), φ = 0.9 (a red spectrum spanning 19× in level), 2^18 samples, 2048-sample segments (K = 255
@@ -66,14 +74,14 @@ TEST(PsdClosedForm, Ar1SpectrumAndVarianceTimeAndDistance) {
         exact += ar1_density(phi, se, h, S.f[k]);
       }
       worst = std::max(worst, std::abs(est / exact - 1.0));
-      EXPECT_NEAR(est / exact, 1.0, 0.04) << "h=" << h << " f=" << S.f[k0];
+      EXPECT_REL_NEAR(est, exact, kAr1BandMean) << "h=" << h << " f=" << S.f[k0];
     }
     const double var_exact = se * se / (1.0 - phi * phi);
-    const double ratio = band_power(S, 0.0, 1e9) / var_exact;
+    const double integral = band_power(S, 0.0, 1e9);
     std::printf("[AR(1) phi=0.9] h=%g: worst 64-line band error %.2f %%, integral/variance = %.4f\n", h,
-                100.0 * worst, ratio);
-    EXPECT_NEAR(ratio, 1.0, 0.02);
+                100.0 * worst, integral / var_exact);
+    EXPECT_REL_NEAR(integral, var_exact, kAr1Variance);
   }
 }
 
-}  // namespace
+}  // namespace psd_closed_form_test

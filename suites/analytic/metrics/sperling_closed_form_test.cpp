@@ -11,13 +11,27 @@
 
 #include "model/metrics/sperling.hpp"
 #include "reference/analytic/sperling_sinusoid.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace sperling_closed_form_test {
 
 using namespace ttdyn::metrics;
 namespace ref = ttdyn::reference::sperling;
 
 constexpr double dt = 1.0 / 500.0;  // 500 Hz: car-body output rate, 40 Hz band well resolved
+
+// Whole periods: exact lines, round-off only; not the 1 %, which hides RMS-for-peak (−10 %).
+constexpr double kIntegerPeriods = 1e-6;
+// Half-bin sinusoid: the finite geometric sum gives the exact line amplitudes, so round-off only.
+constexpr double kDirichletLines = 1e-9;
+// Half-bin, filter form: energy kept but for lines leaked outside 0.5–40 Hz, B varying across lines.
+constexpr double kFilterFormHalfBin = 0.015;
+// Two sinusoids on separate lines: the 10th-power sum is exact, so the closed forms' round-off.
+constexpr double kTenthPowerSum = 1e-6;
+// White noise: each window's W from ≈ 200 Rayleigh-distributed lines, averaged over ≥ 10 windows.
+constexpr double kNoiseWindowMean = 0.02;
+// The filter form does not depend on the window length: its 5 s and 18 s means within 1 %.
+constexpr double kFilterFormWindowLength = 0.01;
 
 std::vector<double> sinusoid(double a, double f, double seconds, double phase = 0.7) {
   std::vector<double> x(static_cast<std::size_t>(std::llround(seconds / dt)));
@@ -58,9 +72,9 @@ TEST(SperlingClosedForm, SinusoidIntegerPeriodsBothFormsBothWindows) {
       const double Ws = ref::W_spectral(a, c.f, branch(c.dir));
       const double Wf = ref::W_filter(a, c.f, branch(c.dir));
       ASSERT_EQ(spec.window_W.size(), 2u);
-      EXPECT_NEAR(spec.W_max / Ws, 1.0, 1e-6) << "f=" << c.f << " window=" << window;
-      EXPECT_NEAR(spec.window_W[0] / Ws, 1.0, 1e-6);
-      EXPECT_NEAR(filt.W_max / Wf, 1.0, 1e-6) << "f=" << c.f << " window=" << window;
+      EXPECT_REL_NEAR(spec.W_max, Ws, kIntegerPeriods) << "f=" << c.f << " window=" << window;
+      EXPECT_REL_NEAR(spec.window_W[0], Ws, kIntegerPeriods);
+      EXPECT_REL_NEAR(filt.W_max, Wf, kIntegerPeriods) << "f=" << c.f << " window=" << window;
       if (window == 5.0)
         std::printf("[sinusoid a=%.2f] %-8s f=%5.1f Hz  W_spectral=%.4f (closed %.4f)  W_filter=%.4f "
                     "(closed %.4f)  filter/spectral=%.3f\n",
@@ -97,8 +111,8 @@ TEST(SperlingClosedForm, SinusoidNonIntegerPeriodsWindowingEffect) {
     }
     const double W_dirichlet = 3.57 * std::pow(sum, 0.1);
     EXPECT_NEAR(spec.W_max / Ws, predicted, 0.015) << "f=" << f;
-    EXPECT_NEAR(spec.W_max / W_dirichlet, 1.0, 1e-9) << "f=" << f;
-    EXPECT_NEAR(filt.W_max / ref::W_filter(a, f, branch(c.dir)), 1.0, 0.015) << "f=" << f;
+    EXPECT_REL_NEAR(spec.W_max, W_dirichlet, kDirichletLines) << "f=" << f;
+    EXPECT_REL_NEAR(filt.W_max, ref::W_filter(a, f, branch(c.dir)), kFilterFormHalfBin) << "f=" << f;
     std::printf("[half-bin] %-8s f=%5.1f Hz  spectral/closed=%.4f (14zeta3/pi^3 predicts %.4f)  "
                 "filter/closed=%.4f\n",
                 c.dir == RideDirection::vertical ? "vertical" : "lateral", f, spec.W_max / Ws, predicted,
@@ -115,7 +129,7 @@ TEST(SperlingClosedForm, TwoSinusoidsCombineByTenthPowerSum) {
     const auto r = sperling_index(x, dt, d);
     const double expected = ref::combine({ref::W_spectral(0.30, 2.0, branch(d)),
                                           ref::W_spectral(0.20, 8.0, branch(d))});
-    EXPECT_NEAR(r.W_max / expected, 1.0, 1e-6);
+    EXPECT_REL_NEAR(r.W_max, expected, kTenthPowerSum);
     // and not the plain sum or the larger of the two
     EXPECT_GT(r.W_max, std::max(ref::W_spectral(0.30, 2.0, branch(d)), ref::W_spectral(0.20, 8.0, branch(d))));
   }
@@ -157,16 +171,16 @@ TEST(SperlingClosedForm, FilterFormVsSpectralFormOnBroadbandNoise) {
       }
       const double Ws_expected = 3.57 * std::pow(s10, 0.1);
       const double Wf_expected = 4.42 * std::pow(ms, 0.15);
-      EXPECT_NEAR(mean_spec[w] / Ws_expected, 1.0, 0.02) << "window " << windows[w];
-      EXPECT_NEAR(mean_filt[w] / Wf_expected, 1.0, 0.02) << "window " << windows[w];
+      EXPECT_REL_NEAR(mean_spec[w], Ws_expected, kNoiseWindowMean) << "window " << windows[w];
+      EXPECT_REL_NEAR(mean_filt[w], Wf_expected, kNoiseWindowMean) << "window " << windows[w];
       std::printf("[noise sigma=0.1] %-8s window=%4.1f s  W_spectral=%.4f (expect %.4f)  "
                   "W_filter=%.4f (expect %.4f)  filter/spectral=%.3f\n",
                   d == RideDirection::vertical ? "vertical" : "lateral", windows[w], mean_spec[w],
                   Ws_expected, mean_filt[w], Wf_expected, mean_filt[w] / mean_spec[w]);
     }
     EXPECT_NEAR(mean_spec[0] / mean_spec[1], std::pow(18.0 / 5.0, 0.05), 0.01);
-    EXPECT_NEAR(mean_filt[0] / mean_filt[1], 1.0, 0.01);
+    EXPECT_REL_NEAR(mean_filt[0], mean_filt[1], kFilterFormWindowLength);
   }
 }
 
-}  // namespace
+}  // namespace sperling_closed_form_test

@@ -11,13 +11,19 @@
 #include "model/metrics/sperling.hpp"
 #include "model/metrics/sperling_filter.hpp"
 #include "reference/analytic/sperling_sinusoid.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace sperling_filter_time_domain_test {
 
 using namespace ttdyn::metrics;
 namespace ref = ttdyn::reference::sperling;
 
 constexpr double sample_dt = 1.0 / 500.0;
+
+// Bilinear frequency warping at 500 Hz: ≤ 1.2 % in B up to 30 Hz, ≤ 0.4 % in W; 1 % with margin.
+constexpr double kSinusoidWarping = 0.01;
+// The same in-band signal through both filter forms: warping ≤ 0.6 % in W at 40 Hz.
+constexpr double kMultisineWarping = 0.01;
 
 ref::Branch ride_branch(RideDirection d) {
   return d == RideDirection::vertical ? ref::Branch::vertical : ref::Branch::lateral;
@@ -35,7 +41,8 @@ TEST(SperlingFilterTimeDomain, SinusoidsMatchClosedForm) {
       const auto r = sperling_filter_form_time_domain(x, sample_dt, d, {5.0});
       ASSERT_EQ(r.window_W.size(), 4u);
       const double closed = ref::W_filter(a, f, ride_branch(d));
-      for (std::size_t w = 1; w < 4; ++w) EXPECT_NEAR(r.window_W[w] / closed, 1.0, 0.01) << "f=" << f;
+      for (std::size_t w = 1; w < 4; ++w)
+        EXPECT_REL_NEAR(r.window_W[w], closed, kSinusoidWarping) << "f=" << f;
       std::printf("[time-domain B] %-8s f=%5.1f Hz  W=%.4f closed=%.4f ratio=%.4f\n",
                   d == RideDirection::vertical ? "vertical" : "lateral", f, r.window_W[2], closed,
                   r.window_W[2] / closed);
@@ -59,10 +66,10 @@ TEST(SperlingFilterTimeDomain, AgreesWithFrequencyDomainFormInBand) {
     const auto td = sperling_filter_form_time_domain(x, sample_dt, d, {5.0});
     const auto fd = sperling_index(x, sample_dt, d, {5.0, SperlingMethod::filter});
     for (std::size_t w = 1; w < td.window_W.size(); ++w)
-      EXPECT_NEAR(td.window_W[w] / fd.window_W[w], 1.0, 0.01) << "window " << w;
+      EXPECT_REL_NEAR(td.window_W[w], fd.window_W[w], kMultisineWarping) << "window " << w;
     std::printf("[multisine] %-8s time-domain W=%.4f frequency-domain W=%.4f\n",
                 d == RideDirection::vertical ? "vertical" : "lateral", td.window_W[3], fd.window_W[3]);
   }
 }
 
-}  // namespace
+}  // namespace sperling_filter_time_domain_test

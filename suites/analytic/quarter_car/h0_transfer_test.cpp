@@ -9,10 +9,18 @@
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/run/run_case.hpp"
 #include "suites/support/read_back.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace h0_transfer_test {
 
 using namespace ttdyn::harness;
+
+// Integrator phase error ~1e-6 at ω·dt = 2.6e-3, transient decayed to ≈ 1e-4, amplitude fit < 1e-4.
+constexpr double kSteadyStateAmplitude = 2e-3;
+// The contact force amplitude is a small difference (the wheel follows the rail).
+constexpr double kContactForceAmplitude = 1e-2;
+// The mean of the contact load over 11.67 periods of its sine (not whole periods) is the weight.
+constexpr double kMeanContactLoad = 1e-3;
 
 struct H0Expected {
   double sprung, unsprung, force;
@@ -44,10 +52,10 @@ TEST(H0QuarterCar, SteadyStateAmplitudesMatchTheTransferFunction) {
   // Tolerance 0.2 %: the integrator's phase error at omega*dt = 2.6e-3 is ~1e-6, the sprung
   // transient has decayed to e^-9 ≈ 1e-4 of its start by steady_state_from; the fit over whole
   // and partial periods contributes < 1e-4.
-  EXPECT_NEAR(metric(run, "body.z.amplitude") / e.sprung, 1.0, 2e-3);
-  EXPECT_NEAR(metric(run, "wheel.z.amplitude") / e.unsprung, 1.0, 2e-3);
+  EXPECT_REL_NEAR(metric(run, "body.z.amplitude"), e.sprung, kSteadyStateAmplitude);
+  EXPECT_REL_NEAR(metric(run, "wheel.z.amplitude"), e.unsprung, kSteadyStateAmplitude);
   // The contact force amplitude is a small difference (wheel follows the rail): 1 %.
-  EXPECT_NEAR(metric(run, "contact.P.amplitude") / e.force, 1.0, 1e-2);
+  EXPECT_REL_NEAR(metric(run, "contact.P.amplitude"), e.force, kContactForceAmplitude);
 }
 
 TEST(H0QuarterCar, StaticContactLoadIsTheWeight) {
@@ -66,12 +74,9 @@ TEST(H0QuarterCar, StaticContactLoadIsTheWeight) {
       sum += P[i];
       ++n;
     }
-  EXPECT_NEAR(sum / static_cast<double>(n) / w, 1.0, 1e-3);
+  EXPECT_REL_NEAR(sum / static_cast<double>(n), w, kMeanContactLoad);
 }
 
-}  // namespace
-
-namespace {
 
 TEST(H0QuarterCar, SperlingOfTheSteadyStateIsThatOfItsSinusoid) {
   // The sprung mass's steady-state acceleration is a sinusoid of amplitude ω²·|Z_s|; a 2 s window
@@ -88,4 +93,4 @@ TEST(H0QuarterCar, SperlingOfTheSteadyStateIsThatOfItsSinusoid) {
   EXPECT_GT(W, W_closed * 0.94);
 }
 
-}  // namespace
+}  // namespace h0_transfer_test

@@ -12,12 +12,23 @@
 #include "tools/harness/params/track_params.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
 #include "suites/support/read_back.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace coupled_static_test {
 
 using namespace ttdyn;
 
 const std::string kCase = std::string(TTDYN_SOURCE_DIR) + "/suites/cases/V1v-quick.toml";
+
+// Issue 8: each wheel 64.7 kN within 0.5 %; the car body's pitch splits the load by a few 1e-4 only.
+constexpr double kWheelLoadIsP0 = 5e-3;
+constexpr double kWheelLoadSum = 1e-8;  // the car's Newton bound 1e-9 per body, summed
+constexpr double kTrackAlone = 1e-6;    // the same static solver and loads: its iterative tolerance
+// The equivalent track's point stiffness is the flexible one averaged over the sleeper cycle.
+constexpr double kSleeperCycle = 0.05;
+// The wheelset sinks by the rail deflection: the Hertz approach differs by the 1e-3 load changes.
+constexpr double kRailDeflection = 0.02;
+constexpr double kEquivalentTrack = 0.05;  // flexible against equivalent: the sleeper cycle again
 
 struct Static {
   std::unique_ptr<harness::VehicleSetup> s;
@@ -50,11 +61,12 @@ TEST(CoupledStatic, FlexibleTrackWheelLoadsAreP0AndSumToTheWeight) {
       // Issue 8: 64.7 kN within 0.5 % (the pitch of the car body shares the load unevenly by a
       // few 1e-4 only; the rail stiffness under the wheels does not change a statically
       // determinate-enough load split noticeably).
-      EXPECT_NEAR(st.r.wheel_loads[0][k][s] / 64.7e3, 1.0, 5e-3) << "ws" << k + 1 << " side " << s;
+      EXPECT_REL_NEAR(st.r.wheel_loads[0][k][s], 64.7e3, kWheelLoadIsP0)
+          << "ws" << k + 1 << " side " << s;
       sum += st.r.wheel_loads[0][k][s];
     }
   // The car's Newton bound 1e-9 per body limits the sum to ~1e-8 of the weight.
-  EXPECT_NEAR(sum / weight, 1.0, 1e-8);
+  EXPECT_REL_NEAR(sum, weight, kWheelLoadSum);
   // The car solve's own bound on the final rails (the last train solve was on them), and the
   // track's residual under the final loads: their change since its last solve, ≤ 1e-7 of P0.
   EXPECT_LE(st.r.cars[0].max_relative_residual, st.r.cars[0].bound);
@@ -104,12 +116,12 @@ TEST(CoupledStatic, RailDeflectionUnderTheWheelsMatchesTheTrackAlone) {
       const double z = st.r.rails[0][k][s].z;
       const double z_alone = alone.rail_motion(2 * k + s, x, v).z;
       // Same static solver and loads: agreement to the iterative solver's tolerance.
-      EXPECT_NEAR(z / z_alone, 1.0, 1e-6) << "ws" << k + 1 << " side " << s;
+      EXPECT_REL_NEAR(z, z_alone, kTrackAlone) << "ws" << k + 1 << " side " << s;
       // Order of magnitude of docs/model.md §10.4 (≈ 1 mm under a 64.7 kN wheel on this track).
       EXPECT_GT(z, 0.5e-3);
       EXPECT_LT(z, 2.0e-3);
       const double z_eq = st.r.wheel_loads[0][k][s] / eq.vertical_stiffness(2 * k + s);
-      EXPECT_NEAR(z / z_eq, 1.0, 0.05) << "ws" << k + 1 << " side " << s;
+      EXPECT_REL_NEAR(z, z_eq, kSleeperCycle) << "ws" << k + 1 << " side " << s;
     }
 }
 
@@ -130,11 +142,11 @@ TEST(CoupledStatic, WheelDeflectionOrderingRigidEquivalentFlexible) {
   EXPECT_LT(zr, zf);
   // The wheelset sinks by the rail deflection (the Hertz approach is the same at the same load,
   // to the 1e-3 of the load differences between the tracks).
-  EXPECT_NEAR((ze - zr) / rail_e, 1.0, 0.02);
-  EXPECT_NEAR((zf - zr) / rail_f, 1.0, 0.02);
-  EXPECT_NEAR(zf / ze, 1.0, 0.05);
+  EXPECT_REL_NEAR(ze - zr, rail_e, kRailDeflection);
+  EXPECT_REL_NEAR(zf - zr, rail_f, kRailDeflection);
+  EXPECT_REL_NEAR(zf, ze, kEquivalentTrack);
   std::printf("static wheelset z: rigid %.6e, equivalent %.6e, flexible %.6e m; rail z: equivalent "
               "%.6e, flexible %.6e m\n", zr, ze, zf, rail_e, rail_f);
 }
 
-}  // namespace
+}  // namespace coupled_static_test

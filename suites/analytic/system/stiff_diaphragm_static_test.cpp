@@ -16,8 +16,9 @@
 #include "tools/harness/params/param_tree.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
 #include "suites/support/read_back.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace stiff_diaphragm_static_test {
 
 using namespace ttdyn;
 using vehicle::Car;
@@ -63,7 +64,7 @@ void check_stiff_train(const std::string& track_model) {
   for (const auto& car : r.wheel_loads)
     for (const auto& ws : car) sum += ws[0] + ws[1];
   const double weight = weight_from_parameter_file(kCars);
-  EXPECT_NEAR(sum / weight, 1.0, kWeightSumTolerance) << track_model;
+  EXPECT_REL_NEAR(sum, weight, kWeightSumTolerance) << track_model;
 
   // Fresh evaluation of the coupled system at the static state, velocities zero, on the rails the
   // static state is defined on: the vertical irregularity only (the lateral one acts from t = 0).
@@ -104,4 +105,4 @@ TEST(StiffDiaphragmStatic, TrainOnFlexibleTrackConvergesCarriesItsWeightAndEvery
   check_stiff_train("flexible");
 }
 
-}  // namespace
+}  // namespace stiff_diaphragm_static_test

@@ -9,8 +9,9 @@
 #include "reference/analytic/euler_free_free_beam.hpp"
 #include "reference/analytic/pinned_pinned_frequency.hpp"
 #include "reference/analytic/timoshenko_simply_supported.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace timoshenko_frequencies_test {
 
 using namespace ttdyn::track;
 namespace ref = ttdyn::reference;
@@ -20,6 +21,10 @@ namespace ref = ttdyn::reference;
 // rounding of the model's matrix entries (b = κGA/ρI + EI/ρI·λ² is stored, and its bending
 // part is 2.4e-7 of it for the lateral k = 1 mode: ~1e-16/2.4e-7 ≈ 4e-10).
 constexpr double kTol = 1e-9;
+// The model's √(G·K_r/(ρ·I_0)·λ_k²) and (kπ/l)·√(G·K_r/(ρ·I_0)): one formula, another order.
+constexpr double kTorsionString = 1e-13;
+// Free–free roots by Newton (model) and by bisection (reference) agree to ~1e-15.
+constexpr double kFreeFreeRoots = 1e-12;
 
 void check_family(const TimoshenkoModalFamily& fam, double I, double kappa, const char* what) {
   const RailParameters r;
@@ -69,7 +74,7 @@ TEST(RailModal, TorsionMatchesStVenantString) {
   const TorsionModalFamily t(r.G, r.K_torsion, r.rho, r.I_polar, 420.0, 1000);
   for (int k = 1; k <= 1000; ++k) {
     const double ref = k * M_PI / 420.0 * std::sqrt(r.G * r.K_torsion / (r.rho * r.I_polar));
-    ASSERT_NEAR(t.omega(k) / ref, 1.0, 1e-13) << k;
+    ASSERT_REL_NEAR(t.omega(k), ref, kTorsionString) << k;
   }
 }
 
@@ -97,7 +102,7 @@ TEST(SleeperModal, FreeFreeFrequenciesMatchEulerBeam) {
     const double f = m.omega(j) / (2.0 * M_PI);
     const double r = ref::free_free_frequency_hz(j - 1, s.E, s.I, s.mass_per_length, s.length);
     // Newton (model) and bisection (reference) roots agree to ~1e-15; 1e-12 leaves margin.
-    EXPECT_NEAR(f / r, 1.0, 1e-12) << "elastic mode " << j - 1;
+    EXPECT_REL_NEAR(f, r, kFreeFreeRoots) << "elastic mode " << j - 1;
   }
   // docs/model.md §6: first free–free bending mode 169.6 Hz.
   EXPECT_NEAR(m.omega(2) / (2.0 * M_PI), 169.6, 0.1);
@@ -141,4 +146,4 @@ TEST(TrackFrequencies, HighestModeIsTheLateralShearBranchAndPaperDtIsStable) {
   EXPECT_THROW(t.check_time_step(2.5e-5), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace timoshenko_frequencies_test

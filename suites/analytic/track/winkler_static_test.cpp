@@ -8,13 +8,25 @@
 
 #include "model/track/flexible_track.hpp"
 #include "reference/analytic/winkler_beam.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace winkler_static_test {
 
 using namespace ttdyn::track;
 namespace ref = ttdyn::reference;
 
 constexpr double kWheelLoad = 64.7e3;  // N, static wheel load (docs/model.md §10.4)
+
+// Discrete supports and flexible sleepers against a continuous foundation: the 5 %.
+constexpr double kDiscreteSupport = 0.05;
+// Euler rail on rigid sleepers: only the supports' discreteness (≈ 1 %, docs/model.md §10.4) is left.
+constexpr double kEulerOnRigidSleepers = 0.015;
+// Modal truncation: 1000 modes within 2.5 % of 2000 at mid-span (measured 2.0 %).
+constexpr double kMidSpanModes = 0.025;
+// Modal truncation: 1000 modes within 0.5 % of 2000 over a sleeper (measured 0.3 %).
+constexpr double kOverSleeperModes = 5e-3;
+// Windows far longer than 1/β ≈ 0.9 m at the same modal density give the same deflection.
+constexpr double kWindowLength = 1e-3;
 
 struct Result {
   double z = 0.0;
@@ -66,8 +78,8 @@ TEST(WinklerStatic, ShearCouplingOffWithinFivePercentBetweenAndOverSleepers) {
             << over.iterations << " CG it); " << secs << " s for both\n";
   // The discrete support and the flexible sleeper differ from a continuous Winkler foundation by
   // a few per cent (docs/model.md §10.4); the bound is 5 %.
-  EXPECT_NEAR(mid.z / w0, 1.0, 0.05);
-  EXPECT_NEAR(over.z / w0, 1.0, 0.05);
+  EXPECT_REL_NEAR(mid.z, w0, kDiscreteSupport);
+  EXPECT_REL_NEAR(over.z, w0, kDiscreteSupport);
   // Mid-span is softer than over a sleeper.
   EXPECT_GT(mid.z, over.z);
 }
@@ -88,8 +100,8 @@ TEST(WinklerStatic, EulerRailOnRigidSleepersAgreesWithinOnePercent) {
             << mid * 1e3 << " mm, over " << over * 1e3 << " mm; + elastic sleeper modes "
             << mid_flex * 1e3 << " mm; + Timoshenko shear (full model) " << mid_full * 1e3
             << " mm; Winkler " << w0 * 1e3 << " mm\n";
-  EXPECT_NEAR(mid / w0, 1.0, 0.015);
-  EXPECT_NEAR(over / w0, 1.0, 0.015);
+  EXPECT_REL_NEAR(mid, w0, kEulerOnRigidSleepers);
+  EXPECT_REL_NEAR(over, w0, kEulerOnRigidSleepers);
   // Each added flexibility softens the track.
   EXPECT_GT(mid_flex, mid);
   EXPECT_GT(mid_full, mid_flex);
@@ -134,15 +146,15 @@ TEST(WinklerStatic, ConvergenceInModesAndWindowLength) {
   // Beyond 2N the increments shrink (1/M regime), and the paper's 1000 modes are within 2.5 %
   // of 2000 at mid-span, 0.5 % over a sleeper (measured: 2.0 %, 0.3 %).
   EXPECT_LT(mid[4] - mid[3], 0.75 * (mid[3] - mid[2]));
-  EXPECT_NEAR(mid[2] / mid[3], 1.0, 0.025);
-  EXPECT_NEAR(over[2] / over[3], 1.0, 5e-3);
+  EXPECT_REL_NEAR(mid[2], mid[3], kMidSpanModes);
+  EXPECT_REL_NEAR(over[2], over[3], kOverSleeperModes);
   const double z420 = mid[2];
   for (double L : {60.0, 120.0, 240.0}) {
     const int m = static_cast<int>(std::lround(1000.0 * L / 420.0));
     const double zm = static_deflection(L, m, true, true, true).z;
     std::cout << "[convergence] " << L << "," << m << ",on," << zm * 1e3 << ",\n";
-    EXPECT_NEAR(zm / z420, 1.0, 1e-3) << L;
+    EXPECT_REL_NEAR(zm, z420, kWindowLength) << L;
   }
 }
 
-}  // namespace
+}  // namespace winkler_static_test
