@@ -16,6 +16,7 @@
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/report/v1_track_comparison.hpp"
 #include "tools/harness/run/run_case.hpp"
+#include "suites/support/rel_near.hpp"
 
 namespace output_rate_test {
 
@@ -69,14 +70,14 @@ void Runs::wheel_force_extremes() const {
         const harness::report::PeakQuantity q{ch, {ch}, "N", 30.0};
         const double a = harness::report::peak_magnitude(slow_->series, q);
         const double b = harness::report::peak_magnitude(fast_->series, q);
-        EXPECT_NEAR(a / b, 1.0, kAgreement) << ch << ": 1 kHz " << a << " N, 10 kHz " << b << " N";
+        EXPECT_REL_NEAR(a, b, kAgreement) << ch << ": 1 kHz " << a << " N, 10 kHz " << b << " N";
       }
 }
 
 void Runs::safety_maxima() const {
   const double qp_slow = metric(*slow_, "car1.Q_over_P_max");
   const double qp_fast = metric(*fast_, "car1.Q_over_P_max");
-  EXPECT_NEAR(qp_slow / qp_fast, 1.0, kAgreement) << "1 kHz " << qp_slow << ", 10 kHz " << qp_fast;
+  EXPECT_REL_NEAR(qp_slow, qp_fast, kAgreement) << "1 kHz " << qp_slow << ", 10 kHz " << qp_fast;
   // The dip is under both rails: ΔP/P̄ stays ≈ 0 and is compared with 0.1 % of its 0.8 limit.
   const double dp_slow = metric(*slow_, "car1.dP_over_P_max");
   const double dp_fast = metric(*fast_, "car1.dP_over_P_max");
@@ -115,7 +116,7 @@ void Runs::floor_sperling() const {
                                        {1.0, metrics::SperlingMethod::spectral})
                    .W_max;
     }
-    EXPECT_NEAR(w[0] / w[1], 1.0, kAgreement) << ch << ": 1 kHz " << w[0] << ", 10 kHz " << w[1];
+    EXPECT_REL_NEAR(w[0], w[1], kAgreement) << ch << ": 1 kHz " << w[0] << ", 10 kHz " << w[1];
   }
 }
 
