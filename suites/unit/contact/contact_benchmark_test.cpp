@@ -13,8 +13,9 @@
 
 #include "model/contact/wheel_rail_pair.hpp"
 #include "suites/unit/contact/contact_fixtures.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace contact_benchmark_test {
 using namespace ttdyn::contact;
 
 using Row = std::map<std::string, std::string>;
@@ -106,8 +107,8 @@ TEST(ContactBenchmark, RightWheelAgainstContact) {
       angle_mean += rk.patches[i].normal_force * rk.patches[i].point.contact_angle / rk.normal_force;
       place_mean += rk.patches[i].normal_force * rk.patches[i].point.rail_profile_y / rk.normal_force;
     }
-    EXPECT_NEAR(rk.normal_force / fn, 1.0, kNormalForceTol);
-    EXPECT_NEAR(rh.normal_force / fn, 1.0, kNormalForceTol);
+    EXPECT_REL_NEAR(rk.normal_force, fn, kNormalForceTol);
+    EXPECT_REL_NEAR(rh.normal_force, fn, kNormalForceTol);
     if (c.at("case") != "11") {  // CONTACT's one patch over two regions has no one angle or place
       EXPECT_NEAR(angle_mean, angle, kAngleTol);
       EXPECT_NEAR(place_mean, place, kPlaceTol);
@@ -116,8 +117,8 @@ TEST(ContactBenchmark, RightWheelAgainstContact) {
     // which the normal stiffness sets.
     const ContactPoint& deepest = rk.geometry.candidates[0];
     const double overlap = -deepest.separation * std::cos(deepest.contact_angle_rail);
-    EXPECT_NEAR(overlap / approach, 1.0, kApproachTol);
+    EXPECT_REL_NEAR(overlap, approach, kApproachTol);
   }
 }
 
-}  // namespace
+}  // namespace contact_benchmark_test

@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "model/contact/creep.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace creep_test {
 using namespace ttdyn::contact;
+
+// At u = |F|/(μN) ≈ 8e-4 the SHE law departs from the linear one by ≈ u/3.
+constexpr double kSmallCreepage = 1e-3;
 
 TEST(Kalker, TableNodesAndInterpolation) {
   // Nodes are reproduced exactly (up to the interpolation weights' rounding).
@@ -38,7 +42,7 @@ TEST(Creep, SmallCreepagesAreLinear) {
   // and exactly by the SHE factor 1 − u/3 + u²/27.
   const double u = std::hypot(lin.fx, lin.fy) / (0.3 * 8e4);
   EXPECT_LT(u, 1e-3);
-  EXPECT_NEAR(she.fx / lin.fx, 1.0, 1e-3);
+  EXPECT_REL_NEAR(she.fx, lin.fx, kSmallCreepage);
   EXPECT_NEAR(she.fy / lin.fy, 1.0 - u / 3.0 + u * u / 27.0, 1e-12);
   EXPECT_NEAR(she.mz / lin.mz, 1.0 - u / 3.0 + u * u / 27.0, 1e-12);
   // The linear law itself: Fx = −f11 ξx, Fy = −f22 ξy − f23 φ, Mz = f23 ξy − f33 φ.
@@ -98,4 +102,4 @@ TEST(Creep, SpinMomentOpposesSpin) {
   EXPECT_DOUBLE_EQ(lin.mz, -f.f33 * 0.05);
 }
 
-}  // namespace
+}  // namespace creep_test

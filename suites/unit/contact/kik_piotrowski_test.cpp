@@ -12,8 +12,9 @@
 #include "model/contact/kik_piotrowski.hpp"
 #include "reference/analytic/hertz_elliptic.hpp"
 #include "reference/analytic/kik_piotrowski_ellipse.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace kik_piotrowski_test {
 using namespace ttdyn::contact;
 
 constexpr double kE = 2.1e11, kNu = 0.28, kEpsilon = 0.55;
@@ -21,6 +22,14 @@ constexpr double kE = 2.1e11, kNu = 0.28, kEpsilon = 0.55;
 // ellipse's √-edges is O((h/b)^{3/2}) ≈ 1e-3 at 64 strips, the centre strip's closed form O(h/a).
 constexpr std::size_t kStrips = 64;
 constexpr double kQuadratureTol = 5e-3;
+// b_v from the strips' second moment, a_v = area/(π·b_v): the errors of two quadratures add.
+constexpr double kEquivalentAxesTol = 2 * kQuadratureTol;
+// 20 000 midpoints in θ (x = a·sin θ takes out the edge singularity) against the closed form.
+constexpr double kInfluenceQuadrature = 1e-6;
+// The half-ellipse's area π·a²/2 seen from y = 1000·a: the next term is (a/y)²/8 ≈ 1.3e-7.
+constexpr double kInfluenceFarField = 1e-6;
+// AGM and Carlson's R_D are each good to ~1e-15; R_D's Taylor tail over six decades of y/a ≈ 1e-14.
+constexpr double kCarlsonRd = 1e-12;
 
 double influence_by_quadrature(double a, double y) {
   // x = a·sin θ removes the edge singularity; 20 000 midpoints.
@@ -37,12 +46,14 @@ double influence_by_quadrature(double a, double y) {
 TEST(KikPiotrowski, StripInfluenceMatchesQuadratureAndItsFarField) {
   for (const double y : {1e-4, 1e-3, 5e-3, 2e-2}) {
     const double a = 4e-3;
-    EXPECT_NEAR(kik_piotrowski_strip_influence(a, y) / influence_by_quadrature(a, y), 1.0, 1e-6)
+    EXPECT_REL_NEAR(kik_piotrowski_strip_influence(a, y), influence_by_quadrature(a, y),
+                    kInfluenceQuadrature)
         << "y = " << y;
   }
   // |y| ≫ a: the half-ellipse's area π a²/2 seen from distance y.
   const double a = 1e-3, y = 1.0;
-  EXPECT_NEAR(kik_piotrowski_strip_influence(a, y) / (0.5 * std::numbers::pi * a * a / y), 1.0, 1e-6);
+  EXPECT_REL_NEAR(kik_piotrowski_strip_influence(a, y), 0.5 * std::numbers::pi * a * a / y,
+                  kInfluenceFarField);
 }
 
 // J is computed as 2c·(K − E) by the arithmetic–geometric mean; Carlson's duplication for R_D
@@ -54,7 +65,7 @@ TEST(KikPiotrowski, StripInfluenceAgreesWithCarlsonsRD) {
   for (double ratio = 1e-6; ratio < 2e3; ratio *= 3.7) {
     const double y = ratio * a, c2 = a * a + y * y;
     const double carlson = (2.0 / 3.0) * a * a * c2 * carlson_rd(0.0, y * y, c2);
-    EXPECT_NEAR(kik_piotrowski_strip_influence(a, y) / carlson, 1.0, 1e-12) << "y/a = " << ratio;
+    EXPECT_REL_NEAR(kik_piotrowski_strip_influence(a, y), carlson, kCarlsonRd) << "y/a = " << ratio;
     EXPECT_EQ(kik_piotrowski_strip_influence(a, -y), kik_piotrowski_strip_influence(a, y));
   }
 }
@@ -85,11 +96,11 @@ TEST(KikPiotrowski, QuadraticGapMatchesTheClosedFormEllipse) {
     QuadraticGap q(A, ratio * A, 5e-5);
     const KikPiotrowskiResult r = q.solve();
     const auto ref = ttdyn::reference::kik_piotrowski_ellipse(A, ratio * A, 5e-5, kEpsilon, kE, kNu);
-    EXPECT_NEAR(r.normal_force / ref.normal_force, 1.0, kQuadratureTol) << "B/A = " << ratio;
-    EXPECT_NEAR(r.area / ref.area, 1.0, kQuadratureTol) << "B/A = " << ratio;
+    EXPECT_REL_NEAR(r.normal_force, ref.normal_force, kQuadratureTol) << "B/A = " << ratio;
+    EXPECT_REL_NEAR(r.area, ref.area, kQuadratureTol) << "B/A = " << ratio;
     // The equivalent ellipse of an elliptical region is that ellipse.
-    EXPECT_NEAR(r.equivalent_b / ref.b_v, 1.0, 2 * kQuadratureTol) << "B/A = " << ratio;
-    EXPECT_NEAR(r.equivalent_a / ref.a_v, 1.0, 2 * kQuadratureTol) << "B/A = " << ratio;
+    EXPECT_REL_NEAR(r.equivalent_b, ref.b_v, kEquivalentAxesTol) << "B/A = " << ratio;
+    EXPECT_REL_NEAR(r.equivalent_a, ref.a_v, kEquivalentAxesTol) << "B/A = " << ratio;
     EXPECT_NEAR(r.centroid_s, 0.0, 1e-3 * ref.b_v);
   }
 }
@@ -140,4 +151,4 @@ TEST(KikPiotrowski, RejectsBadInput) {
   EXPECT_THROW(kik_piotrowski(strips, 1e-4, kE, kNu, kEpsilon, loads), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace kik_piotrowski_test

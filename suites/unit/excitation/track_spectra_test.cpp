@@ -8,24 +8,34 @@
 #include <stdexcept>
 
 #include "model/excitation/track_spectra.hpp"
+#include "suites/support/rel_near.hpp"
+
+namespace track_spectra_test {
 
 namespace ex = ttdyn::excitation;
 using ex::Component;
 
-namespace {
+// The same formula in published units and in SI (× 1e-6 m²/mm²): round-off.
+constexpr double kUnitConversion = 1e-14;
+// The model's band quadrature against the closed-form integrals.
+constexpr double kBandQuadrature = 1e-10;
+// The German spectra's published forms and the n-form evaluated twice: round-off.
+constexpr double kPublishedForm = 1e-14;
+
 // ∫ A n^−k dn over [lo, hi] (k ≠ 1).
 double power_law_integral(double A, double k, double lo, double hi) {
   return A * (std::pow(lo, 1 - k) - std::pow(hi, 1 - k)) / (k - 1);
 }
-}  // namespace
 
 TEST(ChineseSpectrum, PublishedUnitsAreConvertedToSi) {
   const ex::ChineseHsrSpectrum s;
   // Vertical profile, second segment (0.0187 < n < 0.0474): A = 3.5588e-3 mm²/(1/m), k = 1.9271.
   const double n = 0.03;
-  EXPECT_NEAR(s.psd(Component::vertical_profile, n) / (1e-6 * 3.5588e-3 / std::pow(n, 1.9271)), 1.0, 1e-14);
+  EXPECT_REL_NEAR(s.psd(Component::vertical_profile, n), 1e-6 * 3.5588e-3 / std::pow(n, 1.9271),
+                  kUnitConversion);
   // Gauge, last segment (n > 0.2938): A = 1.8778e-4, k = 4.5948.
-  EXPECT_NEAR(s.psd(Component::gauge, 0.4) / (1e-6 * 1.8778e-4 / std::pow(0.4, 4.5948)), 1.0, 1e-14);
+  EXPECT_REL_NEAR(s.psd(Component::gauge, 0.4), 1e-6 * 1.8778e-4 / std::pow(0.4, 4.5948),
+                  kUnitConversion);
 }
 
 TEST(ChineseSpectrum, ContinuousAtBreakPointsWithinPublishedRounding) {
@@ -66,12 +76,11 @@ TEST(ChineseSpectrum, BandVarianceMatchesClosedFormOfTheCoefficients) {
       lo = hi;
     }
     const double model = ex::band_variance(s, c, 0.005, 0.5);  // m²
-    EXPECT_NEAR(model / (1e-6 * closed), 1.0, 1e-10) << ex::component_name(c);  // quadrature error
+    EXPECT_REL_NEAR(model, 1e-6 * closed, kBandQuadrature) << ex::component_name(c);
     EXPECT_NEAR(1e6 * model, hand[static_cast<std::size_t>(c)], 1e-5) << ex::component_name(c);
   }
 }
 
-namespace {
 // Independent closed forms of the German spectra's integrals over Ω (partial fractions):
 //   ∫ dΩ/(Ω² + r²) = atan(Ω/r)/r,
 //   Ωc²/((Ω²+r²)(Ω²+c²)) = Ωc²/(c² − r²)·[1/(Ω²+r²) − 1/(Ω²+c²)],
@@ -92,7 +101,6 @@ double three_pole(const ex::GermanSpectrumCoefficients& k, double A, double a, d
   }
   return A * k.omega_c * k.omega_c * sum;
 }
-}  // namespace
 
 TEST(GermanSpectrum, VarianceInCyclesPerMetreEqualsThePublishedOmegaForm) {
   // S_n(n) = 2π·S_Ω(2πn) must carry the same variance: ∫_{1/200}^{1/2} S_n dn = ∫_{2π/200}^{π} S_Ω dΩ.
@@ -104,7 +112,8 @@ TEST(GermanSpectrum, VarianceInCyclesPerMetreEqualsThePublishedOmegaForm) {
     const double expect[4] = {two_pole(k, k.A_v, a, b), two_pole(k, k.A_a, a, b),
                               b2 * three_pole(k, k.A_v / (k.b * k.b), a, b), three_pole(k, k.A_g, a, b)};
     for (Component c : ex::all_components)
-      EXPECT_NEAR(ex::band_variance(*s, c, 0.005, 0.5) / expect[static_cast<std::size_t>(c)], 1.0, 1e-10)
+      EXPECT_REL_NEAR(ex::band_variance(*s, c, 0.005, 0.5), expect[static_cast<std::size_t>(c)],
+                      kBandQuadrature)
           << name << " " << ex::component_name(c);
   }
   // Hand check of the magnitude (python, same closed form): low-disturbance vertical profile
@@ -118,12 +127,14 @@ TEST(GermanSpectrum, PublishedFormsAndCrossLevelAngleFactor) {
   const ex::GermanSpectrum s(ex::GermanSpectrumCoefficients::high_disturbance(), "german-high");
   const double W = 0.3;  // rad/m
   const double w2 = W * W, c2 = 0.8246 * 0.8246, r2 = 0.0206 * 0.0206, s2 = 0.438 * 0.438;
-  EXPECT_NEAR(s.S_v(W) / (1.08e-6 * c2 / ((w2 + r2) * (w2 + c2))), 1.0, 1e-14);
-  EXPECT_NEAR(s.S_a(W) / (6.125e-7 * c2 / ((w2 + r2) * (w2 + c2))), 1.0, 1e-14);
-  EXPECT_NEAR(s.S_c_angle(W) / (1.08e-6 / 0.5625 * c2 * w2 / ((w2 + r2) * (w2 + c2) * (w2 + s2))), 1.0, 1e-14);
-  EXPECT_NEAR(s.S_g(W) / (1.032e-7 * c2 * w2 / ((w2 + r2) * (w2 + c2) * (w2 + s2))), 1.0, 1e-14);
+  EXPECT_REL_NEAR(s.S_v(W), 1.08e-6 * c2 / ((w2 + r2) * (w2 + c2)), kPublishedForm);
+  EXPECT_REL_NEAR(s.S_a(W), 6.125e-7 * c2 / ((w2 + r2) * (w2 + c2)), kPublishedForm);
+  EXPECT_REL_NEAR(s.S_c_angle(W), 1.08e-6 / 0.5625 * c2 * w2 / ((w2 + r2) * (w2 + c2) * (w2 + s2)),
+                  kPublishedForm);
+  EXPECT_REL_NEAR(s.S_g(W), 1.032e-7 * c2 * w2 / ((w2 + r2) * (w2 + c2) * (w2 + s2)),
+                  kPublishedForm);
   const double n = W / (2 * M_PI);
-  EXPECT_NEAR(s.psd(Component::vertical_profile, n) / (2 * M_PI * s.S_v(W)), 1.0, 1e-14);
+  EXPECT_REL_NEAR(s.psd(Component::vertical_profile, n), 2 * M_PI * s.S_v(W), kPublishedForm);
   // Rails move by ∓b·θ_c, so the rail-height difference is 2b·θ_c: factor (2·0.75)² = 2.25.
   EXPECT_NEAR(s.psd(Component::cross_level, n) / (2 * M_PI * s.S_c_angle(W)), 2.25, 1e-13);
 }
@@ -136,3 +147,5 @@ TEST(TrackSpectrum, UnknownNameIsRefusedNamingTheKey) {
     EXPECT_NE(std::string(e.what()).find("irregularity.spectrum"), std::string::npos);
   }
 }
+
+}  // namespace track_spectra_test

@@ -9,8 +9,9 @@
 #include "tools/harness/params/critical_speed.hpp"
 #include "tools/harness/params/param_tree.hpp"
 #include "tools/harness/params/track_params.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace critical_speed_test {
 
 using namespace ttdyn::harness;
 
@@ -41,7 +42,7 @@ TEST(CriticalSpeed, ClosedFormIsTheMinimumPhaseVelocity) {
   const double cases[][3] = {{6.624e6, 4.6e7, 827.0}, {1.0, 1.0, 1.0}, {3.0e8, 2.0e5, 40.0}};
   for (const auto& c : cases) {
     const double closed = beam_on_foundation_critical_speed(c[0], c[1], c[2]);
-    EXPECT_NEAR(closed / minimum_phase_velocity(c[0], c[1], c[2]), 1.0, kSearchTolerance);
+    EXPECT_REL_NEAR(closed, minimum_phase_velocity(c[0], c[1], c[2]), kSearchTolerance);
   }
 }
 
@@ -60,4 +61,4 @@ TEST(CriticalSpeed, ShippedTrackIsGovernedByLateralWaves) {
   EXPECT_NEAR(c.mass, 258.1, 0.1);
 }
 
-}  // namespace
+}  // namespace critical_speed_test

@@ -8,10 +8,16 @@
 #include <vector>
 
 #include "model/metrics/low_pass.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace low_pass_test {
 
 using namespace ttdyn::metrics;
+
+// Frequency warping of the bilinear design at 60 Hz of 2 kHz is 0.3 %: 2 % from the analog response.
+constexpr double kAnalogWarping = 0.02;
+// 2 Hz passes the 20 Hz zero-phase filter (|H|² ≈ 1 − 1e-8): the rest is margin for edge transients.
+constexpr double kPassbandRms = 1e-3;
 
 std::vector<double> sine(double a, double f, double dt, std::size_t n) {
   std::vector<double> x(n);
@@ -36,7 +42,7 @@ TEST(Butterworth, CutoffAndDcGain) {
     // Far below Nyquist the digital filter follows the analog 1/sqrt(1 + (f/fc)^{2n}) closely
     // (frequency warping at 60 Hz of 2 kHz is 0.3 %): 2 % tolerance.
     const double analog = 1.0 / std::sqrt(1.0 + std::pow(3.0, 2 * order));
-    EXPECT_NEAR(magnitude_response(f, 60.0) / analog, 1.0, 0.02) << order;
+    EXPECT_REL_NEAR(magnitude_response(f, 60.0), analog, kAnalogWarping) << order;
   }
 }
 
@@ -51,7 +57,7 @@ TEST(ZeroPhase, SquaresMagnitudeAndKeepsPhase) {
   for (std::size_t i = 1000; i < 3000; i += 37) EXPECT_NEAR(y[i], 0.5 * x[i], 5e-3) << i;
 
   const auto low = zero_phase_low_pass(sine(1.0, 2.0, dt, 4000), dt, 20.0, 4);
-  EXPECT_NEAR(rms_mid(low) / (1.0 / std::sqrt(2.0)), 1.0, 1e-3);  // |H(0.1 fc)|² ≈ 1 − 1e-8
+  EXPECT_REL_NEAR(rms_mid(low), 1.0 / std::sqrt(2.0), kPassbandRms);  // |H(0.1 fc)|² ≈ 1 − 1e-8
   const auto high = zero_phase_low_pass(sine(1.0, 100.0, dt, 4000), dt, 20.0, 4);
   EXPECT_LT(rms_mid(high), 1e-5);  // (20/100)^16 ≈ 6.6e-12 of the amplitude
 }
@@ -83,7 +89,7 @@ TEST(ZeroPhase, WellConditionedAtSolverRate) {
   const double dt = 1.4e-5;
   const std::size_t n = 2 * 71429;  // 2 s
   const auto pass = zero_phase_low_pass(sine(1.0, 2.0, dt, n), dt, 20.0, 4);
-  EXPECT_NEAR(rms_mid(pass) / rms_mid(sine(1.0, 2.0, dt, n)), 1.0, 1e-3);
+  EXPECT_REL_NEAR(rms_mid(pass), rms_mid(sine(1.0, 2.0, dt, n)), kPassbandRms);
   const auto half = zero_phase_low_pass(sine(1.0, 20.0, dt, n), dt, 20.0, 4);
   EXPECT_NEAR(rms_mid(half) / rms_mid(sine(1.0, 20.0, dt, n)), 0.5, 5e-3);
   const auto stop = zero_phase_low_pass(sine(1.0, 200.0, dt, n), dt, 20.0, 4);
@@ -98,4 +104,4 @@ TEST(ZeroPhase, RejectsBadParameters) {
   EXPECT_THROW(zero_phase_low_pass({1.0}, 1e-3, 20.0), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace low_pass_test

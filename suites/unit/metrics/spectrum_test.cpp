@@ -9,11 +9,19 @@
 
 #include "model/metrics/spectrum.hpp"
 #include "reference/analytic/spectral_moments.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace spectrum_test {
 
 using namespace ttdyn::metrics;
 namespace ref = ttdyn::reference::spectral;
+
+// Parseval for Welch on white noise: the integral scatters ≈ 1/sqrt(K·L/2) ≈ 0.3 %; the 2 %.
+constexpr double kParseval = 0.02;
+// The mean over 400 lines of 255 segments scatters ≪ 1 %; 3 % allows for the Hann-window edge lines.
+constexpr double kWhiteNoiseLevel = 0.03;
+// Half-way between lines the Hann-windowed power spreads beyond ±4 lines by < 1 %.
+constexpr double kHalfBinPower = 0.01;
 
 std::vector<double> sinusoid(double a, double f, double dt, std::size_t n, double phase = 0.3,
                              double offset = 0.0) {
@@ -80,7 +88,7 @@ TEST(WelchPsd, ParsevalWhiteNoise) {
   const auto x = white_noise(2.0, 1 << 17, 7);
   const auto S = welch_psd(x, dt, {1024, 0.5});
   const double integral = band_power(S, 0.0, 1e9);
-  EXPECT_NEAR(integral / ref::variance(x), 1.0, 0.02);
+  EXPECT_REL_NEAR(integral, ref::variance(x), kParseval);
   EXPECT_NEAR(S.f[1] - S.f[0], 1.0 / (1024 * dt), 1e-12);
   EXPECT_NEAR(S.f.back(), 0.5 / dt, 1e-9);
 }
@@ -98,9 +106,10 @@ TEST(WelchPsd, UnitsForTimeAndDistanceSampling) {
     int count = 0;
     for (std::size_t k = 50; k < 450; ++k, ++count) level += S.value[k];
     level /= count;
-    EXPECT_NEAR(level / ref::white_noise_one_sided_density(sigma * sigma, h), 1.0, 0.03) << "h=" << h;
+    EXPECT_REL_NEAR(level, ref::white_noise_one_sided_density(sigma * sigma, h), kWhiteNoiseLevel)
+        << "h=" << h;
     EXPECT_NEAR(S.f[10], 10.0 / (1024 * h), 1e-12 / h);
-    EXPECT_NEAR(band_power(S, 0.0, 1e9) / ref::variance(x), 1.0, 0.02) << "h=" << h;
+    EXPECT_REL_NEAR(band_power(S, 0.0, 1e9), ref::variance(x), kParseval) << "h=" << h;
   }
 }
 
@@ -116,7 +125,8 @@ TEST(WelchPsd, SinusoidPowerAtItsFrequency) {
   EXPECT_NEAR(on.value[40], ref::sinusoid_power(a) / (ref::hann_enbw_lines * df), 1e-9);
 
   const auto off = welch_psd(sinusoid(a, 10.125, dt, 20 * L), dt, {L, 0.5});
-  EXPECT_NEAR(band_power(off, 10.125 - 4 * df, 10.125 + 4 * df) / ref::sinusoid_power(a), 1.0, 0.01);
+  EXPECT_REL_NEAR(band_power(off, 10.125 - 4 * df, 10.125 + 4 * df), ref::sinusoid_power(a),
+                  kHalfBinPower);
 }
 
 TEST(WelchPsd, RejectsBadParameters) {
@@ -141,4 +151,4 @@ TEST(WelchPsd, Deterministic) {
   EXPECT_EQ(a.value, b.value);
 }
 
-}  // namespace
+}  // namespace spectrum_test

@@ -8,10 +8,14 @@
 #include <vector>
 
 #include "model/metrics/sperling.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace sperling_unit_test {
 
 using namespace ttdyn::metrics;
+
+// The published table's branches meet at their edges (5.9 Hz vertical, 5.4 Hz lateral) within 5 %.
+constexpr double kBranchesMeet = 0.05;
 
 TEST(SperlingCorrection, BranchesAndBand) {
   using D = RideDirection;
@@ -25,8 +29,10 @@ TEST(SperlingCorrection, BranchesAndBand) {
   EXPECT_DOUBLE_EQ(sperling_correction(30.0, D::lateral), 1.0);
   // Edges belong to the lower branch; the table's branches meet within 5 % there.
   EXPECT_DOUBLE_EQ(sperling_correction(5.9, D::vertical), 0.325 * 5.9 * 5.9);
-  EXPECT_NEAR(sperling_correction(5.9, D::vertical) / sperling_correction(5.9001, D::vertical), 1.0, 0.05);
-  EXPECT_NEAR(sperling_correction(5.4, D::lateral) / sperling_correction(5.4001, D::lateral), 1.0, 0.05);
+  EXPECT_REL_NEAR(sperling_correction(5.9, D::vertical), sperling_correction(5.9001, D::vertical),
+                  kBranchesMeet);
+  EXPECT_REL_NEAR(sperling_correction(5.4, D::lateral), sperling_correction(5.4001, D::lateral),
+                  kBranchesMeet);
 }
 
 // The record is cut into consecutive windows; each window's W is reported and the maximum is W.
@@ -53,4 +59,4 @@ TEST(SperlingIndex, RejectsBadArguments) {
   EXPECT_THROW(sperling_index(a, 0.01, RideDirection::lateral, {5.0}), std::invalid_argument);  // 1 s record
 }
 
-}  // namespace
+}  // namespace sperling_unit_test

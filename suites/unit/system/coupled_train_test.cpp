@@ -20,10 +20,15 @@
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace coupled_train_test {
 
 using namespace ttdyn;
+
+constexpr double kRigidLoadSum = 1e-8;  // the car's Newton bound 1e-9 per body
+// The coupled alternation's load tolerance on the flexible track: 1e-7 of P0 between two sweeps.
+constexpr double kFlexibleLoadSum = 2e-7;
 
 harness::LoadedCase ttm_case() {
   return harness::load_case(std::string(TTDYN_SOURCE_DIR) + "/suites/cases/TTM-V1v-quick.toml");
@@ -46,7 +51,8 @@ Eigen::VectorXd run(harness::VehicleSetup& s, const system::CoupledStaticResult&
 struct AtRest {
   double connection_relative = 0.0;  // largest connection load / a car's weight
   double worst_load_difference = 0.0;  // max |P − P_lone| / P_lone over all wheels
-  double load_sum_relative = 0.0;      // Σ P / Σ weight
+  double load_sum = 0.0;               // Σ P over all wheels
+  double weight = 0.0;                 // Σ weight of the cars
 };
 AtRest at_rest(const std::string& track_model) {
   auto c = ttm_case();
@@ -70,11 +76,12 @@ AtRest at_rest(const std::string& track_model) {
         r.worst_load_difference = std::max(r.worst_load_difference, std::abs(P - P1) / P1);
         sum += P;
       }
-  r.load_sum_relative = sum / (8.0 * train->car(0).weight());
+  r.load_sum = sum;
+  r.weight = 8.0 * train->car(0).weight();
   std::printf("8 cars at rest on the %s track: %d alternations, largest connection load %.3e N "
               "(%.2e of a car's weight), wheel loads vs the lone car %.2e, sum/weight − 1 = %.2e\n",
               track_model.c_str(), st.iterations, st.max_connection_force, r.connection_relative,
-              r.worst_load_difference, r.load_sum_relative - 1.0);
+              r.worst_load_difference, r.load_sum / r.weight - 1.0);
   return r;
 }
 
@@ -84,7 +91,7 @@ TEST(CoupledTrain, AtRestOnRigidTrackConnectionsCarryNothingAndWheelLoadsAreASin
   const AtRest r = at_rest("rigid");
   EXPECT_LT(r.connection_relative, 1e-6);    // observed ≈ 1e-22 relative (round-off)
   EXPECT_LT(r.worst_load_difference, 1e-9);  // the same car solve at the same state: equal
-  EXPECT_NEAR(r.load_sum_relative, 1.0, 1e-8);  // the car's Newton bound 1e-9 per body
+  EXPECT_REL_NEAR(r.load_sum, r.weight, kRigidLoadSum);
 }
 
 // On the flexible track the cars sink ≈ 0.77 mm and each car's static state pitches slightly (its
@@ -99,7 +106,7 @@ TEST(CoupledTrain, AtRestOnFlexibleTrackConnectionsNearlyFreeAndWheelLoadsNearly
   const AtRest r = at_rest("flexible");
   EXPECT_LT(r.connection_relative, 2e-5);
   EXPECT_LT(r.worst_load_difference, 5e-5);
-  EXPECT_NEAR(r.load_sum_relative, 1.0, 2e-7);
+  EXPECT_REL_NEAR(r.load_sum, r.weight, kFlexibleLoadSum);
 }
 
 // On the rigid track with inert inter-car elements (coupler slack beyond any motion, dampers and
@@ -187,4 +194,4 @@ TEST(CoupledTrain, WindowTooShortForTheTrainIsRefused) {
   }
 }
 
-}  // namespace
+}  // namespace coupled_train_test

@@ -15,8 +15,9 @@
 #include "model/vehicle/static_equilibrium.hpp"
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace static_report_test {
 
 using namespace ttdyn;
 using vehicle::Car;
@@ -74,7 +75,7 @@ TEST(StaticReport, NonConvergedTrainSolveReportsTheWorstBodyInNewtonsAndOfItsWei
       const Eigen::Index i = train.offset(car) + Car::dof(body, d);
       force = std::max(force, std::abs(train.inertia()[i] * a[i]));
     }
-    EXPECT_NEAR(std::stod(e3(w.force)) / force, 1.0, kPrintedDigits) << m;
+    EXPECT_REL_NEAR(std::stod(e3(w.force)), force, kPrintedDigits) << m;
     std::printf("%s\n", m.c_str());
   }
 }
@@ -96,4 +97,4 @@ TEST(StaticReport, NonConvergedCoupledSolveCarriesTheResidualFigures) {
   }
 }
 
-}  // namespace
+}  // namespace static_report_test

@@ -14,10 +14,16 @@
 
 // Counting global allocator: lets a test assert that stepping does not allocate.
 #include "suites/support/counting_allocator.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace flexible_track_test {
 
 using namespace ttdyn::track;
+
+// The seats' sum balances the loads only to the modal basis' truncation (measured 3e-5).
+constexpr double kSeatForceSum = 5e-3;
+// Modal tail beyond 2000 modes ≈ l·P/(π²·κGA·2000): 1e-5 of the deflection, with margin.
+constexpr double kModalTail = 1e-4;
 
 TrackDiscretization small_window(double L = 60.0, int modes = 143) {
   TrackDiscretization d;
@@ -56,7 +62,7 @@ TEST(FlexibleTrack, StaticEquilibriumHasZeroAccelerations) {
   double sum = 0.0;
   for (double r : t.seat_vertical_forces(Rail::left)) sum -= r;
   std::cout << "[static] seat force sum / applied load = " << sum / 114.7e3 << "\n";
-  EXPECT_NEAR(sum / 114.7e3, 1.0, 5e-3);
+  EXPECT_REL_NEAR(sum, 114.7e3, kSeatForceSum);
 }
 
 // The time-step guard's rail point (TrackModel::point_inverse_mass): Σ_k Y_k(ξ)² with the
@@ -107,7 +113,7 @@ TEST(FlexibleTrack, RailAloneMatchesSimplySupportedTimoshenkoBeam) {
   const double EI = p.rail.E * p.rail.I_vertical, kGA = p.rail.kappa_vertical * p.rail.G * p.rail.A;
   const double ref = P * 216.0 / (48.0 * EI) + P * 6.0 / (4.0 * kGA);
   // Modal tail beyond 2000 modes: ≈ l·P/(π²·κGA·2000) relative 1e-5 of w; 1e-4 margin.
-  EXPECT_NEAR(t.rail_motion(0, x, Vec::Zero(t.dofs())).z / ref, 1.0, 1e-4);
+  EXPECT_REL_NEAR(t.rail_motion(0, x, Vec::Zero(t.dofs())).z, ref, kModalTail);
 }
 
 TEST(FlexibleTrack, ConvectivePadRateIsMinusSpeedTimesSlope) {
@@ -346,7 +352,7 @@ TEST(FlexibleTrack, SteppingDoesNotAllocate) {
   EXPECT_EQ(ttdyn::test::allocation_count() - before, 0);
 }
 
-}  // namespace
+}  // namespace flexible_track_test
 
 // The allocation checks above are only meaningful if the counting operator new is the one linked.
 TEST(CountingAllocator, CountsAHeapAllocationInThisProgram) {

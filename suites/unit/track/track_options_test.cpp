@@ -7,10 +7,18 @@
 
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/track/equivalent_track.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace track_options_test {
 
 using namespace ttdyn::track;
+
+// The equivalent stiffness comes from the same flexible solves (CG to 1e-12).
+constexpr double kSameSolves = 1e-9;
+// Settled after 0.7 s ≫ 2m/c against the flexible head: the same solves, exact superposition.
+constexpr double kSettledHead = 1e-8;
+// 0.7 s = 32 decay times (transient < e^{−32} ≈ 1e-14): F/k to the integrator's rounding.
+constexpr double kSettledAtForceOverStiffness = 1e-9;
 
 TrackDiscretization window60() {
   TrackDiscretization d;
@@ -41,7 +49,7 @@ TEST(EquivalentTrack, StaticStiffnessEqualsTheFlexibleTracksAndMassIs155kg) {
     c += 0.5 * f.rail_motion(0, x, Vec::Zero(f.dofs())).z;
   }
   // Same solves (CG to 1e-12): agreement to 1e-9.
-  EXPECT_NEAR(e.vertical_stiffness(0) * c, 1.0, 1e-9);
+  EXPECT_REL_NEAR(e.vertical_stiffness(0), 1.0 / c, kSameSolves);
   // Left and right agree (symmetric track and loads).
   EXPECT_NEAR(e.vertical_stiffness(1), e.vertical_stiffness(0), 1e-9 * e.vertical_stiffness(0));
   std::cout << "[equivalent] k_z = " << e.vertical_stiffness(0) << " N/m, k_y = "
@@ -108,7 +116,7 @@ TEST(EquivalentTrack, StaticHeadDeflectionUnderALateralLoadEqualsTheFlexibleTrac
   ttdyn::integrator::ZhaiExplicit integ(eq->dofs(), 1.4e-5);
   integ.initialize(*eq, 0.0, Vec::Zero(eq->dofs()), Vec::Zero(eq->dofs()));
   for (int i = 0; i < 50000; ++i) integ.step(*eq);  // 0.7 s ≫ the decay time 2m/c ≈ 0.014 s
-  EXPECT_NEAR(eq->rail_motion(0, integ.x(), integ.v()).y / head, 1.0, 1e-8);
+  EXPECT_REL_NEAR(eq->rail_motion(0, integ.x(), integ.v()).y, head, kSettledHead);
 }
 
 TEST(EquivalentTrack, StepsAsAnOscillatorThroughTheCommonInterface) {
@@ -123,7 +131,8 @@ TEST(EquivalentTrack, StepsAsAnOscillatorThroughTheCommonInterface) {
   // 0.7 s = 32 decay times 2m/c ≈ 0.0215 s: the transient is below e^{−32} ≈ 1e-14.
   for (int i = 0; i < 50000; ++i) integ.step(*eq);
   // Settles at F/k (to the integrator's rounding).
-  EXPECT_NEAR(eq->rail_motion(0, integ.x(), integ.v()).z * e.vertical_stiffness(0) / 10e3, 1.0, 1e-9);
+  EXPECT_REL_NEAR(eq->rail_motion(0, integ.x(), integ.v()).z * e.vertical_stiffness(0), 10e3,
+                  kSettledAtForceOverStiffness);
 }
 
 TEST(RigidTrack, HasNoCoordinatesAndDoesNotMove) {
@@ -144,4 +153,4 @@ TEST(TrackOption, ParsesTheThreeNamesAndRejectsOthers) {
   EXPECT_THROW(parse_track_option("slab"), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace track_options_test

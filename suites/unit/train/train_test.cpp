@@ -10,8 +10,9 @@
 #include "model/system/train_static.hpp"
 #include "model/vehicle/static_equilibrium.hpp"
 #include "suites/unit/train/train_fixture.hpp"
+#include "suites/support/rel_near.hpp"
 
-namespace {
+namespace train_test {
 
 using namespace ttdyn;
 using namespace ttdyn::system;
@@ -19,6 +20,8 @@ using vehicle::Car;
 
 constexpr double kSpeed = 300.0 / 3.6;
 constexpr double kDt = 1e-4;  // ω_max·Δt ≈ 0.12 for the stiffest (Hertz) mode of the car
+// Seven bodies per car within the Newton bound 1e-9 of their weights: the sum within 1e-8.
+constexpr double kWheelLoadSum = 1e-8;
 
 TEST(Train, LaysOutCarsFrontToRearInOneState) {
   ttest::Formation f(3);
@@ -86,7 +89,7 @@ TEST(Train, StaticSolverSettlesAFormationWhoseConnectionsAreLoaded) {
     for (const auto& ws : car.wheel_loads) sum += ws[0] + ws[1];
   const double weight = 3.0 * f.car.total_mass() * f.car.gravity;
   // Seven bodies per car within 1e-9 of their weights: the sum within 1e-8 of the weight.
-  EXPECT_NEAR(sum / weight, 1.0, 1e-8);
+  EXPECT_REL_NEAR(sum, weight, kWheelLoadSum);
 }
 
 TEST(Train, CarLoopIsOrderIndependentBitForBit) {
@@ -213,4 +216,4 @@ TEST(Train, TwoIdenticalCarsMirrorALateralDefect) {
   EXPECT_LE(err_f, 1e-9 * peak_f);
 }
 
-}  // namespace
+}  // namespace train_test
