@@ -6,7 +6,7 @@
 
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/train.hpp"
-#include "suites/unit/train/train_fixture.hpp"
+#include "suites/unit/system/train_fixture.hpp"
 
 namespace {
 

@@ -21,7 +21,7 @@
 #include "model/system/train_static.hpp"
 #include "model/vehicle/car.hpp"
 #include "suites/unit/coupling/connection_energy_reference.hpp"
-#include "suites/unit/train/train_fixture.hpp"
+#include "suites/unit/system/train_fixture.hpp"
 
 namespace {
 

@@ -24,7 +24,7 @@
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/train.hpp"
 #include "model/system/train_static.hpp"
-#include "suites/unit/train/train_fixture.hpp"
+#include "suites/unit/system/train_fixture.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "model/coupling/connection_energy.hpp"
 #include "model/coupling/intercar_connection.hpp"
 #include "suites/unit/coupling/connection_energy_reference.hpp"
-#include "suites/unit/train/train_fixture.hpp"
+#include "suites/unit/system/train_fixture.hpp"
 
 namespace {
 

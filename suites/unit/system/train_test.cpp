@@ -9,7 +9,7 @@
 #include "model/system/train.hpp"
 #include "model/system/train_static.hpp"
 #include "model/vehicle/static_equilibrium.hpp"
-#include "suites/unit/train/train_fixture.hpp"
+#include "suites/unit/system/train_fixture.hpp"
 #include "suites/support/rel_near.hpp"
 
 namespace train_test {

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "model/coupling/intercar_connection.hpp"
-#include "suites/unit/train/train_fixture.hpp"
+#include "suites/unit/system/train_fixture.hpp"
 
-namespace {
+namespace connection_test {
 
 using namespace ttdyn;
 using namespace ttdyn::coupling;
@@ -154,4 +154,4 @@ TEST(InterCarConnection, BalanceHoldsForGeneralMotionOnACantedCurve) {
   EXPECT_NEAR(M.norm(), 0.0, second_order + 1e-3 * L.front.force.norm());
 }
 
-}  // namespace
+}  // namespace connection_test
