@@ -4,6 +4,13 @@ find_package(GTest REQUIRED)
 set_source_files_properties(analytic/metrics/psd_closed_form_test.cpp
     PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 ttdyn_gtest_folder("${CMAKE_CURRENT_SOURCE_DIR}/unit" unit)
+# suites/unit/harness/ mirrors tools/harness/ folder by folder (case/, golden/, io/, params/, ...)
+# and is one test program, unit_harness, like every other suites/unit/<name>/. ttdyn_gtest_folder
+# takes only the *.cpp directly inside each folder, so the subfolders are collected here (keep no
+# *.cpp directly in unit/harness/: ttdyn_gtest_folder would then define unit_harness a second time).
+file(GLOB_RECURSE ttdyn_unit_harness_sources CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/unit/harness/*.cpp")
+ttdyn_add_gtest(unit_harness unit ${ttdyn_unit_harness_sources})
 ttdyn_gtest_folder("${CMAKE_CURRENT_SOURCE_DIR}/analytic" analytic)
 # Properties of whole case runs (e.g. that a metric does not depend on the output rate): they run
 # cases, so they belong to the quick tier, not to the unit tier the sanitizer build also runs.

@@ -10,7 +10,7 @@
 
 #include "tools/harness/golden/norms.hpp"
 
-namespace {
+namespace comparator_test {
 
 using namespace ttdyn::harness::golden;
 using ::testing::HasSubstr;
@@ -223,4 +223,4 @@ TEST(Comparator, NormNamesRoundTrip) {
   EXPECT_FALSE(parse_norm("l2").has_value());
 }
 
-}  // namespace
+}  // namespace comparator_test

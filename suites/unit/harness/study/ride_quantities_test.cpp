@@ -9,7 +9,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/study/ride_sensitivity.hpp"
 
-namespace {
+namespace ride_quantities_test {
 using namespace ttdyn;
 using harness::study::ride_quantities;
 
@@ -93,4 +93,4 @@ TEST(RideQuantities, MissingChannelsOrAShortRecordAreRefused) {
   EXPECT_THROW(ride_quantities(t, late), harness::InputError);
 }
 
-}  // namespace
+}  // namespace ride_quantities_test

@@ -6,7 +6,7 @@
 
 #include "tools/harness/report/v1_track_comparison.hpp"
 
-namespace {
+namespace v1_track_comparison_test {
 
 using namespace ttdyn::harness::report;
 using ttdyn::system::ChannelTable;
@@ -69,4 +69,4 @@ TEST(V1Claims, RowStatesBothPeaksTheDifferenceAndTheVerdict) {
   EXPECT_NE(fails.our_value.find("-10.0 %"), std::string::npos) << fails.our_value;
 }
 
-}  // namespace
+}  // namespace v1_track_comparison_test

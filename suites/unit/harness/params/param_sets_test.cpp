@@ -7,7 +7,7 @@
 #include "tools/harness/params/intercar_params.hpp"
 #include "suites/support/read_back.hpp"
 
-namespace {
+namespace param_sets_test {
 
 using namespace ttdyn::harness;
 
@@ -79,4 +79,4 @@ TEST(ParamTree, ChoicesAreEnforcedWithTheListInTheMessage) {
   }
 }
 
-}  // namespace
+}  // namespace param_sets_test

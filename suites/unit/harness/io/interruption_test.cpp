@@ -24,7 +24,7 @@
 #include "tools/harness/run/run_case.hpp"
 #include "suites/support/scratch_folder.hpp"
 
-namespace {
+namespace interruption_test {
 
 namespace fs = std::filesystem;
 using namespace ttdyn;
@@ -230,4 +230,4 @@ TEST(Interruption, StopRequestedHandsOverTheRowsMarkedIncomplete) {
   clear_interruption_for_tests();
 }
 
-}  // namespace
+}  // namespace interruption_test

@@ -9,7 +9,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/params/contact_params.hpp"
 
-namespace {
+namespace contact_params_test {
 using namespace ttdyn;
 
 std::string set_path(const std::string& name) {
@@ -58,4 +58,4 @@ TEST(ContactParams, InconsistentShearModulusIsRefusedWithItsLine) {
   }
 }
 
-}  // namespace
+}  // namespace contact_params_test

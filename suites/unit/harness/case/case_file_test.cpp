@@ -10,7 +10,7 @@
 #include "suites/support/scratch_folder.hpp"
 #include "suites/support/read_back.hpp"
 
-namespace {
+namespace case_file_test {
 
 using namespace ttdyn::harness;
 namespace fs = std::filesystem;
@@ -126,10 +126,6 @@ TEST(CaseFile, UnknownCaseKindIsRefused) {
   expect_refused(p, {"case.kind", "hovercraft", "known: quarter-car"});
 }
 
-}  // namespace
-
-namespace {
-
 // H0 with two declared variants appended (the helper above rewrites one fragment).
 std::string h0_with_variants() {
   return variant("with_variants", "[output]\n",
@@ -137,8 +133,6 @@ std::string h0_with_variants() {
                  "[variants.stiff]\nset = [\"quarter_car.contact_stiffness=2.0e9\", \"run.dt=5e-5\"]\n\n"
                  "[output]\n");
 }
-
-}  // namespace
 
 TEST(CaseVariant, DeclaredVariantsAreListedInFileOrderAndNeverReachTheTree) {
   const auto p = h0_with_variants();
@@ -184,3 +178,5 @@ TEST(CaseVariant, UnknownVariantOrBadSettingIsRefusedNamingIt) {
                              "[variants.v]\nset = [\"run.dt=5e-5\"]\nsett = 1\n\n[output]\n");
   expect_refused(extra + "@v", {"variants.v.sett", "unknown key of a variant"});
 }
+
+}  // namespace case_file_test

@@ -19,10 +19,10 @@
 #include "tools/harness/io/text_quoting.hpp"
 #include "tools/harness/report/figure.hpp"
 
+namespace hostile_strings_test {
+
 namespace fs = std::filesystem;
 using namespace ttdyn::harness;
-
-namespace {
 
 // Each names one way a string can escape its context.
 std::vector<std::string> hostile_strings() {
@@ -54,8 +54,6 @@ std::string hostile_read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
-
-}  // namespace
 
 TEST(Identifier, AcceptsTheProjectsOwnIds) {
   for (const char* id : {"H0-quarter-car", "V1v-quick", "TTM-V1v-quick", "V2-quick", "equivalent",
@@ -206,3 +204,5 @@ TEST(GoldenChannelNames, HostileNamesInAGoldenFolderAreRefused) {
     }
   }
 }
+
+}  // namespace hostile_strings_test

@@ -16,7 +16,7 @@
 #include "tools/harness/report/sensitivity_section.hpp"
 #include "suites/support/scratch_folder.hpp"
 
-namespace {
+namespace report_test {
 
 namespace fs = std::filesystem;
 using namespace ttdyn::harness;
@@ -151,4 +151,4 @@ TEST(HtmlReport, ShowsTheSensitivityStudyWhenItsFolderHoldsOne) {
   EXPECT_THAT(html, HasSubstr("not found &lt;x&gt;"));
 }
 
-}  // namespace
+}  // namespace report_test

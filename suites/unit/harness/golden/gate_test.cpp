@@ -16,7 +16,7 @@
 #include "tools/harness/report/quick_audit.hpp"
 #include "tools/harness/run/run_case.hpp"
 
-namespace {
+namespace gate_test {
 
 namespace fs = std::filesystem;
 using namespace ttdyn::harness;
@@ -83,9 +83,9 @@ TEST_F(Gate, MissingGoldenFolderIsAFailedCheckNamingTheCommand) {
   EXPECT_THAT(c.comparison.checks[0].message, HasSubstr("ttdyn golden update"));
 }
 
-}  // namespace
+}  // namespace gate_test
 
-namespace {
+namespace gate_test {
 
 // The README's main job: the quick tier checked and collected into index.html, with the caller's
 // extra sections (here a claims table) appended.
@@ -111,4 +111,4 @@ TEST_F(Gate, QuickAuditReportListsEveryCheckAndFigure) {
   }
 }
 
-}  // namespace
+}  // namespace gate_test

@@ -11,6 +11,8 @@
 #include "tools/harness/input_error.hpp"
 #include "suites/support/scratch_folder.hpp"
 
+namespace irregularity_loader_test {
+
 namespace ex = ttdyn::excitation;
 using ttdyn::harness::InputError;
 using ttdyn::harness::load_irregularity;
@@ -84,3 +86,5 @@ TEST(IrregularityLoader, NoTableIsAPerfectTrackAndBadInputNamesTheKey) {
                "band = [200.0, 2.0]\n", {"case.toml:6", "band"});
   expect_error("[irregularity]\nkind = \"measured\"\nfile = \"/no/such/file.csv\"\n", {"/no/such/file.csv"});
 }
+
+}  // namespace irregularity_loader_test

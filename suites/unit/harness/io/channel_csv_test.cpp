@@ -10,7 +10,7 @@
 #include "tools/harness/io/channel_csv.hpp"
 #include "suites/support/scratch_folder.hpp"
 
-namespace {
+namespace channel_csv_test {
 
 using namespace ttdyn;
 namespace fs = std::filesystem;
@@ -68,4 +68,4 @@ TEST(AtomicFile, NothingAppearsUntilCommit) {
   EXPECT_EQ(s, "complete");
 }
 
-}  // namespace
+}  // namespace channel_csv_test

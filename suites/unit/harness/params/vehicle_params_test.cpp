@@ -7,7 +7,7 @@
 #include "suites/unit/vehicle/vehicle_fixture.hpp"
 #include "tools/harness/input_error.hpp"
 
-namespace {
+namespace vehicle_params_test {
 
 using namespace ttdyn;
 
@@ -60,4 +60,4 @@ TEST(VehicleParams, BadValueNamesTheKey) {
   }
 }
 
-}  // namespace
+}  // namespace vehicle_params_test

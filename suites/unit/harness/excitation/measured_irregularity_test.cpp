@@ -13,11 +13,12 @@
 #include "tools/harness/input_error.hpp"
 #include "suites/support/scratch_folder.hpp"
 
+namespace measured_irregularity_test {
+
 namespace ex = ttdyn::excitation;
 using ttdyn::harness::InputError;
 using ttdyn::harness::read_measured_irregularity_csv;
 
-namespace {
 std::string write_temp(const std::string& name, const std::string& text) {
   const auto dir = ttdyn::test::scratch_folder();
   const auto p = (dir / name).string();
@@ -35,7 +36,6 @@ void expect_refused(const std::string& path, std::initializer_list<std::string> 
   }
 }
 const char* kHeader = "s[m],left_vertical[m],right_vertical[m],left_lateral[m],right_lateral[m]\n";
-}  // namespace
 
 TEST(MeasuredCsv, ReadsMetresAndConvertsMillimetres) {
   const auto p = write_temp("ok.csv",
@@ -122,3 +122,5 @@ TEST(MeasuredData, HermiteTableIsExactForQuadraticsOnNonUniformGrids) {
   EXPECT_EQ(m.first(), 1.0);
   EXPECT_EQ(m.last(), 4.5);
 }
+
+}  // namespace measured_irregularity_test

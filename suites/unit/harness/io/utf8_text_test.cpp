@@ -7,7 +7,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/utf8_text.hpp"
 
-namespace {
+namespace utf8_text_test {
 
 using ttdyn::harness::first_invalid_utf8;
 constexpr auto kOk = std::string_view::npos;
@@ -49,4 +49,4 @@ TEST(Utf8Text, MessageNamesFileLineAndColumn) {
   }
 }
 
-}  // namespace
+}  // namespace utf8_text_test

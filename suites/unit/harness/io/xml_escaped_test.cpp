@@ -18,10 +18,10 @@
 #include "tools/harness/io/text_quoting.hpp"
 #include "tools/harness/report/check_junit.hpp"
 
+namespace xml_escaped_test {
+
 namespace fs = std::filesystem;
 using namespace ttdyn::harness;
-
-namespace {
 
 const std::string kFffd = "\xEF\xBF\xBD";  // U+FFFD REPLACEMENT CHARACTER
 
@@ -53,8 +53,6 @@ std::string read_back(const fs::path& file, const std::string& xpath) {
   if (!out.empty() && out.back() == '\n') out.pop_back();
   return out;
 }
-
-}  // namespace
 
 TEST(XmlEscaped, MarkupCharactersBecomeEntities) {
   EXPECT_EQ(xml_escaped("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&apos;");
@@ -147,3 +145,5 @@ TEST(CheckJunit, XmllintReadsTheTestCasesAndFailuresBack) {
             std::string::npos)
       << details;
 }
+
+}  // namespace xml_escaped_test

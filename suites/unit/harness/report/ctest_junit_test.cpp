@@ -9,7 +9,7 @@
 #include "tools/harness/report/ctest_junit.hpp"
 #include "suites/support/scratch_folder.hpp"
 
-namespace {
+namespace ctest_junit_test {
 
 using namespace ttdyn::harness;
 
@@ -43,4 +43,4 @@ TEST(CtestJunit, MissingOrEmptyFileIsRefused) {
   EXPECT_THROW(report::read_ctest_junit(path), InputError);
 }
 
-}  // namespace
+}  // namespace ctest_junit_test

@@ -15,7 +15,7 @@
 #include "tools/harness/io/atomic_file.hpp"
 #include "suites/support/scratch_folder.hpp"
 
-namespace {
+namespace golden_folder_test {
 
 namespace fs = std::filesystem;
 using namespace ttdyn::harness;
@@ -233,4 +233,4 @@ TEST(GoldenFolder, MissingFolderAndNonFiniteRunAreInputErrors) {
   EXPECT_FALSE(fs::exists(root / "S0-synthetic"));
 }
 
-}  // namespace
+}  // namespace golden_folder_test

@@ -6,7 +6,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/params/track_params.hpp"
 
-namespace {
+namespace track_params_test {
 
 using namespace ttdyn;
 
@@ -55,4 +55,4 @@ TEST(TrackParams, OutOfRangeValueIsBadInput) {
   EXPECT_THROW(harness::load_track_parameters(tree), harness::InputError);
 }
 
-}  // namespace
+}  // namespace track_params_test

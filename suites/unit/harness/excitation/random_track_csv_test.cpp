@@ -12,10 +12,11 @@
 #include "tools/harness/excitation/random_track_csv.hpp"
 #include "suites/support/scratch_folder.hpp"
 
+namespace random_track_csv_test {
+
 namespace ex = ttdyn::excitation;
 namespace hn = ttdyn::harness;
 
-namespace {
 std::string text_for(std::uint64_t seed, const char* spectrum = "german-high") {
   ex::RandomTrackSettings st;
   st.length = 512.0;  // = the period: the last row wraps to s = 0
@@ -23,7 +24,6 @@ std::string text_for(std::uint64_t seed, const char* spectrum = "german-high") {
   const auto s = ex::make_track_spectrum(spectrum);
   return hn::random_track_csv_text(ex::RandomTrack(*s, st), spectrum);
 }
-}  // namespace
 
 TEST(RandomTrackCsv, SameSeedSameBytesOtherSeedOtherFile) {
   const std::string a = text_for(77), b = text_for(77), c = text_for(78);
@@ -53,3 +53,5 @@ TEST(RandomTrackCsv, ReadsBackAsMeasuredData) {
   }
   EXPECT_NEAR(d.left_vertical.back(), d.left_vertical.front(), 1e-16);  // periodic wrap
 }
+
+}  // namespace random_track_csv_test

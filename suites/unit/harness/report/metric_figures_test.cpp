@@ -5,7 +5,7 @@
 
 #include "tools/harness/report/metric_figures.hpp"
 
-namespace {
+namespace metric_figures_test {
 
 using namespace ttdyn::harness;
 
@@ -37,4 +37,4 @@ TEST(MetricFigures, MetricVsSpeedWithLimitLine) {
   EXPECT_THROW(metric_vs_speed_figure("x", "", "", {}), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace metric_figures_test

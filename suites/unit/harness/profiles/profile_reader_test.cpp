@@ -12,7 +12,7 @@
 #include "tools/harness/input_error.hpp"
 #include "suites/support/scratch_folder.hpp"
 
-namespace {
+namespace profile_reader_test {
 using namespace ttdyn;
 using ::testing::HasSubstr;
 
@@ -125,4 +125,4 @@ TEST(ProfileReader, ConventionMustBeNamed) {
   EXPECT_THAT(error_of(path), HasSubstr(path + ":1: header column 'y[mm]': expected y_out or y_in"));
 }
 
-}  // namespace
+}  // namespace profile_reader_test
