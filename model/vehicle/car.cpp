@@ -17,8 +17,28 @@ Car::Car(const VehicleParameters& p, const track::Alignment& line, WheelsetConta
 }
 
 void Car::build() {
+  add_bodies();
+  for (int kb = 0; kb < 2; ++kb) {
+    add_secondary_suspension(kb);
+    for (int kw = 0; kw < 2; ++kw) add_primary_suspension(kb, kw);
+  }
+  connect_pairs();
+  add_maxwell_states();
+  fill_inertia();
+  for (const auto& s : springs_) element_out_.push_back({s.name, Vec3::Zero()});
+  for (const auto& s : dampers_) element_out_.push_back({s.name, Vec3::Zero()});
+  for (const auto& s : stops_) element_out_.push_back({s.name, Vec3::Zero()});
+  for (const auto& s : bars_) element_out_.push_back({s.name, Vec3::Zero()});
+}
+
+namespace {
+// Sides: left is y < 0.
+constexpr const char* kSideName[2] = {"L", "R"};
+constexpr double kSideSign[2] = {-1.0, 1.0};
+}  // namespace
+
+void Car::add_bodies() {
   const double hc = p_.carbody_cg_height, hb = p_.bogie_cg_height, hw = p_.wheel_radius;
-  const double g = p_.gravity;
   const double lb = p_.half_bogie_distance, lw = p_.half_wheelbase;
   bodies_.push_back({"body", p_.carbody, 0.0, hc, false});
   bodies_.push_back({"bogie1", p_.bogie, lb, hb, false});
@@ -26,92 +46,99 @@ void Car::build() {
   const double ws_x[4] = {lb + lw, lb - lw, -lb + lw, -lb - lw};
   for (int k = 0; k < 4; ++k)
     bodies_.push_back({"ws" + std::to_string(k + 1), p_.wheelset, ws_x[k], hw, true});
+}
 
-  // z offsets are CG height minus point height (z down).
-  const char* side_name[2] = {"L", "R"};
-  const double side_sign[2] = {-1.0, 1.0};  // left is y < 0
-  for (int kb = 0; kb < 2; ++kb) {
-    const int B = bogie(kb);
-    const double xb = bodies_[B].s_offset;
-    const double inward = xb > 0.0 ? -1.0 : 1.0;  // toward the car centre
-    const std::string bn = bodies_[B].name;
-    for (int j = 0; j < 2; ++j) {
-      const double sy = side_sign[j];
-      SpringDamper air;
-      air.name = bn + ".air_spring." + side_name[j];
-      air.at = {kCarBody, B, Vec3(xb, sy * p_.air_spring_half_span, hc - p_.air_spring_upper_height),
-                Vec3(0.0, sy * p_.air_spring_half_span, hb - p_.air_spring_lower_height)};
-      air.k = Vec3(p_.air_spring_kx, p_.air_spring_ky, p_.air_spring_kz);
-      air.c = Vec3(0.0, 0.0, p_.air_spring_cz);
-      air.preload = Vec3(0.0, 0.0, -p_.carbody.mass * g / 4.0);  // carries a quarter car body
-      springs_.push_back(air);
+// The elements between the car body and bogie kb. Attachment z offsets are the CG height minus
+// the point's height (z down).
+void Car::add_secondary_suspension(int kb) {
+  const double hc = p_.carbody_cg_height, hb = p_.bogie_cg_height;
+  const int B = bogie(kb);
+  const double xb = bodies_[B].s_offset;
+  const double inward = xb > 0.0 ? -1.0 : 1.0;  // toward the car centre
+  const std::string bn = bodies_[B].name;
+  for (int j = 0; j < 2; ++j) {
+    const double sy = kSideSign[j];
+    SpringDamper air;
+    air.name = bn + ".air_spring." + kSideName[j];
+    air.at = {kCarBody, B, Vec3(xb, sy * p_.air_spring_half_span, hc - p_.air_spring_upper_height),
+              Vec3(0.0, sy * p_.air_spring_half_span, hb - p_.air_spring_lower_height)};
+    air.k = Vec3(p_.air_spring_kx, p_.air_spring_ky, p_.air_spring_kz);
+    air.c = Vec3(0.0, 0.0, p_.air_spring_cz);
+    air.preload = Vec3(0.0, 0.0, -p_.carbody.mass * p_.gravity / 4.0);  // a quarter car body
+    springs_.push_back(air);
 
-      BilinearDamper yd;
-      yd.name = bn + ".yaw_damper." + side_name[j];
-      yd.at = {kCarBody, B, Vec3(xb, sy * p_.yaw_damper_half_span, hc - p_.yaw_damper_height),
-               Vec3(0.0, sy * p_.yaw_damper_half_span, hb - p_.yaw_damper_height)};
-      yd.axis = kX;
-      yd.law = p_.yaw_damper;
-      dampers_.push_back(yd);
-    }
-    BilinearDamper ld;
-    ld.name = bn + ".lateral_damper";
-    ld.at = {kCarBody, B,
-             Vec3(xb + inward * p_.lateral_damper_distance, 0.0, hc - p_.lateral_damper_body_height),
-             Vec3(inward * p_.lateral_damper_distance, 0.0, hb - p_.lateral_damper_bogie_height)};
-    ld.axis = kY;
-    ld.law = p_.lateral_damper;
-    dampers_.push_back(ld);
-
-    BumpStop st;
-    st.name = bn + ".bump_stop";
-    st.at = {kCarBody, B, Vec3(xb, 0.0, hc - p_.bump_stop_height),
-             Vec3(0.0, 0.0, hb - p_.bump_stop_height)};
-    st.axis = kY;
-    st.law = p_.bump_stop;
-    stops_.push_back(st);
-
-    SpringDamper rod;
-    rod.name = bn + ".traction_rod";
-    rod.at = {kCarBody, B, Vec3(xb, 0.0, hc - p_.traction_rod_body_height),
-              Vec3(0.0, 0.0, hb - p_.traction_rod_bogie_height)};
-    rod.k = Vec3(p_.traction_rod_stiffness, 0.0, 0.0);
-    springs_.push_back(rod);
-
-    AntiRollBar bar;
-    bar.name = bn + ".anti_roll_bar";
-    bar.at = {kCarBody, B, Vec3::Zero(), Vec3::Zero()};
-    bar.stiffness = p_.anti_roll_stiffness;
-    bars_.push_back(bar);
-
-    // Primary suspension: the v1 stiffness totals (coil + rotary-arm node) lumped at the axle
-    // box, on the wheelset's centre line height; bearings carry no moment about the axle.
-    for (int kw = 0; kw < 2; ++kw) {
-      const int W = wheelset(2 * kb + kw);
-      const double xw = bodies_[W].s_offset - xb;  // ±half wheelbase from the bogie centre
-      const double out = xw > 0.0 ? 1.0 : -1.0;
-      const std::string wn = bodies_[W].name;
-      for (int j = 0; j < 2; ++j) {
-        const double sy = side_sign[j];
-        SpringDamper ps;
-        ps.name = wn + ".primary." + side_name[j];
-        ps.at = {B, W, Vec3(xw, sy * p_.primary_half_span, hb - hw),
-                 Vec3(0.0, sy * p_.primary_half_span, 0.0)};
-        ps.k = Vec3(p_.primary_kx, p_.primary_ky, p_.primary_kz);
-        ps.preload = Vec3(0.0, 0.0, -(0.5 * p_.carbody.mass + p_.bogie.mass) * g / 4.0);
-        springs_.push_back(ps);
-
-        BilinearDamper vd;
-        vd.name = wn + ".primary_damper." + side_name[j];
-        vd.at = {B, W, Vec3(out * p_.primary_damper_distance, sy * p_.primary_damper_half_span, hb - hw),
-                 Vec3(out * p_.primary_damper_distance - xw, sy * p_.primary_damper_half_span, 0.0)};
-        vd.axis = kZ;
-        vd.law = p_.primary_vertical_damper;
-        dampers_.push_back(vd);
-      }
-    }
+    BilinearDamper yd;
+    yd.name = bn + ".yaw_damper." + kSideName[j];
+    yd.at = {kCarBody, B, Vec3(xb, sy * p_.yaw_damper_half_span, hc - p_.yaw_damper_height),
+             Vec3(0.0, sy * p_.yaw_damper_half_span, hb - p_.yaw_damper_height)};
+    yd.axis = kX;
+    yd.law = p_.yaw_damper;
+    dampers_.push_back(yd);
   }
-  // Connected pairs, parent first: every element joins one of them.
+  BilinearDamper ld;
+  ld.name = bn + ".lateral_damper";
+  ld.at = {kCarBody, B,
+           Vec3(xb + inward * p_.lateral_damper_distance, 0.0, hc - p_.lateral_damper_body_height),
+           Vec3(inward * p_.lateral_damper_distance, 0.0, hb - p_.lateral_damper_bogie_height)};
+  ld.axis = kY;
+  ld.law = p_.lateral_damper;
+  dampers_.push_back(ld);
+
+  BumpStop st;
+  st.name = bn + ".bump_stop";
+  st.at = {kCarBody, B, Vec3(xb, 0.0, hc - p_.bump_stop_height),
+           Vec3(0.0, 0.0, hb - p_.bump_stop_height)};
+  st.axis = kY;
+  st.law = p_.bump_stop;
+  stops_.push_back(st);
+
+  SpringDamper rod;
+  rod.name = bn + ".traction_rod";
+  rod.at = {kCarBody, B, Vec3(xb, 0.0, hc - p_.traction_rod_body_height),
+            Vec3(0.0, 0.0, hb - p_.traction_rod_bogie_height)};
+  rod.k = Vec3(p_.traction_rod_stiffness, 0.0, 0.0);
+  springs_.push_back(rod);
+
+  AntiRollBar bar;
+  bar.name = bn + ".anti_roll_bar";
+  bar.at = {kCarBody, B, Vec3::Zero(), Vec3::Zero()};
+  bar.stiffness = p_.anti_roll_stiffness;
+  bars_.push_back(bar);
+}
+
+// The primary suspension between bogie kb and its wheelset kw (0 leading, 1 trailing): the v1
+// stiffness totals (coil + rotary-arm node) lumped at the axle box, on the wheelset's centre line
+// height; bearings carry no moment about the axle.
+void Car::add_primary_suspension(int kb, int kw) {
+  const double hb = p_.bogie_cg_height, hw = p_.wheel_radius;
+  const int B = bogie(kb);
+  const double xb = bodies_[B].s_offset;
+  const int W = wheelset(2 * kb + kw);
+  const double xw = bodies_[W].s_offset - xb;  // ±half wheelbase from the bogie centre
+  const double out = xw > 0.0 ? 1.0 : -1.0;
+  const std::string wn = bodies_[W].name;
+  for (int j = 0; j < 2; ++j) {
+    const double sy = kSideSign[j];
+    SpringDamper ps;
+    ps.name = wn + ".primary." + kSideName[j];
+    ps.at = {B, W, Vec3(xw, sy * p_.primary_half_span, hb - hw),
+             Vec3(0.0, sy * p_.primary_half_span, 0.0)};
+    ps.k = Vec3(p_.primary_kx, p_.primary_ky, p_.primary_kz);
+    ps.preload = Vec3(0.0, 0.0, -(0.5 * p_.carbody.mass + p_.bogie.mass) * p_.gravity / 4.0);
+    springs_.push_back(ps);
+
+    BilinearDamper vd;
+    vd.name = wn + ".primary_damper." + kSideName[j];
+    vd.at = {B, W, Vec3(out * p_.primary_damper_distance, sy * p_.primary_damper_half_span, hb - hw),
+             Vec3(out * p_.primary_damper_distance - xw, sy * p_.primary_damper_half_span, 0.0)};
+    vd.axis = kZ;
+    vd.law = p_.primary_vertical_damper;
+    dampers_.push_back(vd);
+  }
+}
+
+// Connected pairs, parent first: every element joins one of them.
+void Car::connect_pairs() {
   for (auto& row : pair_index_) row.fill(-1);
   const std::array<std::array<int, 2>, kPairs> pairs = {{{kCarBody, bogie(0)},
                                                          {kCarBody, bogie(1)},
@@ -123,13 +150,21 @@ void Car::build() {
     pair_bodies_[k] = pairs[k];
     pair_index_[pairs[k][0]][pairs[k][1]] = k;
   }
-  // Maxwell internal states.
+}
+
+// A damper with a series stiffness (Maxwell element) gets an internal state after the body DOFs.
+void Car::add_maxwell_states() {
   for (std::size_t k = 0; k < dampers_.size(); ++k) {
     if (p_.maxwell_dampers && dampers_[k].law.series_stiffness > 0.0) {
       dampers_[k].state = kBodyDofs + static_cast<int>(maxwell_.size());
       maxwell_.push_back(static_cast<int>(k));
     }
   }
+}
+
+// The diagonal mass matrix; a Maxwell state's entry is c1/k_series, the coefficient of its
+// first-order equation.
+void Car::fill_inertia() {
   inertia_ = Vec::Zero(size());
   for (int i = 0; i < kBodies; ++i)
     for (int d = 0; d < kDofPerBody; ++d) inertia_[dof(i, d)] = bodies_[i].mass_of(d);
@@ -137,10 +172,6 @@ void Car::build() {
     const auto& dm = dampers_[k];
     inertia_[dm.state] = dm.law.c1 / dm.law.series_stiffness;
   }
-  for (const auto& s : springs_) element_out_.push_back({s.name, Vec3::Zero()});
-  for (const auto& s : dampers_) element_out_.push_back({s.name, Vec3::Zero()});
-  for (const auto& s : stops_) element_out_.push_back({s.name, Vec3::Zero()});
-  for (const auto& s : bars_) element_out_.push_back({s.name, Vec3::Zero()});
 }
 
 double Car::fastest_maxwell_rate() const {
@@ -203,8 +234,17 @@ void Car::update_frames(double t) {
 
 void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
                         Eigen::Ref<Vec> a) {
-  const double speed = run_.speed, v2 = speed * speed, g = p_.gravity;
   update_frames(t);
+  gather_kinematics(x, v);
+  apply_suspension(x, v, a);
+  apply_contact(t, x, v);
+  newton_euler(v, a);
+}
+
+// Each body's displacement and rate in its track frame, and its chord reference; the loads start
+// from the external ones (a train's connections).
+void Car::gather_kinematics(Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v) {
+  const double speed = run_.speed;
   for (int i = 0; i < kBodies; ++i) {
     BodyKinematics& k = kin_[i];
     const int o = dof(i, 0);
@@ -217,6 +257,10 @@ void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec>
     k.dreference = speed * chord_[i].d_ds;
     loads_[i] = external_[i];
   }
+}
+
+// The suspension elements' forces on both bodies they join, in the order of element_out_.
+void Car::apply_suspension(Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a) {
   std::size_t out = 0;
   for (const auto& s : springs_) {
     const Deflection d = deflection(s.at, frame_pair(s.at.body_a, s.at.body_b),
@@ -255,7 +299,10 @@ void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec>
     loads_[b.at.body_b].moment -= d.R.transpose() * Vec3(m, 0.0, 0.0);
     element_out_[out++].value = Vec3(m, 0.0, 0.0);
   }
-  // Wheel–rail contact.
+}
+
+// Wheel–rail contact: the four wheelsets' contact forces and moments.
+void Car::apply_contact(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v) {
   for (int k = 0; k < 4; ++k) {
     const int W = wheelset(k);
     WheelsetContactForces& c = contact_out_[k];
@@ -263,7 +310,13 @@ void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec>
     loads_[W].force += Vec3(c.force[0], c.force[1], c.force[2]);
     loads_[W].moment += Vec3(c.moment[0], c.moment[1], c.moment[2]);
   }
-  // Newton–Euler per body with the frame loads of curves.
+}
+
+// Newton–Euler per body in its track frame, with the frame loads of curves: gravity and the
+// centripetal term through the cant, the cant and curvature rates, and the wheelsets' gyroscopic
+// moments.
+void Car::newton_euler(Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a) const {
+  const double speed = run_.speed, v2 = speed * speed, g = p_.gravity;
   for (int i = 0; i < kBodies; ++i) {
     const RigidBody& b = bodies_[i];
     const track::AlignmentState& f = frame_[i];

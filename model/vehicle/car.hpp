@@ -142,7 +142,20 @@ class Car {
   WheelsetMotion wheelset_motion(int k, double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v);
 
  private:
+  // Construction, in order: the seven bodies, then per bogie its secondary suspension and its two
+  // wheelsets' primary suspensions, the connected pairs, the Maxwell states, the mass matrix.
   void build();
+  void add_bodies();
+  void add_secondary_suspension(int kb);
+  void add_primary_suspension(int kb, int kw);
+  void connect_pairs();
+  void add_maxwell_states();
+  void fill_inertia();
+  // The steps of accelerations().
+  void gather_kinematics(Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v);
+  void apply_suspension(Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a);
+  void apply_contact(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v);
+  void newton_euler(Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a) const;
 
   VehicleParameters p_;
   const track::Alignment& line_;
