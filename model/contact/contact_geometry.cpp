@@ -378,96 +378,22 @@ double WheelRailGeometry::coarse_separation(const PoseCache& c, std::size_t i,
 
 void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& out) const {
   const PoseCache c = make_cache(pose);
-  const auto& ws = wheel_samples_.samples;
-
-  // Coarse pass: stream the separations and keep the deepest local minima (no buffer needed).
-  struct Coarse {
-    double value;
-    std::size_t index;
-  };
-  std::array<Coarse, ContactGeometry::max_candidates> best{};
-  std::size_t n_best = 0;
-  auto offer = [&](double value, std::size_t index) {
-    if (n_best < best.size()) {
-      best[n_best++] = {value, index};
-    } else if (value < best[n_best - 1].value) {
-      best[n_best - 1] = {value, index};
-    } else {
-      return;
-    }
-    for (std::size_t k = n_best - 1; k > 0 && best[k].value < best[k - 1].value; --k)
-      std::swap(best[k], best[k - 1]);
-  };
-  std::size_t hint = 0;
-  double prev2 = inf, prev1 = inf;
-  for (std::size_t i = 0; i <= ws.size(); ++i) {
-    const double cur = i < ws.size() ? coarse_separation(c, i, hint) : inf;
-    if (i >= 1 && std::isfinite(prev1) && prev1 < prev2 && prev1 <= cur) offer(prev1, i - 1);
-    prev2 = prev1;
-    prev1 = cur;
-  }
-
+  CoarseMinima best{};
+  const std::size_t n_best = coarse_minima(c, best);
   out = ContactGeometry{};
   if (n_best == 0) return;
 
-  // Refinement on the splines: successive parabolic interpolation with a shrinking bracket.
-  const double h0 = wheel_.length() / static_cast<double>(ws.size() - 1);
+  const double h0 = wheel_.length() / static_cast<double>(wheel_samples_.samples.size() - 1);
   std::array<ContactPoint, ContactGeometry::max_candidates> refined{};
   std::size_t n_ref = 0;
   Hints hints;
   for (std::size_t k = 0; k < n_best; ++k) {
-    double s0 = ws[best[k].index].s, h = h0, rs = 0.0;
-    double f0 = refined_separation(c, s0, rs, hints);
+    double s0 = wheel_samples_.samples[best[k].index].s, h = h0;
+    double f0 = separation_at(c, s0, hints);
     // Far candidates (more than 1 mm above the deepest one) cannot touch in this step: skip them.
     if (best[k].value > best[0].value + 1e-3) break;
-    // Two parabolic steps (bracket h0, then h0/8) bring s within the quadratic basin; Newton below
-    // does the rest.
-    for (int it = 0; it < 2; ++it) {
-      double dummy = 0.0;
-      const double fm = refined_separation(c, std::max(s0 - h, 0.0), dummy, hints);
-      const double fp = refined_separation(c, std::min(s0 + h, wheel_.length()), dummy, hints);
-      double step = 0.0;
-      const double curv = fm - 2.0 * f0 + fp;
-      if (std::isfinite(fm) && std::isfinite(fp) && curv > 0.0) {
-        step = std::clamp(0.5 * h * (fm - fp) / curv, -h, h);
-      } else if (std::isfinite(fm) && fm < f0) {
-        step = -h;
-      } else if (std::isfinite(fp) && fp < f0) {
-        step = h;
-      }
-      const double s1 = std::clamp(s0 + step, 0.0, wheel_.length());
-      double rs1 = 0.0;
-      const double f1 = refined_separation(c, s1, rs1, hints);
-      if (f1 <= f0) {
-        s0 = s1;
-        f0 = f1;
-        rs = rs1;
-      }
-      h *= 0.125;
-    }
-    // Polish: the value of a minimum fixes its location only to ~sqrt(ε·Δz/Δz'') ≈ 1e-8 m, so finish
-    // with Newton steps on the central-difference slope (step 1e-6 m: slope error ~ε/1e-6, location
-    // error ~1e-11 m).
-    for (int it = 0; it < 4 && std::isfinite(f0); ++it) {
-      constexpr double d = 1e-6;
-      if (s0 - d < 0.0 || s0 + d > wheel_.length()) break;
-      double dummy = 0.0;
-      const double fm = refined_separation(c, s0 - d, dummy, hints);
-      const double fp = refined_separation(c, s0 + d, dummy, hints);
-      const double curv = (fm - 2.0 * f0 + fp) / (d * d);
-      if (!std::isfinite(fm) || !std::isfinite(fp) || !(curv > 0.0)) break;
-      const double step = -(fp - fm) / (2.0 * d) / curv;
-      // A step beyond the last bracket means we are not in this minimum's quadratic basin.
-      if (!(std::abs(step) < std::max(4.0 * d, 8.0 * h))) break;
-      double rs1 = 0.0;
-      const double s1 = s0 + step;
-      const double f1 = refined_separation(c, s1, rs1, hints);
-      if (!(f1 <= f0 + 1e-15)) break;
-      s0 = s1;
-      f0 = f1;
-      rs = rs1;
-      if (std::abs(step) < 1e-12) break;
-    }
+    bracket_minimum(c, s0, f0, h, hints);
+    polish_minimum(c, s0, f0, h, hints);
     if (!std::isfinite(f0)) continue;
     bool duplicate = false;
     for (std::size_t j = 0; j < n_ref; ++j) {
@@ -491,6 +417,87 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
   out.candidate_count = n_ref;
   static_cast<ContactPoint&>(out) = out.candidates[0];
   share_merged_penetration(c, out);
+}
+
+// Coarse pass: stream the separations over the wheel samples and keep the deepest local minima,
+// deepest first (no buffer needed).
+std::size_t WheelRailGeometry::coarse_minima(const PoseCache& c, CoarseMinima& best) const {
+  const std::size_t n_samples = wheel_samples_.samples.size();
+  std::size_t n_best = 0;
+  auto offer = [&](double value, std::size_t index) {
+    if (n_best < best.size()) {
+      best[n_best++] = {value, index};
+    } else if (value < best[n_best - 1].value) {
+      best[n_best - 1] = {value, index};
+    } else {
+      return;
+    }
+    for (std::size_t k = n_best - 1; k > 0 && best[k].value < best[k - 1].value; --k)
+      std::swap(best[k], best[k - 1]);
+  };
+  std::size_t hint = 0;
+  double prev2 = inf, prev1 = inf;
+  for (std::size_t i = 0; i <= n_samples; ++i) {
+    const double cur = i < n_samples ? coarse_separation(c, i, hint) : inf;
+    if (i >= 1 && std::isfinite(prev1) && prev1 < prev2 && prev1 <= cur) offer(prev1, i - 1);
+    prev2 = prev1;
+    prev1 = cur;
+  }
+  return n_best;
+}
+
+double WheelRailGeometry::separation_at(const PoseCache& c, double s, Hints& hints) const {
+  double rail_s = 0.0;  // not needed here
+  return refined_separation(c, s, rail_s, hints);
+}
+
+// Refinement on the splines: two steps of successive parabolic interpolation with a shrinking
+// bracket (h0, then h0/8) bring s within the minimum's quadratic basin; h leaves as h0/64.
+void WheelRailGeometry::bracket_minimum(const PoseCache& c, double& s0, double& f0, double& h,
+                                        Hints& hints) const {
+  for (int it = 0; it < 2; ++it) {
+    const double fm = separation_at(c, std::max(s0 - h, 0.0), hints);
+    const double fp = separation_at(c, std::min(s0 + h, wheel_.length()), hints);
+    double step = 0.0;
+    const double curv = fm - 2.0 * f0 + fp;
+    if (std::isfinite(fm) && std::isfinite(fp) && curv > 0.0) {
+      step = std::clamp(0.5 * h * (fm - fp) / curv, -h, h);
+    } else if (std::isfinite(fm) && fm < f0) {
+      step = -h;
+    } else if (std::isfinite(fp) && fp < f0) {
+      step = h;
+    }
+    const double s1 = std::clamp(s0 + step, 0.0, wheel_.length());
+    const double f1 = separation_at(c, s1, hints);
+    if (f1 <= f0) {
+      s0 = s1;
+      f0 = f1;
+    }
+    h *= 0.125;
+  }
+}
+
+// Polish: the value of a minimum fixes its location only to ~sqrt(ε·Δz/Δz'') ≈ 1e-8 m, so finish
+// with Newton steps on the central-difference slope (step 1e-6 m: slope error ~ε/1e-6, location
+// error ~1e-11 m). h is the last bracket: a step beyond it leaves the quadratic basin.
+void WheelRailGeometry::polish_minimum(const PoseCache& c, double& s0, double& f0, double h,
+                                       Hints& hints) const {
+  for (int it = 0; it < 4 && std::isfinite(f0); ++it) {
+    constexpr double d = 1e-6;
+    if (s0 - d < 0.0 || s0 + d > wheel_.length()) break;
+    const double fm = separation_at(c, s0 - d, hints);
+    const double fp = separation_at(c, s0 + d, hints);
+    const double curv = (fm - 2.0 * f0 + fp) / (d * d);
+    if (!std::isfinite(fm) || !std::isfinite(fp) || !(curv > 0.0)) break;
+    const double step = -(fp - fm) / (2.0 * d) / curv;
+    if (!(std::abs(step) < std::max(4.0 * d, 8.0 * h))) break;
+    const double s1 = s0 + step;
+    const double f1 = separation_at(c, s1, hints);
+    if (!(f1 <= f0 + 1e-15)) break;
+    s0 = s1;
+    f0 = f1;
+    if (std::abs(step) < 1e-12) break;
+  }
 }
 
 ContactPoint WheelRailGeometry::describe(const PoseCache& c, double wheel_s, double separation,

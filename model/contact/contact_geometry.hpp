@@ -188,6 +188,17 @@ class WheelRailGeometry {
   double region_edge(const PoseCache& c, double s_in, double f_in, double s_out, double f_out,
                      Hints& hints) const;
   void share_merged_penetration(const PoseCache& c, ContactGeometry& out) const;
+  // The steps of evaluate_local: the coarse pass's deepest local minima (value, sample index),
+  // then per candidate a bracketing and a Newton polish on the splines.
+  struct CoarseMinimum {
+    double value;
+    std::size_t index;
+  };
+  using CoarseMinima = std::array<CoarseMinimum, ContactGeometry::max_candidates>;
+  std::size_t coarse_minima(const PoseCache& c, CoarseMinima& best) const;
+  double separation_at(const PoseCache& c, double s, Hints& hints) const;
+  void bracket_minimum(const PoseCache& c, double& s0, double& f0, double& h, Hints& hints) const;
+  void polish_minimum(const PoseCache& c, double& s0, double& f0, double h, Hints& hints) const;
 
   Profile wheel_, rail_;
   Mounting mounting_;
