@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "reference/analytic/hertz_elliptic.hpp"
+#include "suites/support/rel_near.hpp"
 
 namespace ttdyn::test::hertz_table {
 
@@ -17,6 +18,8 @@ namespace ttdyn::test::hertz_table {
 // contact-stress deformation coefficients", J. Appl. Mech. 36 (1969) 296, recomputed them to six
 // places and lists them). The worst row here (n at 70°) differs by 0.26 %.
 constexpr double kTableTolerance = 3e-3;
+// Two cube roots of the same product in a different order: a few ulps.
+constexpr double kRoundOff = 1e-15;
 
 struct Row {
   double theta_deg, m, n;
@@ -35,8 +38,8 @@ TEST(HertzCoefficientsTable, SemiAxesMatchTimoshenkoGoodier) {
     const double A = 0.5 * sum * (1.0 - c), B = 0.5 * sum * (1.0 + c);
     const double scale = std::cbrt(3.0 * load / (4.0 * e_star * sum));
     const auto h = reference::hertz_elliptic(A, B, load, e_star);
-    EXPECT_NEAR(h.major / scale / r.m, 1.0, kTableTolerance) << "m at " << r.theta_deg << " deg";
-    EXPECT_NEAR(h.minor / scale / r.n, 1.0, kTableTolerance) << "n at " << r.theta_deg << " deg";
+    EXPECT_REL_NEAR(h.major / scale, r.m, kTableTolerance) << "m at " << r.theta_deg << " deg";
+    EXPECT_REL_NEAR(h.minor / scale, r.n, kTableTolerance) << "n at " << r.theta_deg << " deg";
   }
 }
 
@@ -45,7 +48,7 @@ TEST(HertzCoefficientsTable, NinetyDegreesIsTheSphere) {
   const double load = 1.0e5, e_star = 1.15e11, R = 0.46;
   const auto h = reference::hertz_sphere_on_plane(load, R, e_star);
   const double scale = std::cbrt(3.0 * load / (4.0 * e_star * (1.0 / R)));
-  EXPECT_NEAR(h.major / scale, 1.0, 1e-15);
+  EXPECT_REL_NEAR(h.major, scale, kRoundOff);
 }
 
 }  // namespace ttdyn::test::hertz_table

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "reference/analytic/timoshenko_simply_supported.hpp"
+#include "suites/support/rel_near.hpp"
 
 namespace ttdyn::test::timoshenko_correction {
 
@@ -27,7 +28,7 @@ TEST(TimoshenkoShearCorrection, SlenderBeamMatchesTimoshenko1921FirstOrder) {
       const double exact =
           reference::timoshenko_simply_supported(kE, kG, kRho, kA, kI, kKappa, L, k).bending;
       // The first-order formula's error is the second-order term, bounded by ε².
-      EXPECT_NEAR(exact / (euler * (1.0 - 0.5 * eps)), 1.0, eps * eps)
+      EXPECT_REL_NEAR(exact, euler * (1.0 - 0.5 * eps), eps * eps)
           << "L/r = " << slenderness << ", k = " << k;
       // And the correction itself is resolved: the exact value is not the Euler one.
       EXPECT_LT(exact, euler * (1.0 - 0.25 * eps)) << "L/r = " << slenderness << ", k = " << k;

@@ -14,6 +14,8 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/study/slurm_array_script.hpp"
 
+namespace ttdyn::test::slurm_array_script {
+
 namespace fs = std::filesystem;
 using ttdyn::harness::InputError;
 using ttdyn::harness::Override;
@@ -148,3 +150,5 @@ TEST(SlurmArrayScript, BadOptionsAreRefusedNamingTheOption) {
   j.log_folder = "/scratch/new\nline";
   EXPECT_NE(message_of(j).find("--out"), std::string::npos) << message_of(j);
 }
+
+}  // namespace ttdyn::test::slurm_array_script
