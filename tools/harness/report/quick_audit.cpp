@@ -20,10 +20,24 @@ void add_case_check(Report& r, const golden::CaseCheck& c, const std::string&) {
                                 k.norm, k.value, k.tolerance, k.pass, k.message});
   for (std::size_t i = 0; i < c.figures.size(); ++i)
     r.figures.push_back(FigureRef{c.figure_titles.at(i), c.figures[i].png, c.figures[i].svg,
-                                  "data and gnuplot script beside the image"});
+                                  "data and gnuplot script beside the image", c.case_id});
+  r.runs.push_back(CaseRun{c.case_id, c.wall_s});
   for (const auto& d : c.diff_files) r.notes.push_back(c.case_id + ": diff CSV " + d);
   r.notes.insert(r.notes.end(), c.comparison.notes.begin(), c.comparison.notes.end());
 }
+
+namespace {
+
+// The group of a case that could not be loaded: its file name without ".toml", keeping an
+// "@variant" (so two variants' failures stay two rows of the summary).
+std::string group_of_spec(const std::string& spec) {
+  std::string name = std::filesystem::path(spec).filename().string();
+  const auto dot = name.find(".toml");
+  if (dot != std::string::npos) name.erase(dot, 5);
+  return name;
+}
+
+}  // namespace
 
 QuickAuditResult build_quick_audit_report(const QuickAuditOptions& opt) {
   QuickAuditResult out;
@@ -65,8 +79,8 @@ QuickAuditResult build_quick_audit_report(const QuickAuditOptions& opt) {
     } catch (const std::exception& e) {  // InputError, std::invalid_argument from the model
       ++out.cases;
       ++out.failed_cases;
-      const std::string stem = std::filesystem::path(path).stem().string();
-      rep.checks.push_back(CheckRow{stem, "(case)", "input", std::nan(""), std::nan(""), false,
+      rep.checks.push_back(CheckRow{group_of_spec(path), "(case)", "input", std::nan(""),
+                                    std::nan(""), false,
                                     std::string("FAIL ") + path + ": " + e.what()});
       if (opt.echo) std::cout << "FAIL " << path << ": " << e.what() << "\n" << std::flush;
     }
