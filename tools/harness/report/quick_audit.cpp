@@ -28,6 +28,21 @@ void add_case_check(Report& r, const golden::CaseCheck& c, const std::string&) {
 
 namespace {
 
+// The case specs to check: the chosen ones as given, or every case file (with its variants) of
+// suites/cases/, whose tier is judged once each is loaded.
+std::vector<std::string> audit_specs(const QuickAuditOptions& opt) {
+  if (!opt.cases.empty()) return opt.cases;
+  std::vector<std::string> specs;
+  for (const auto& file : golden::cases_of_tier("")) {
+    try {
+      for (const auto& v : expand_variants(file)) specs.push_back(v);
+    } catch (const std::exception&) {
+      specs.push_back(file);  // its load error becomes the failed row below
+    }
+  }
+  return specs;
+}
+
 // The group of a case that could not be loaded: its file name without ".toml", keeping an
 // "@variant" (so two variants' failures stay two rows of the summary).
 std::string group_of_spec(const std::string& spec) {
@@ -37,12 +52,19 @@ std::string group_of_spec(const std::string& spec) {
   return name;
 }
 
+std::string audit_title(const QuickAuditOptions& opt) {
+  if (!opt.cases.empty())
+    return fmt::format("ttdyn audit — {} chosen case{}", opt.cases.size(),
+                       opt.cases.size() == 1 ? "" : "s");
+  return fmt::format("ttdyn audit — {} tier", opt.tier.empty() ? "every" : opt.tier);
+}
+
 }  // namespace
 
 QuickAuditResult build_quick_audit_report(const QuickAuditOptions& opt) {
   QuickAuditResult out;
   Report& rep = out.report;
-  rep.title = fmt::format("ttdyn audit — {} tier", opt.tier.empty() ? "every" : opt.tier);
+  rep.title = audit_title(opt);
   rep.header_lines.push_back(fmt::format("git revision {}, compiler {}, build type {}, written {}",
                                          git_revision(), TTDYN_COMPILER, TTDYN_BUILD_TYPE,
                                          utc_now_readable()));
@@ -55,21 +77,13 @@ QuickAuditResult build_quick_audit_report(const QuickAuditOptions& opt) {
   co.golden_root = opt.golden_root;
   co.out_dir = opt.out_dir;
   co.overlay_all = opt.overlays;
+  const bool by_tier = opt.cases.empty() && !opt.tier.empty();
   // A case that cannot be loaded or run is a failed row of the report, not an aborted report: the
   // main job must still say what else passed.
-  std::vector<std::string> specs;
-  for (const auto& file : golden::cases_of_tier("")) {
-    try {
-      for (const auto& v : expand_variants(file)) specs.push_back(v);
-    } catch (const std::exception&) {
-      specs.push_back(file);  // its load error becomes the failed row below
-    }
-  }
-  for (const auto& path : specs) {
+  for (const auto& path : audit_specs(opt)) {
     try {
       const LoadedCase lc = load_case(path);
-      if (!opt.tier.empty() &&
-          std::find(lc.tags.begin(), lc.tags.end(), opt.tier) == lc.tags.end())
+      if (by_tier && std::find(lc.tags.begin(), lc.tags.end(), opt.tier) == lc.tags.end())
         continue;
       const golden::CaseCheck c = golden::check_case(path, co);
       if (opt.echo) std::cout << golden::describe(c, false) << std::flush;

@@ -3,6 +3,7 @@
 // collected with its figures into <out>/index.html. `ttdyn report` calls it; so can any job that
 // wants to add its own sections (claims tables, analytic checks, more figures) through `extra`.
 #include <string>
+#include <vector>
 
 #include "tools/harness/golden/check_case.hpp"
 #include "tools/harness/report/html_report.hpp"
@@ -12,6 +13,10 @@ namespace ttdyn::harness::report {
 struct QuickAuditOptions {
   std::string out_dir = "reports/out";
   std::string tier = "quick";
+  // Case specs (paths, optionally "@variant") to check instead of the tier's cases: a report on
+  // chosen cases only. The caller resolves and expands them (golden::resolve_case_path,
+  // expand_variants), so a typo is bad input before anything runs.
+  std::vector<std::string> cases;
   std::string golden_root;  // empty: <source>/golden
   bool overlays = true;     // golden-vs-new figures of passing channels too (capped per case)
   Report extra;             // appended to the collected content (title/header ignored)
