@@ -17,3 +17,11 @@ report_page_bad_input(unknown_variant "V1v-quick.toml: no variant 'nope'"
                       report --case H0-quarter-car --case V1v-quick@nope --out ${BAD_OUT})
 report_page_bad_input(case_and_tier "--tier excludes --case"
                       report --case H0-quarter-car --tier quick --out ${BAD_OUT})
+
+# Label quick: it runs two cases (≈ 20 s). CI installs the browser (tools/setup/install-deps.sh);
+# without it the test fails rather than skips, so a missing browser cannot hide a broken page.
+find_program(TTDYN_BASH bash REQUIRED)
+add_test(NAME report_page.headless_browser
+         COMMAND ${TTDYN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/report_page.sh $<TARGET_FILE:ttdyn>
+                 ${TTDYN_SOURCE_ROOT} ${CMAKE_BINARY_DIR}/report-page-out)
+set_tests_properties(report_page.headless_browser PROPERTIES LABELS quick TIMEOUT 300)

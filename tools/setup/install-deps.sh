@@ -16,6 +16,7 @@ PACKAGES=(
   libfmt-dev               # formatting
   libbenchmark-dev         # micro-benchmarks (never in the CI gate)
   libxml2-utils            # xmllint: the tests read the JUnit files back (suites/cli/check_junit.cmake)
+  chromium python3         # suites/report_page: the report page opened headless, its links and images checked
 )
 # `--fuzz`: also what the fuzz preset needs (tools/fuzz-campaign.sh).
 if [ "${1:-}" = "--fuzz" ]; then
