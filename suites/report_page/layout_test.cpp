@@ -66,6 +66,8 @@ TEST(ReportPage, LeadsWithTheSummaryThenFiguresClaimsTablesThenCheckRows) {
   EXPECT_LT(at(h, "<h2 id=\"table-0\">"), at(h, "<h2 id=\"checks\">"));
   EXPECT_LT(at(h, "<h2 id=\"checks\">"), at(h, "<h2 id=\"notes\">"));
   EXPECT_THAT(h, HasSubstr("4 checks, 3 passed, 1 failed"));
+  EXPECT_THAT(h, HasSubstr("4 cases and check groups, 1 failing (listed first); the cases ran for "
+                           "16.75 s in all."));
   // The failing case is the summary's first row, with its run time, linked to its block.
   EXPECT_THAT(h, HasSubstr("<tr class=\"failing\"><td><a href=\"#checks-0\">&lt;b&gt;&amp;x</a></td>"
                            "<td class=\"num\">2</td><td class=\"num\">1</td><td class=\"num\">1</td>"

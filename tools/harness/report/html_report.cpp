@@ -106,11 +106,15 @@ std::string summary_html(const Report& r, const std::vector<CaseSummary>& summar
   const std::size_t failed = r.failures();
   const auto failing = static_cast<std::size_t>(std::count_if(
       summary.begin(), summary.end(), [](const CaseSummary& s) { return s.failing(); }));
+  double run_s = 0.0;
+  for (const auto& run : r.runs) run_s += run.wall_s;
   std::string h = fmt::format(
       "<h2 id=\"summary\">Summary</h2>\n<p>{} checks, {} passed, {} failed: {}</p>\n"
-      "<p>{} cases and check groups, {} failing (listed first).</p>\n",
+      "<p>{} cases and check groups, {}; the cases ran for {} in all.</p>\n",
       r.checks.size(), r.checks.size() - failed, failed,
-      verdict(failed == 0, "ALL PASS", "FAILURES"), summary.size(), failing);
+      verdict(failed == 0, "ALL PASS", "FAILURES"), summary.size(),
+      failing == 0 ? std::string("none failing") : fmt::format("{} failing (listed first)", failing),
+      run_time(run_s));
   h += "<table class=\"summary\">\n<tr><th>case</th><th>checks</th><th>passed</th>"
        "<th>failed</th><th>run time</th><th>result</th></tr>\n";
   for (std::size_t i = 0; i < summary.size(); ++i) {
