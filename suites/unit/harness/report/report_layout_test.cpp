@@ -8,7 +8,7 @@
 
 #include "tools/harness/report/html_report.hpp"
 
-namespace {
+namespace ttdyn::test::report_layout {
 
 using namespace ttdyn::harness::report;
 using ::testing::HasSubstr;
@@ -114,4 +114,4 @@ TEST(ReportPage, APageWithoutChecksHasNoSummary) {
   EXPECT_LT(at(h, "<h2 id=\"figures\">"), at(h, "<h2 id=\"claims-0\">"));
 }
 
-}  // namespace
+}  // namespace ttdyn::test::report_layout
