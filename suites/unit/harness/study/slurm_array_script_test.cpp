@@ -14,7 +14,7 @@
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/study/slurm_array_script.hpp"
 
-namespace ttdyn::test::slurm_array_script {
+namespace ttdyn::test::slurm_script_test {
 
 namespace fs = std::filesystem;
 using ttdyn::harness::InputError;
@@ -151,4 +151,4 @@ TEST(SlurmArrayScript, BadOptionsAreRefusedNamingTheOption) {
   EXPECT_NE(message_of(j).find("--out"), std::string::npos) << message_of(j);
 }
 
-}  // namespace ttdyn::test::slurm_array_script
+}  // namespace ttdyn::test::slurm_script_test
