@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -59,6 +60,126 @@ void verdict(CheckResult& r, const std::string& extra = {}) {
 void fail(CheckResult& r, const std::string& why) {
   r.pass = false;
   r.message = fmt::format("FAIL {}: {}: {}{}", label(r), r.norm, why, worst_text(r));
+}
+
+// Fails r when the samples cannot be compared: different lengths, none, or a value that is not
+// finite (the first such sample named). Returns whether it failed.
+bool refuse_unusable_samples(const std::vector<double>& x, const std::vector<double>& g,
+                             const std::vector<double>& n, CheckResult& r) {
+  if (g.size() != n.size()) {
+    fail(r, fmt::format("length mismatch: golden has {} samples, new has {}", g.size(), n.size()));
+    return true;
+  }
+  if (g.empty()) {
+    fail(r, "no samples");
+    return true;
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!std::isfinite(n[i]) || !std::isfinite(g[i])) {
+      set_worst(r, static_cast<long>(i), x, g, n);
+      fail(r, fmt::format("{} value is not finite at sample {}",
+                          std::isfinite(n[i]) ? "golden" : "new", i));
+      return true;
+    }
+  }
+  return false;
+}
+
+// What several norms share: the golden peak |g|, the RMS of the difference and of the golden, and
+// the sample of the largest |n − g|.
+struct SampleSummary {
+  double peak_g = 0.0, rms_d = 0.0, rms_g = 0.0;
+  long worst = -1;
+};
+
+SampleSummary summarize(const std::vector<double>& g, const std::vector<double>& n) {
+  const std::size_t N = g.size();
+  double peak_g = 0.0, sum_d2 = 0.0, sum_g2 = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double d = n[i] - g[i];
+    peak_g = std::max(peak_g, std::abs(g[i]));
+    sum_d2 += d * d;
+    sum_g2 += g[i] * g[i];
+  }
+  SampleSummary s;
+  s.peak_g = peak_g;
+  s.rms_d = std::sqrt(sum_d2 / static_cast<double>(N));
+  s.rms_g = std::sqrt(sum_g2 / static_cast<double>(N));
+  s.worst = argmax_abs_diff(g, n);
+  return s;
+}
+
+void max_rel(const ChannelTolerance& tol, const std::vector<double>& x,
+             const std::vector<double>& g, const std::vector<double>& n, const SampleSummary& sum,
+             CheckResult& r) {
+  const std::size_t N = g.size();
+  const double floor = tol.significant * sum.peak_g;
+  double best = 0.0;
+  long at = -1;
+  std::size_t used = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (std::abs(g[i]) < floor || g[i] == 0.0) continue;
+    ++used;
+    const double e = std::abs(n[i] - g[i]) / std::abs(g[i]);
+    if (at < 0 || e > best) {
+      best = e;
+      at = static_cast<long>(i);
+    }
+  }
+  if (used == 0) {
+    // An all-zero golden has no significant range: only an exact zero passes.
+    set_worst(r, sum.worst, x, g, n);
+    r.value = sum.rms_d == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+    verdict(r, " (golden is zero everywhere: no significant range)");
+  } else {
+    set_worst(r, at, x, g, n);
+    r.value = best;
+    verdict(r, fmt::format(" (significant range: |golden| >= {} of its peak {}, {} of {} "
+                           "samples)", num(tol.significant), num(sum.peak_g), used, N));
+  }
+}
+
+void rms_rel(const std::vector<double>& x, const std::vector<double>& g,
+             const std::vector<double>& n, const SampleSummary& sum, CheckResult& r) {
+  set_worst(r, sum.worst, x, g, n);
+  if (sum.rms_g == 0.0) {
+    r.value = sum.rms_d == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+    verdict(r, " (golden RMS is zero)");
+  } else {
+    r.value = sum.rms_d / sum.rms_g;
+    verdict(r, fmt::format(" (RMS golden = {}, RMS diff = {})", num(sum.rms_g), num(sum.rms_d)));
+  }
+}
+
+void correlation(const std::vector<double>& x, const std::vector<double>& g,
+                 const std::vector<double>& n, const SampleSummary& sum, CheckResult& r) {
+  set_worst(r, sum.worst, x, g, n);
+  if (sum.rms_d == 0.0) {
+    r.value = 0.0;
+    verdict(r);
+    return;
+  }
+  const std::size_t N = g.size();
+  double mg = 0.0, mn = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    mg += g[i];
+    mn += n[i];
+  }
+  mg /= static_cast<double>(N);
+  mn /= static_cast<double>(N);
+  double sgg = 0.0, snn = 0.0, sgn = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    sgg += (g[i] - mg) * (g[i] - mg);
+    snn += (n[i] - mn) * (n[i] - mn);
+    sgn += (g[i] - mg) * (n[i] - mn);
+  }
+  if (sgg == 0.0 || snn == 0.0) {
+    r.value = std::numeric_limits<double>::infinity();
+    fail(r, "correlation undefined: a constant signal differs from the other");
+    return;
+  }
+  r.value = 1.0 - sgn / std::sqrt(sgg * snn);
+  verdict(r);
 }
 
 // Band power: Σ value over samples with lo ≤ x < hi; also returns the first index in the band.
@@ -148,113 +269,30 @@ CheckResult compare_channel(const ChannelTolerance& tol, const std::string& case
   r.norm = std::string(norm_name(tol.norm));
   r.tolerance = tol.tolerance;
   r.abscissa_name = abscissa_name;
+  if (refuse_unusable_samples(x, g, n, r)) return r;
 
-  if (g.size() != n.size()) {
-    fail(r, fmt::format("length mismatch: golden has {} samples, new has {}", g.size(), n.size()));
-    return r;
-  }
-  if (g.empty()) {
-    fail(r, "no samples");
-    return r;
-  }
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!std::isfinite(n[i]) || !std::isfinite(g[i])) {
-      set_worst(r, static_cast<long>(i), x, g, n);
-      fail(r, fmt::format("{} value is not finite at sample {}",
-                          std::isfinite(n[i]) ? "golden" : "new", i));
-      return r;
-    }
-  }
-
-  const std::size_t N = g.size();
-  double peak_g = 0.0, sum_d2 = 0.0, sum_g2 = 0.0;
-  for (std::size_t i = 0; i < N; ++i) {
-    const double d = n[i] - g[i];
-    peak_g = std::max(peak_g, std::abs(g[i]));
-    sum_d2 += d * d;
-    sum_g2 += g[i] * g[i];
-  }
-  const double rms_d = std::sqrt(sum_d2 / static_cast<double>(N));
-  const double rms_g = std::sqrt(sum_g2 / static_cast<double>(N));
-  const long worst = argmax_abs_diff(g, n);
-
+  const SampleSummary sum = summarize(g, n);
   switch (tol.norm) {
     case Norm::max_abs:
-      set_worst(r, worst, x, g, n);
-      r.value = std::abs(n[static_cast<std::size_t>(worst)] - g[static_cast<std::size_t>(worst)]);
+      set_worst(r, sum.worst, x, g, n);
+      r.value = std::abs(n[static_cast<std::size_t>(sum.worst)] -
+                         g[static_cast<std::size_t>(sum.worst)]);
       verdict(r);
       break;
-    case Norm::max_rel: {
-      const double floor = tol.significant * peak_g;
-      double best = 0.0;
-      long at = -1;
-      std::size_t used = 0;
-      for (std::size_t i = 0; i < N; ++i) {
-        if (std::abs(g[i]) < floor || g[i] == 0.0) continue;
-        ++used;
-        const double e = std::abs(n[i] - g[i]) / std::abs(g[i]);
-        if (at < 0 || e > best) {
-          best = e;
-          at = static_cast<long>(i);
-        }
-      }
-      if (used == 0) {
-        // An all-zero golden has no significant range: only an exact zero passes.
-        set_worst(r, worst, x, g, n);
-        r.value = rms_d == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
-        verdict(r, " (golden is zero everywhere: no significant range)");
-      } else {
-        set_worst(r, at, x, g, n);
-        r.value = best;
-        verdict(r, fmt::format(" (significant range: |golden| >= {} of its peak {}, {} of {} "
-                               "samples)", num(tol.significant), num(peak_g), used, N));
-      }
+    case Norm::max_rel:
+      max_rel(tol, x, g, n, sum, r);
       break;
-    }
     case Norm::rms:
-      set_worst(r, worst, x, g, n);
-      r.value = rms_d;
+      set_worst(r, sum.worst, x, g, n);
+      r.value = sum.rms_d;
       verdict(r);
       break;
     case Norm::rms_rel:
-      set_worst(r, worst, x, g, n);
-      if (rms_g == 0.0) {
-        r.value = rms_d == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
-        verdict(r, " (golden RMS is zero)");
-      } else {
-        r.value = rms_d / rms_g;
-        verdict(r, fmt::format(" (RMS golden = {}, RMS diff = {})", num(rms_g), num(rms_d)));
-      }
+      rms_rel(x, g, n, sum, r);
       break;
-    case Norm::correlation: {
-      set_worst(r, worst, x, g, n);
-      if (rms_d == 0.0) {
-        r.value = 0.0;
-        verdict(r);
-        break;
-      }
-      double mg = 0.0, mn = 0.0;
-      for (std::size_t i = 0; i < N; ++i) {
-        mg += g[i];
-        mn += n[i];
-      }
-      mg /= static_cast<double>(N);
-      mn /= static_cast<double>(N);
-      double sgg = 0.0, snn = 0.0, sgn = 0.0;
-      for (std::size_t i = 0; i < N; ++i) {
-        sgg += (g[i] - mg) * (g[i] - mg);
-        snn += (n[i] - mn) * (n[i] - mn);
-        sgn += (g[i] - mg) * (n[i] - mn);
-      }
-      if (sgg == 0.0 || snn == 0.0) {
-        r.value = std::numeric_limits<double>::infinity();
-        fail(r, "correlation undefined: a constant signal differs from the other");
-        break;
-      }
-      r.value = 1.0 - sgn / std::sqrt(sgg * snn);
-      verdict(r);
+    case Norm::correlation:
+      correlation(x, g, n, sum, r);
       break;
-    }
     case Norm::band_db:
       band_db(tol, x, g, n, r);
       break;
