@@ -98,6 +98,98 @@ std::string real(double x) {
   return s;
 }
 
+toml::value parse_toml(const std::string& body, const std::string& file) {
+  try {
+    std::istringstream in(body);
+    return toml::parse(in, file);
+  } catch (const toml::syntax_error& e) {
+    throw InputError(where(file, static_cast<long>(e.location().line()), "") +
+                     ": TOML syntax error: " + e.what());
+  } catch (const std::exception& e) {
+    throw InputError(file + ": " + e.what());
+  }
+}
+
+long line_of(const toml::value& v) { return static_cast<long>(v.location().line()); }
+
+GoldenInfo golden_info(const std::string& file, const toml::value& g) {
+  GoldenInfo i;
+  i.case_id = text(file, g, "golden.", "case", true);
+  i.case_path = text(file, g, "golden.", "case_path", false);
+  i.case_hash = text(file, g, "golden.", "case_hash", true);
+  i.params_hash = text(file, g, "golden.", "params_hash", false);
+  i.git_revision = text(file, g, "golden.", "git_revision", false);
+  i.compiler = text(file, g, "golden.", "compiler", false);
+  i.build_type = text(file, g, "golden.", "build_type", false);
+  i.date = text(file, g, "golden.", "date", false);
+  i.dt = non_negative(file, g, "golden.", "dt", true, 0.0);
+  i.series_rows = static_cast<long>(non_negative(file, g, "golden.", "series_rows", false, 0.0));
+  i.series_rate = non_negative(file, g, "golden.", "series_rate", false, 0.0);
+  i.series_decimation =
+      static_cast<long>(non_negative(file, g, "golden.", "series_decimation", false, 0.0));
+  i.series_filter = text(file, g, "golden.", "series_filter", false);
+  return i;
+}
+
+// A channel's bands = [[lo, hi], ...]: numbers, lo < hi.
+std::vector<std::pair<double, double>> band_list(const std::string& file, const toml::value& b,
+                                                 const std::string& p) {
+  if (!b.is_array()) bad(file, b, p + "bands", "expected [[lo, hi], ...]");
+  std::vector<std::pair<double, double>> out;
+  for (const auto& band : b.as_array()) {
+    if (!band.is_array() || band.as_array().size() != 2)
+      bad(file, band, p + "bands", "each band is [lo, hi]");
+    double lohi[2];
+    for (int j = 0; j < 2; ++j) {
+      const auto& e = band.as_array()[static_cast<std::size_t>(j)];
+      if (e.is_floating()) lohi[j] = e.as_floating();
+      else if (e.is_integer()) lohi[j] = static_cast<double>(e.as_integer());
+      else bad(file, e, p + "bands", "band edges must be numbers");
+    }
+    if (!(lohi[1] > lohi[0])) bad(file, band, p + "bands", "a band needs lo < hi");
+    out.emplace_back(lohi[0], lohi[1]);
+  }
+  return out;
+}
+
+// One [[channel]] table (p: "channel[k]."); records the line of its name in m.key_lines.
+ChannelTolerance channel_tolerance(const std::string& file, const toml::value& c,
+                                   const std::string& p, GoldenManifest& m) {
+  only_keys(file, c, p, {"name", "norm", "tolerance", "significant", "bands"});
+  ChannelTolerance t;
+  t.channel = text(file, c, p, "name", true);
+  m.key_lines[p + "name"] = line_of(*lookup(c, "name"));
+  const std::string norm = text(file, c, p, "norm", true);
+  const auto parsed = parse_norm(norm);
+  if (!parsed) bad(file, *lookup(c, "norm"), p + "norm", "unknown norm '" + norm + "' (expected " +
+                                                          norm_names() + ")");
+  t.norm = *parsed;
+  t.tolerance = non_negative(file, c, p, "tolerance", true, 0.0);
+  t.significant = number(file, c, p, "significant", false, 0.1);
+  if (!(t.significant > 0.0 && t.significant <= 1.0))
+    bad(file, *lookup(c, "significant"), p + "significant", "must be in (0, 1]");
+  if (const toml::value* b = lookup(c, "bands")) t.bands = band_list(file, *b, p);
+  if (t.norm == Norm::band_db && t.bands.empty())
+    bad(file, c, p + "bands", "band-db needs bands = [[lo, hi], ...]");
+  return t;
+}
+
+// One [[metric]] table (p: "metric[k]."); records the line of its name in m.key_lines and refuses
+// a name m already holds.
+MetricTolerance metric_tolerance(const std::string& file, const toml::value& c,
+                                 const std::string& p, GoldenManifest& m) {
+  only_keys(file, c, p, {"name", "abs", "rel"});
+  MetricTolerance t;
+  t.name = text(file, c, p, "name", true);
+  m.key_lines[p + "name"] = line_of(*lookup(c, "name"));
+  t.abs = non_negative(file, c, p, "abs", false, 0.0);
+  t.rel = non_negative(file, c, p, "rel", false, 0.0);
+  if (!lookup(c, "abs") && !lookup(c, "rel"))
+    bad(file, c, p + "abs", "a metric needs abs and/or rel");
+  if (m.metric_tolerance(t.name)) bad(file, c, p + "name", "duplicate metric '" + t.name + "'");
+  return t;
+}
+
 }  // namespace
 
 std::vector<ChannelTolerance> GoldenManifest::channel_tolerances(const std::string& name) const {
@@ -120,16 +212,7 @@ const MetricTolerance* GoldenManifest::metric_tolerance(const std::string& name)
 
 GoldenManifest parse_manifest(const std::string& body, const std::string& file) {
   require_utf8(body, file);  // before the TOML reader (utf8_text.hpp)
-  toml::value root;
-  try {
-    std::istringstream in(body);
-    root = toml::parse(in, file);
-  } catch (const toml::syntax_error& e) {
-    throw InputError(where(file, static_cast<long>(e.location().line()), "") +
-                     ": TOML syntax error: " + e.what());
-  } catch (const std::exception& e) {
-    throw InputError(file + ": " + e.what());
-  }
+  const toml::value root = parse_toml(body, file);
   only_keys(file, root, "", {"golden", "channel", "metric"});
   const toml::value* g = lookup(root, "golden");
   if (!g || !g->is_table()) throw InputError(file + ": golden: missing [golden] table");
@@ -140,74 +223,14 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
 
   GoldenManifest m;
   m.file = file;
-  auto line_of = [](const toml::value& v) { return static_cast<long>(v.location().line()); };
   for (const auto& [k, v] : g->as_table()) m.key_lines["golden." + k] = line_of(v);
-  auto& i = m.info;
-  i.case_id = text(file, *g, "golden.", "case", true);
-  i.case_path = text(file, *g, "golden.", "case_path", false);
-  i.case_hash = text(file, *g, "golden.", "case_hash", true);
-  i.params_hash = text(file, *g, "golden.", "params_hash", false);
-  i.git_revision = text(file, *g, "golden.", "git_revision", false);
-  i.compiler = text(file, *g, "golden.", "compiler", false);
-  i.build_type = text(file, *g, "golden.", "build_type", false);
-  i.date = text(file, *g, "golden.", "date", false);
-  i.dt = non_negative(file, *g, "golden.", "dt", true, 0.0);
-  i.series_rows = static_cast<long>(non_negative(file, *g, "golden.", "series_rows", false, 0.0));
-  i.series_rate = non_negative(file, *g, "golden.", "series_rate", false, 0.0);
-  i.series_decimation =
-      static_cast<long>(non_negative(file, *g, "golden.", "series_decimation", false, 0.0));
-  i.series_filter = text(file, *g, "golden.", "series_filter", false);
-
+  m.info = golden_info(file, *g);
   std::size_t k = 0;
-  for (const auto& c : array_of_tables(file, root, "channel")) {
-    const std::string p = fmt::format("channel[{}].", k++);
-    only_keys(file, c, p, {"name", "norm", "tolerance", "significant", "bands"});
-    ChannelTolerance t;
-    t.channel = text(file, c, p, "name", true);
-    m.key_lines[p + "name"] = line_of(*lookup(c, "name"));
-    const std::string norm = text(file, c, p, "norm", true);
-    const auto parsed = parse_norm(norm);
-    if (!parsed) bad(file, *lookup(c, "norm"), p + "norm", "unknown norm '" + norm + "' (expected " +
-                                                            norm_names() + ")");
-    t.norm = *parsed;
-    t.tolerance = non_negative(file, c, p, "tolerance", true, 0.0);
-    t.significant = number(file, c, p, "significant", false, 0.1);
-    if (!(t.significant > 0.0 && t.significant <= 1.0))
-      bad(file, *lookup(c, "significant"), p + "significant", "must be in (0, 1]");
-    if (const toml::value* b = lookup(c, "bands")) {
-      if (!b->is_array()) bad(file, *b, p + "bands", "expected [[lo, hi], ...]");
-      for (const auto& band : b->as_array()) {
-        if (!band.is_array() || band.as_array().size() != 2)
-          bad(file, band, p + "bands", "each band is [lo, hi]");
-        double lohi[2];
-        for (int j = 0; j < 2; ++j) {
-          const auto& e = band.as_array()[static_cast<std::size_t>(j)];
-          if (e.is_floating()) lohi[j] = e.as_floating();
-          else if (e.is_integer()) lohi[j] = static_cast<double>(e.as_integer());
-          else bad(file, e, p + "bands", "band edges must be numbers");
-        }
-        if (!(lohi[1] > lohi[0])) bad(file, band, p + "bands", "a band needs lo < hi");
-        t.bands.emplace_back(lohi[0], lohi[1]);
-      }
-    }
-    if (t.norm == Norm::band_db && t.bands.empty())
-      bad(file, c, p + "bands", "band-db needs bands = [[lo, hi], ...]");
-    m.channels.push_back(std::move(t));
-  }
+  for (const auto& c : array_of_tables(file, root, "channel"))
+    m.channels.push_back(channel_tolerance(file, c, fmt::format("channel[{}].", k++), m));
   k = 0;
-  for (const auto& c : array_of_tables(file, root, "metric")) {
-    const std::string p = fmt::format("metric[{}].", k++);
-    only_keys(file, c, p, {"name", "abs", "rel"});
-    MetricTolerance t;
-    t.name = text(file, c, p, "name", true);
-    m.key_lines[p + "name"] = line_of(*lookup(c, "name"));
-    t.abs = non_negative(file, c, p, "abs", false, 0.0);
-    t.rel = non_negative(file, c, p, "rel", false, 0.0);
-    if (!lookup(c, "abs") && !lookup(c, "rel"))
-      bad(file, c, p + "abs", "a metric needs abs and/or rel");
-    if (m.metric_tolerance(t.name)) bad(file, c, p + "name", "duplicate metric '" + t.name + "'");
-    m.metrics.push_back(std::move(t));
-  }
+  for (const auto& c : array_of_tables(file, root, "metric"))
+    m.metrics.push_back(metric_tolerance(file, c, fmt::format("metric[{}].", k++), m));
   return m;
 }
 
