@@ -134,42 +134,59 @@ ProfileFile finish(const std::string& path, std::vector<NumberedPoint> pts, long
   return out;
 }
 
-std::string extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos) return "";
-  std::string e = path.substr(dot + 1);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e;
+// What a SIMPACK profile file holds: its `key = value` settings (value and line) and its points
+// as written (before shift, bounds, mirroring and units).
+struct SimpackContent {
+  std::map<std::string, std::pair<std::string, long>> keys;  // key -> (value, line)
+  std::vector<NumberedPoint> points;
+  long end_line = 0;  // the line of point.end
+};
+
+// One line of the point.begin … point.end block: "y z [weight]", a trailing comment allowed.
+NumberedPoint point_line(const std::string& path, long line_no, std::string s) {
+  const auto bang = s.find('!');
+  if (bang != std::string::npos) s = trim(s.substr(0, bang));
+  const auto tok = split_ws(s);
+  double y = 0, z = 0;
+  if (tok.size() < 2 || tok.size() > 3 || !parse_number(tok[0], y) || !parse_number(tok[1], z))
+    fail(path, line_no, "expected 'y z [weight]', got '" + s + "'");
+  if (!std::isfinite(y) || !std::isfinite(z)) fail(path, line_no, "coordinate is not a finite number");
+  return {{y, z}, line_no};
 }
 
-}  // namespace
+// The value of a `key = value` line (s from the '=' on): a trailing comment outside quotes and
+// the quotes of a quoted value stripped.
+std::string setting_value(std::string value) {
+  bool quoted = false;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    if (value[i] == '\'') quoted = !quoted;
+    if (value[i] == '!' && !quoted) {
+      value = value.substr(0, i);
+      break;
+    }
+  }
+  value = trim(value);
+  if (value.size() >= 2 && value.front() == '\'' && value.back() == '\'')
+    value = value.substr(1, value.size() - 2);
+  return value;
+}
 
-ProfileFile read_simpack_profile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) fail(path, 0, "cannot open profile file");
-  std::map<std::string, std::pair<std::string, long>> keys;  // key -> (value, line)
-  std::vector<NumberedPoint> pts;
+SimpackContent read_simpack_content(const std::string& path, std::istream& in) {
+  SimpackContent f;
   bool in_points = false, saw_points = false, in_header = false;
-  long line_no = 0, end_line = 0;
+  long line_no = 0;
   std::string line;
   while (std::getline(in, line)) {
     ++line_no;
-    std::string s = trim(line);
+    const std::string s = trim(line);
     if (s.empty() || s[0] == '!') continue;
     if (in_points) {
       if (s.rfind("point.end", 0) == 0) {
         in_points = false;
-        end_line = line_no;
+        f.end_line = line_no;
         continue;
       }
-      const auto bang = s.find('!');
-      if (bang != std::string::npos) s = trim(s.substr(0, bang));
-      const auto tok = split_ws(s);
-      double y = 0, z = 0;
-      if (tok.size() < 2 || tok.size() > 3 || !parse_number(tok[0], y) || !parse_number(tok[1], z))
-        fail(path, line_no, "expected 'y z [weight]', got '" + s + "'");
-      if (!std::isfinite(y) || !std::isfinite(z)) fail(path, line_no, "coordinate is not a finite number");
-      pts.push_back({{y, z}, line_no});
+      f.points.push_back(point_line(path, line_no, s));
       continue;
     }
     if (s.rfind("header.begin", 0) == 0) in_header = true;
@@ -180,58 +197,69 @@ ProfileFile read_simpack_profile(const std::string& path) {
     }
     const auto eq = s.find('=');
     if (eq == std::string::npos) continue;  // section markers (header.begin, spline.end, ...)
-    std::string key = trim(s.substr(0, eq)), value = s.substr(eq + 1);
-    // Strip a trailing comment outside quotes.
-    bool quoted = false;
-    for (std::size_t i = 0; i < value.size(); ++i) {
-      if (value[i] == '\'') quoted = !quoted;
-      if (value[i] == '!' && !quoted) {
-        value = value.substr(0, i);
-        break;
-      }
-    }
-    value = trim(value);
-    if (value.size() >= 2 && value.front() == '\'' && value.back() == '\'')
-      value = value.substr(1, value.size() - 2);
     // The header's `type` (0 rail, 1 wheel) and the spline block's `type` (data file type) share a
     // name: keep the header's under "header.".
-    keys[(in_header ? "header." : "") + key] = {value, line_no};
+    f.keys[(in_header ? "header." : "") + trim(s.substr(0, eq))] = {setting_value(s.substr(eq + 1)),
+                                                                    line_no};
   }
   if (!saw_points) fail(path, line_no, "no point.begin … point.end block");
   if (in_points) fail(path, line_no, "point.begin without point.end");
+  return f;
+}
 
-  auto number = [&](const std::string& key, double fallback) {
+// The settings of one file, read as numbers with the line of the key in messages.
+struct SimpackKeys {
+  const std::string& path;
+  const std::map<std::string, std::pair<std::string, long>>& keys;
+
+  double number(const std::string& key, double fallback) const {
     const auto it = keys.find(key);
     if (it == keys.end()) return fallback;
     double v = 0;
     if (!parse_number(it->second.first, v) || !std::isfinite(v))
       fail(path, it->second.second, key + ": not a number: '" + it->second.first + "'");
     return v;
-  };
-  auto line_of = [&](const std::string& key) {
+  }
+  long line_of(const std::string& key) const {
     const auto it = keys.find(key);
     return it == keys.end() ? 0L : it->second.second;
-  };
-
-  if (number("rotate", 0.0) != 0.0)
-    fail(path, line_of("rotate"), "rotate: a rotated profile is not supported; rotate the points");
-  if (number("point.dist.min", 0.0) != 0.0)
-    fail(path, line_of("point.dist.min"), "point.dist.min: point thinning is not supported");
-  if (keys.count("units.len")) {
-    const std::string u = keys["units.len"].first;
-    if (u != "mm" && u != "m") fail(path, line_of("units.len"), "units.len: unknown unit '" + u + "'");
   }
-  const double unit_factor = number("units.len.f", 1.0);  // l[user] / l[m]
-  if (!(unit_factor > 0.0))
-    fail(path, line_of("units.len.f"), "units.len.f: unit factor must be positive");
-  if (keys.count("units.len") && keys["units.len"].first == "mm" && unit_factor != 1000.0)
-    fail(path, line_of("units.len.f"), "units.len.f: contradicts units.len = 'mm'");
+};
 
-  const double shift_y = number("shift.y", 0.0), shift_z = number("shift.z", 0.0);
-  const double by0 = number("bound.y.min", 1.0), by1 = number("bound.y.max", 0.0);
-  const double bz0 = number("bound.z.min", 1.0), bz1 = number("bound.z.max", 0.0);
-  const bool mirror_y = number("mirror.y", 0.0) != 0.0, mirror_z = number("mirror.z", 0.0) != 0.0;
-  const bool invert = number("inversion", 0.0) != 0.0;
+// Refuses the settings this reader does not implement.
+void refuse_unsupported_settings(const SimpackKeys& k) {
+  if (k.number("rotate", 0.0) != 0.0)
+    fail(k.path, k.line_of("rotate"), "rotate: a rotated profile is not supported; rotate the points");
+  if (k.number("point.dist.min", 0.0) != 0.0)
+    fail(k.path, k.line_of("point.dist.min"), "point.dist.min: point thinning is not supported");
+}
+
+// units.len.f (l[user] / l[m]), checked against units.len when both are given.
+double length_unit_factor(const SimpackKeys& k) {
+  const std::string& path = k.path;
+  const auto units = k.keys.find("units.len");
+  if (units != k.keys.end()) {
+    const std::string u = units->second.first;
+    if (u != "mm" && u != "m") fail(path, k.line_of("units.len"), "units.len: unknown unit '" + u + "'");
+  }
+  const double unit_factor = k.number("units.len.f", 1.0);  // l[user] / l[m]
+  if (!(unit_factor > 0.0))
+    fail(path, k.line_of("units.len.f"), "units.len.f: unit factor must be positive");
+  if (units != k.keys.end() && units->second.first == "mm" && unit_factor != 1000.0)
+    fail(path, k.line_of("units.len.f"), "units.len.f: contradicts units.len = 'mm'");
+  return unit_factor;
+}
+
+// The points as the file's settings place them: shifted, cut to the bounds, mirrored, in metres
+// and, with inversion, in reverse order.
+std::vector<NumberedPoint> transformed_points(const SimpackKeys& k,
+                                              const std::vector<NumberedPoint>& pts,
+                                              double unit_factor) {
+  const double shift_y = k.number("shift.y", 0.0), shift_z = k.number("shift.z", 0.0);
+  const double by0 = k.number("bound.y.min", 1.0), by1 = k.number("bound.y.max", 0.0);
+  const double bz0 = k.number("bound.z.min", 1.0), bz1 = k.number("bound.z.max", 0.0);
+  const bool mirror_y = k.number("mirror.y", 0.0) != 0.0, mirror_z = k.number("mirror.z", 0.0) != 0.0;
+  const bool invert = k.number("inversion", 0.0) != 0.0;
 
   std::vector<NumberedPoint> kept;
   kept.reserve(pts.size());
@@ -247,9 +275,29 @@ ProfileFile read_simpack_profile(const std::string& path) {
     kept.push_back(np);
   }
   if (invert) std::reverse(kept.begin(), kept.end());
-  ProfileFile out = finish(path, std::move(kept), end_line);
-  out.simpack_type = static_cast<int>(number("header.type", -1.0));
-  if (keys.count("comment")) out.comment = keys["comment"].first;
+  return kept;
+}
+
+std::string extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos) return "";
+  std::string e = path.substr(dot + 1);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return e;
+}
+
+}  // namespace
+
+ProfileFile read_simpack_profile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail(path, 0, "cannot open profile file");
+  const SimpackContent f = read_simpack_content(path, in);
+  const SimpackKeys keys{path, f.keys};
+  refuse_unsupported_settings(keys);
+  const double unit_factor = length_unit_factor(keys);
+  ProfileFile out = finish(path, transformed_points(keys, f.points, unit_factor), f.end_line);
+  out.simpack_type = static_cast<int>(keys.number("header.type", -1.0));
+  if (f.keys.count("comment")) out.comment = f.keys.at("comment").first;
   return out;
 }
 
