@@ -25,11 +25,9 @@ vehicle::BilinearDamperParameters damper(const ParamTree& t, const std::string& 
   return d;
 }
 
-}  // namespace
-
-vehicle::VehicleParameters load_vehicle_parameters(const ParamTree& t, const std::string& prefix) {
-  const std::string p = prefix.empty() ? "" : prefix + ".";
-  vehicle::VehicleParameters v;
+// The three bodies' inertias and heights, the wheelset's dimensions and the wheelbase.
+void read_bodies_and_geometry(const ParamTree& t, const std::string& p,
+                              vehicle::VehicleParameters& v) {
   v.carbody = body(t, p + "carbody");
   v.carbody_cg_height = t.number(p + "carbody.cg_height", Range::positive());
   v.bogie = body(t, p + "bogie");
@@ -42,7 +40,10 @@ vehicle::VehicleParameters load_vehicle_parameters(const ParamTree& t, const std
       t.number(p + "wheelset.taping_line_from_flange_back", Range::non_negative());
   v.half_wheelbase = t.number(p + "geometry.half_wheelbase", Range::positive());
   v.half_bogie_distance = t.number(p + "geometry.half_bogie_distance", Range::positive());
+}
 
+void read_primary_suspension(const ParamTree& t, const std::string& p,
+                             vehicle::VehicleParameters& v) {
   v.primary_kx = t.number(p + "primary.spring.kx", Range::positive());
   v.primary_ky = t.number(p + "primary.spring.ky", Range::positive());
   v.primary_kz = t.number(p + "primary.spring.kz", Range::positive());
@@ -54,7 +55,11 @@ vehicle::VehicleParameters load_vehicle_parameters(const ParamTree& t, const std
   v.primary_damper_half_span = t.number(p + "primary.vertical_damper.half_span", Range::positive());
   v.primary_damper_distance =
       t.number(p + "primary.vertical_damper.distance_from_bogie_centre", Range::non_negative());
+}
 
+// The air springs and the yaw and lateral dampers.
+void read_secondary_springs_and_dampers(const ParamTree& t, const std::string& p,
+                                        vehicle::VehicleParameters& v) {
   const std::string as = p + "secondary.air_spring.";
   v.air_spring_kx = t.number(as + "kx", Range::positive());
   v.air_spring_ky = t.number(as + "ky", Range::positive());
@@ -75,8 +80,10 @@ vehicle::VehicleParameters load_vehicle_parameters(const ParamTree& t, const std
       t.number(p + "secondary.lateral_damper.bogie_end_height", Range::positive());
   v.lateral_damper_body_height =
       t.number(p + "secondary.lateral_damper.body_end_height", Range::positive());
+}
 
-  const std::string bs = p + "secondary.bump_stop.";
+// bs: the bump stop's key prefix ("vehicle.secondary.bump_stop.").
+void read_bump_stop(const ParamTree& t, const std::string& bs, vehicle::VehicleParameters& v) {
   v.bump_stop_height = t.number(bs + "height", Range::positive());
   v.bump_stop.clearance = t.number(bs + "clearance", Range::non_negative());
   const auto total = t.numbers(bs + "total_deflection", Range::positive());
@@ -100,7 +107,17 @@ vehicle::VehicleParameters load_vehicle_parameters(const ParamTree& t, const std
                        "total_deflection: every entry must exceed the clearance");
     v.bump_stop.deflection_beyond.push_back(d - v.bump_stop.clearance);
   }
+}
 
+}  // namespace
+
+vehicle::VehicleParameters load_vehicle_parameters(const ParamTree& t, const std::string& prefix) {
+  const std::string p = prefix.empty() ? "" : prefix + ".";
+  vehicle::VehicleParameters v;
+  read_bodies_and_geometry(t, p, v);
+  read_primary_suspension(t, p, v);
+  read_secondary_springs_and_dampers(t, p, v);
+  read_bump_stop(t, p + "secondary.bump_stop.", v);
   v.traction_rod_stiffness = t.number(p + "secondary.traction_rod.stiffness", Range::positive());
   v.traction_rod_bogie_height =
       t.number(p + "secondary.traction_rod.bogie_end_height", Range::positive());
