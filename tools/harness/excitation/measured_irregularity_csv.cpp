@@ -71,93 +71,112 @@ void require_no_gaps(const std::string& path, const std::vector<double>& s,
           place(path, lines[i + 1], s_header), steps[i], s[i], steps[i] / median, median));
 }
 
+// Per file column: which required field it fills (−1 = ignored), its unit factor to m and its
+// header field as written.
+struct Columns {
+  std::vector<int> target;
+  std::vector<double> factor;
+  std::vector<std::string> header;
+  long header_line = 0;
+};
+
+Columns header_columns(const std::string& path, long line_no,
+                       const std::vector<std::string>& fields) {
+  Columns cols;
+  cols.header_line = line_no;
+  std::array<bool, 5> seen{};
+  for (const auto& f : fields) {
+    std::string name, unit;
+    split_header(f, name, unit);
+    trim(name);  // "s [m]" and "s[ m ]" mean s[m]
+    trim(unit);
+    int t = -1;
+    for (std::size_t i = 0; i < kRequired.size(); ++i)
+      if (name == kRequired[i]) t = static_cast<int>(i);
+    bool ignored = false;
+    for (const char* k : kIgnored) ignored = ignored || name == k;
+    if (t < 0 && !ignored)
+      throw InputError(fmt::format(
+          "{}: unknown column '{}' (expected s[m], left_vertical, right_vertical, "
+          "left_lateral, right_lateral in [m] or [mm])",
+          place(path, line_no, f), name));
+    if (t >= 0 && seen[static_cast<std::size_t>(t)])
+      throw InputError(fmt::format("{}: duplicate column", place(path, line_no, f)));
+    double k = 0.0;
+    if (unit == "m") k = 1.0;
+    else if (unit == "mm" && t != 0) k = 1e-3;
+    else
+      throw InputError(fmt::format("{}: unit '{}' not accepted ({})",
+                                   place(path, line_no, f), unit,
+                                   t == 0 ? "distance must be [m]" : "use [m] or [mm]"));
+    if (t >= 0) seen[static_cast<std::size_t>(t)] = true;
+    cols.target.push_back(t);
+    cols.factor.push_back(k);
+    cols.header.push_back(f);
+  }
+  for (std::size_t i = 0; i < kRequired.size(); ++i)
+    if (!seen[i])
+      throw InputError(fmt::format("{}: missing column", place(path, line_no, kRequired[i])));
+  return cols;
+}
+
+// One data row into the required fields' columns (dst, in kRequired order), in metres.
+void read_row(const std::string& path, long line_no, const std::vector<std::string>& fields,
+              const Columns& cols, const std::array<std::vector<double>*, 5>& dst) {
+  if (fields.size() != cols.header.size())
+    throw InputError(fmt::format("{}:{}: expected {} fields (as the header on line {}), found {}",
+                                 path, line_no, cols.header.size(), cols.header_line,
+                                 fields.size()));
+  for (std::size_t c = 0; c < fields.size(); ++c) {
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(fields[c].c_str(), &end);
+    if (fields[c].empty() || *end != '\0' || errno == ERANGE)
+      throw InputError(fmt::format("{}: '{}' is not a number", place(path, line_no, cols.header[c]),
+                                   fields[c]));
+    if (!std::isfinite(v))
+      throw InputError(fmt::format("{}: value is not finite ({})",
+                                   place(path, line_no, cols.header[c]), fields[c]));
+    if (cols.target[c] < 0) continue;
+    auto& col = *dst[static_cast<std::size_t>(cols.target[c])];
+    if (cols.target[c] == 0 && !col.empty() && !(v * cols.factor[c] > col.back()))
+      throw InputError(fmt::format("{}: distance {} does not increase (previous row {} m)",
+                                   place(path, line_no, cols.header[c]), fields[c], col.back()));
+    col.push_back(v * cols.factor[c]);
+  }
+}
+
 }  // namespace
 
 excitation::MeasuredIrregularityData read_measured_irregularity_csv(const std::string& path) {
   excitation::MeasuredIrregularityData d;
   std::array<std::vector<double>*, 5> dst = {&d.s, &d.left_vertical, &d.right_vertical,
                                              &d.left_lateral, &d.right_lateral};
-  // Per file column: which required field it fills (−1 = ignored) and its unit factor to m.
-  std::vector<int> target;
-  std::vector<double> factor;
-  std::vector<std::string> header;
+  Columns columns;
   std::vector<long> row_lines;  // file line of each data row
-  long header_line = 0;
   try {
     io::LineReader in(path);
     long line_no = 0;
     while (char* line = in.next_line()) {
       ++line_no;
       if (line[0] == '#' || line[0] == '\0') continue;
-      auto fields = split_fields(line);
-      if (header.empty()) {
-        header_line = line_no;
-        std::array<bool, 5> seen{};
-        for (const auto& f : fields) {
-          std::string name, unit;
-          split_header(f, name, unit);
-          trim(name);  // "s [m]" and "s[ m ]" mean s[m]
-          trim(unit);
-          int t = -1;
-          for (std::size_t i = 0; i < kRequired.size(); ++i)
-            if (name == kRequired[i]) t = static_cast<int>(i);
-          bool ignored = false;
-          for (const char* k : kIgnored) ignored = ignored || name == k;
-          if (t < 0 && !ignored)
-            throw InputError(fmt::format(
-                "{}: unknown column '{}' (expected s[m], left_vertical, right_vertical, "
-                "left_lateral, right_lateral in [m] or [mm])",
-                place(path, line_no, f), name));
-          if (t >= 0 && seen[static_cast<std::size_t>(t)])
-            throw InputError(fmt::format("{}: duplicate column", place(path, line_no, f)));
-          double k = 0.0;
-          if (unit == "m") k = 1.0;
-          else if (unit == "mm" && t != 0) k = 1e-3;
-          else
-            throw InputError(fmt::format("{}: unit '{}' not accepted ({})",
-                                         place(path, line_no, f), unit,
-                                         t == 0 ? "distance must be [m]" : "use [m] or [mm]"));
-          if (t >= 0) seen[static_cast<std::size_t>(t)] = true;
-          target.push_back(t);
-          factor.push_back(k);
-          header.push_back(f);
-        }
-        for (std::size_t i = 0; i < kRequired.size(); ++i)
-          if (!seen[i])
-            throw InputError(fmt::format("{}: missing column", place(path, line_no, kRequired[i])));
+      const auto fields = split_fields(line);
+      if (columns.header.empty()) {
+        columns = header_columns(path, line_no, fields);
         continue;
       }
       row_lines.push_back(line_no);
-      if (fields.size() != header.size())
-        throw InputError(fmt::format("{}:{}: expected {} fields (as the header on line {}), found {}",
-                                     path, line_no, header.size(), header_line, fields.size()));
-      for (std::size_t c = 0; c < fields.size(); ++c) {
-        errno = 0;
-        char* end = nullptr;
-        const double v = std::strtod(fields[c].c_str(), &end);
-        if (fields[c].empty() || *end != '\0' || errno == ERANGE)
-          throw InputError(fmt::format("{}: '{}' is not a number", place(path, line_no, header[c]),
-                                       fields[c]));
-        if (!std::isfinite(v))
-          throw InputError(fmt::format("{}: value is not finite ({})",
-                                       place(path, line_no, header[c]), fields[c]));
-        if (target[c] < 0) continue;
-        auto& col = *dst[static_cast<std::size_t>(target[c])];
-        if (target[c] == 0 && !col.empty() && !(v * factor[c] > col.back()))
-          throw InputError(fmt::format("{}: distance {} does not increase (previous row {} m)",
-                                       place(path, line_no, header[c]), fields[c], col.back()));
-        col.push_back(v * factor[c]);
-      }
+      read_row(path, line_no, fields, columns, dst);
     }
   } catch (const io::error::base& e) {
     throw InputError(fmt::format("{}: {}", path, e.what()));
   }
-  if (header.empty()) throw InputError(fmt::format("{}: empty file (no header line)", path));
+  if (columns.header.empty()) throw InputError(fmt::format("{}: empty file (no header line)", path));
   if (d.s.size() < 2)
     throw InputError(fmt::format("{}: need at least 2 data rows, found {}", path, d.s.size()));
   std::string s_header = "s[m]";
-  for (std::size_t c = 0; c < header.size(); ++c)
-    if (target[c] == 0) s_header = header[c];
+  for (std::size_t c = 0; c < columns.header.size(); ++c)
+    if (columns.target[c] == 0) s_header = columns.header[c];
   require_no_gaps(path, d.s, row_lines, s_header);
   d.validate();  // cannot fail after the checks above; keeps the model's invariant explicit
   return d;
