@@ -124,6 +124,89 @@ void apply_variant(const ParamTree& raw, const std::string& path, const std::str
   if (!d.empty()) description += (description.empty() ? "" : " — ") + d;
 }
 
+// The tree before variants and overrides: the case file's own keys, the parameter sets it names,
+// and the case file's overrides of keys of those sets.
+ParamTree with_parameter_sets(const ParamTree& raw) {
+  // Split the case file into its own keys and the per-slot overrides of parameter sets.
+  std::vector<std::string> slots;
+  for (const auto& key : raw.keys_under("parameter_sets")) slots.push_back(key.substr(15));
+  ParamTree own, slot_overrides;
+  for (const auto& [key, entry] : raw.entries()) {
+    if (key.rfind("variants.", 0) == 0) continue;  // read by apply_variant only
+    if (key.rfind("sweep.", 0) == 0) continue;     // read by sweep_points only
+    bool in_slot = false;
+    for (const auto& s : slots) in_slot = in_slot || key.rfind(s + ".", 0) == 0;
+    (in_slot ? slot_overrides : own).insert(key, entry);
+  }
+
+  ParamTree tree = own;
+  for (const auto& s : slots) {
+    const std::string set_name = raw.text("parameter_sets." + s);
+    const std::string set_path = reference_data_dir() + "/params/" + set_name + ".toml";
+    if (!fs::exists(set_path))
+      throw InputError(fmt::format("{}: parameter set '{}' not found (looked for {})",
+                                   raw.where("parameter_sets." + s), set_name, set_path));
+    tree.merge(ParamTree::from_file(set_path, s), false);
+  }
+  tree.merge(slot_overrides, true);
+  return tree;
+}
+
+// Applies c.variant to c.tree, a sweep point's settings or a variant's; returns the text the
+// case's description gains ("" for the case as written).
+std::string apply_variant_or_sweep_point(const ParamTree& raw, LoadedCase& c) {
+  std::string variant_description;
+  const auto point = std::find_if(c.sweep.begin(), c.sweep.end(),
+                                  [&](const SweepPoint& p) { return p.name == c.variant; });
+  if (point != c.sweep.end()) {
+    const auto& entry = raw.entries().at("sweep.speeds_kmh");
+    for (const auto& a : point->assignments()) {
+      const auto [key, value] = split_assignment(a);
+      c.tree.set(key, value, entry.file, entry.line);
+    }
+    variant_description = point->cars > 0
+                              ? fmt::format("sweep point {} km/h, {} cars", point->speed_kmh, point->cars)
+                              : fmt::format("sweep point {} km/h", point->speed_kmh);
+  } else if (!c.variant.empty()) {
+    std::vector<std::string> known = c.variants;
+    for (const auto& p : c.sweep) known.push_back(p.name);
+    apply_variant(raw, c.path, c.variant, known, c.tree, variant_description);
+  }
+  return variant_description;
+}
+
+// --set and --scale, in command-line order.
+void apply_overrides(const std::vector<Override>& overrides, ParamTree& tree) {
+  for (const auto& o : overrides) {
+    if (o.kind == Override::Kind::set) {
+      tree.set(o.key, o.value);
+    } else {
+      char* end = nullptr;
+      const double f = std::strtod(o.value.c_str(), &end);
+      if (o.value.empty() || *end != '\0')
+        throw InputError(fmt::format("--scale {}={}: the factor is not a number", o.key, o.value));
+      tree.scale(o.key, f);
+    }
+  }
+}
+
+// The identity fields every runner shares, from the resolved tree.
+void set_identity(const std::string& variant_description, LoadedCase& c) {
+  const std::string& path = c.path;
+  c.base_id = c.tree.text_or("case.id", fs::path(path).stem().string());
+  // The id names the golden folder and the check's output folder and reaches figure scripts.
+  require_safe_identifier(c.base_id, "case id",
+                          c.tree.has("case.id") ? c.tree.where("case.id")
+                                                : path + ": case.id (taken from the file name)");
+  c.id = c.variant.empty() ? c.base_id : c.base_id + "@" + c.variant;
+  c.kind = c.tree.text("case.kind");
+  c.description = c.tree.text_or("case.description", "");
+  if (!variant_description.empty()) c.description += " — variant " + c.variant + ": " + variant_description;
+  if (c.tree.has("case.tags")) c.tags = c.tree.texts("case.tags");
+  for (const auto& key : c.tree.keys_under("parameter_sets")) (void)c.tree.text(key);
+  c.params_hash = fnv1a_hex(c.tree.canonical_text());
+}
+
 }  // namespace
 
 CaseSpec split_case_spec(const std::string& spec) {
@@ -161,71 +244,10 @@ LoadedCase load_case(const std::string& spec, const std::vector<Override>& overr
       throw InputError(fmt::format("{}: variant '{}' has the name of a sweep point",
                                    raw.where("sweep.speeds_kmh"), p.name));
 
-  // Split the case file into its own keys and the per-slot overrides of parameter sets.
-  std::vector<std::string> slots;
-  for (const auto& key : raw.keys_under("parameter_sets")) slots.push_back(key.substr(15));
-  ParamTree own, slot_overrides;
-  for (const auto& [key, entry] : raw.entries()) {
-    if (key.rfind("variants.", 0) == 0) continue;  // read by apply_variant only
-    if (key.rfind("sweep.", 0) == 0) continue;     // read by sweep_points only
-    bool in_slot = false;
-    for (const auto& s : slots) in_slot = in_slot || key.rfind(s + ".", 0) == 0;
-    (in_slot ? slot_overrides : own).insert(key, entry);
-  }
-
-  c.tree = own;
-  for (const auto& s : slots) {
-    const std::string set_name = raw.text("parameter_sets." + s);
-    const std::string set_path = reference_data_dir() + "/params/" + set_name + ".toml";
-    if (!fs::exists(set_path))
-      throw InputError(fmt::format("{}: parameter set '{}' not found (looked for {})",
-                                   raw.where("parameter_sets." + s), set_name, set_path));
-    c.tree.merge(ParamTree::from_file(set_path, s), false);
-  }
-  c.tree.merge(slot_overrides, true);
-  std::string variant_description;
-  const auto point = std::find_if(c.sweep.begin(), c.sweep.end(),
-                                  [&](const SweepPoint& p) { return p.name == c.variant; });
-  if (point != c.sweep.end()) {
-    const auto& entry = raw.entries().at("sweep.speeds_kmh");
-    for (const auto& a : point->assignments()) {
-      const auto [key, value] = split_assignment(a);
-      c.tree.set(key, value, entry.file, entry.line);
-    }
-    variant_description = point->cars > 0
-                              ? fmt::format("sweep point {} km/h, {} cars", point->speed_kmh, point->cars)
-                              : fmt::format("sweep point {} km/h", point->speed_kmh);
-  } else if (!c.variant.empty()) {
-    std::vector<std::string> known = c.variants;
-    for (const auto& p : c.sweep) known.push_back(p.name);
-    apply_variant(raw, path, c.variant, known, c.tree, variant_description);
-  }
-
-  for (const auto& o : overrides) {
-    if (o.kind == Override::Kind::set) {
-      c.tree.set(o.key, o.value);
-    } else {
-      char* end = nullptr;
-      const double f = std::strtod(o.value.c_str(), &end);
-      if (o.value.empty() || *end != '\0')
-        throw InputError(fmt::format("--scale {}={}: the factor is not a number", o.key, o.value));
-      c.tree.scale(o.key, f);
-    }
-  }
-
-  // The identity fields every runner shares.
-  c.base_id = c.tree.text_or("case.id", fs::path(path).stem().string());
-  // The id names the golden folder and the check's output folder and reaches figure scripts.
-  require_safe_identifier(c.base_id, "case id",
-                          c.tree.has("case.id") ? c.tree.where("case.id")
-                                                : path + ": case.id (taken from the file name)");
-  c.id = c.variant.empty() ? c.base_id : c.base_id + "@" + c.variant;
-  c.kind = c.tree.text("case.kind");
-  c.description = c.tree.text_or("case.description", "");
-  if (!variant_description.empty()) c.description += " — variant " + c.variant + ": " + variant_description;
-  if (c.tree.has("case.tags")) c.tags = c.tree.texts("case.tags");
-  for (const auto& key : c.tree.keys_under("parameter_sets")) (void)c.tree.text(key);
-  c.params_hash = fnv1a_hex(c.tree.canonical_text());
+  c.tree = with_parameter_sets(raw);
+  const std::string variant_description = apply_variant_or_sweep_point(raw, c);
+  apply_overrides(overrides, c.tree);
+  set_identity(variant_description, c);
   return c;
 }
 
