@@ -82,22 +82,7 @@ QuarterCarSetup read_setup(const LoadedCase& c) {
   return s;
 }
 
-}  // namespace
-
-void validate_quarter_car_case(const LoadedCase& c) { (void)read_setup(c); }
-
-RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt) {
-  const auto t_setup = std::chrono::steady_clock::now();
-  const QuarterCarSetup s = read_setup(c);
-  const auto& params = s.params;
-  const auto& irr = s.irr;
-  const double speed = s.speed, duration = s.duration, dt = s.dt, rate = s.rate,
-               steady_from = s.steady_from;
-  const vehicle::QuarterCar model(params, irr, speed);
-  const long every = std::max(1L, std::lround(1.0 / (rate * dt)));
-  const long steps = std::lround(duration / dt);
-
-  system::ChannelRecorder rec(every);
+void add_quarter_car_channels(system::ChannelRecorder& rec) {
   rec.add("t", "s", system::Sampling::point);
   rec.add("body.z", "m");
   rec.add("body.az", "m/s2");
@@ -105,38 +90,90 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt) {
   rec.add("wheel.az", "m/s2");
   rec.add("contact.P", "N");
   rec.add("irregularity.z", "m");
+}
 
-  integrator::ZhaiExplicit integ(2, dt);
-  integ.initialize(model, 0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2));
-  std::array<double, 7> row{};
-  // The contact force's extremes from every step: the recorded series is anti-aliased.
-  double p_max = -std::numeric_limits<double>::infinity(), p_min = -p_max;
-  auto fill_row = [&] {
+// The row of the channels above at the integrator's state, and the contact force's extremes over
+// every row filled: the recorded series is anti-aliased.
+struct QuarterCarRow {
+  QuarterCarRow(const vehicle::QuarterCar& m, const excitation::HarmonicIrregularity& i, double v)
+      : model(m), irr(i), speed(v) {}
+  void fill(const integrator::ZhaiExplicit& integ) {
     const auto& x = integ.x();
     const auto& v = integ.v();
     const auto& a = integ.a();
-    row = {integ.time(), x[0], a[0], x[1], a[1], model.contact_load(integ.time(), x, v),
-           irr.z(speed * integ.time())};
-    p_max = std::max(p_max, row[5]);
-    p_min = std::min(p_min, row[5]);
-  };
-  FullRateMetrics full_rate(c.tree, rec.table());
-  fill_row();
-  rec.start(row.data(), steps);
-  full_rate.observe(0, row.data());
-  Progress progress(c.id.c_str(), steps, speed * dt);
-  const auto t_loop = std::chrono::steady_clock::now();
-  long done = steps;
+    values = {integ.time(), x[0], a[0], x[1], a[1], model.contact_load(integ.time(), x, v),
+              irr.z(speed * integ.time())};
+    p_max = std::max(p_max, values[5]);
+    p_min = std::min(p_min, values[5]);
+  }
+
+  const vehicle::QuarterCar& model;
+  const excitation::HarmonicIrregularity& irr;
+  double speed;
+  std::array<double, 7> values{};
+  double p_max = -std::numeric_limits<double>::infinity(), p_min = -p_max;
+};
+
+// Steps 1 … steps, each row to the recorder and the full-rate metrics; stops after the step at
+// which a signal arrives or at probe_steps (a cost probe). Returns the steps done.
+long step_and_record(const vehicle::QuarterCar& model, long steps, long probe_steps,
+                     integrator::ZhaiExplicit& integ, QuarterCarRow& row,
+                     system::ChannelRecorder& rec, FullRateMetrics& full_rate, Progress& progress) {
   for (long n = 1; n <= steps; ++n) {
     integ.step(model);
-    fill_row();
-    rec.push(row.data());
-    full_rate.observe(n, row.data());
-    if (progress.stop_requested(n) || n == opt.probe_steps) {  // SIGINT/SIGTERM: keep the rows
-      done = n;
-      break;
-    }
+    row.fill(integ);
+    rec.push(row.values.data());
+    full_rate.observe(n, row.values.data());
+    if (progress.stop_requested(n) || n == probe_steps)  // SIGINT/SIGTERM: keep the rows
+      return n;
   }
+  return steps;
+}
+
+void add_quarter_car_metrics(const QuarterCarSetup& s, const QuarterCarRow& row, RunOutput& out) {
+  // Steady-state harmonic amplitudes at the excitation frequency ω = 2π·v/L.
+  const auto& tt = out.series["t"].values;
+  std::size_t first = 0;
+  while (first < tt.size() && tt[first] < s.steady_from) ++first;
+  const double omega = s.irr.wavenumber() * s.speed;
+  const double w = (s.params.sprung_mass + s.params.unsprung_mass) * s.params.gravity;
+  add_metric(out.metrics, "excitation.frequency", "Hz", omega / (2.0 * M_PI));
+  add_metric(out.metrics, "body.z.amplitude", "m",
+             harmonic_amplitude(tt, out.series["body.z"].values, first, omega));
+  add_metric(out.metrics, "wheel.z.amplitude", "m",
+             harmonic_amplitude(tt, out.series["wheel.z"].values, first, omega));
+  add_metric(out.metrics, "contact.P.amplitude", "N",
+             harmonic_amplitude(tt, out.series["contact.P"].values, first, omega));
+  add_metric(out.metrics, "contact.P.static", "N", w);
+  add_metric(out.metrics, "contact.P.max", "N", row.p_max);
+  add_metric(out.metrics, "contact.P.min", "N", row.p_min);
+}
+
+}  // namespace
+
+void validate_quarter_car_case(const LoadedCase& c) { (void)read_setup(c); }
+
+RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt) {
+  const auto t_setup = std::chrono::steady_clock::now();
+  const QuarterCarSetup s = read_setup(c);
+  const double dt = s.dt;
+  const vehicle::QuarterCar model(s.params, s.irr, s.speed);
+  const long every = std::max(1L, std::lround(1.0 / (s.rate * dt)));
+  const long steps = std::lround(s.duration / dt);
+
+  system::ChannelRecorder rec(every);
+  add_quarter_car_channels(rec);
+  integrator::ZhaiExplicit integ(2, dt);
+  integ.initialize(model, 0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2));
+  QuarterCarRow row(model, s.irr, s.speed);
+  FullRateMetrics full_rate(c.tree, rec.table());
+  row.fill(integ);
+  rec.start(row.values.data(), steps);
+  full_rate.observe(0, row.values.data());
+  Progress progress(c.id.c_str(), steps, s.speed * dt);
+  const auto t_loop = std::chrono::steady_clock::now();
+  const long done = step_and_record(model, steps, opt.probe_steps, integ, row, rec, full_rate,
+                                    progress);
   rec.finish();
   const auto t_end = std::chrono::steady_clock::now();
   progress.finish();
@@ -154,23 +191,7 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt) {
   out.info.simulated_s = integ.time();
   progress.throw_if_stopped(out);  // before the steady-state metrics of a finished run
   if (opt.probe_steps > 0) return out;  // a cost probe: no metrics of an incomplete run
-
-  // Steady-state harmonic amplitudes at the excitation frequency ω = 2π·v/L.
-  const auto& tt = out.series["t"].values;
-  std::size_t first = 0;
-  while (first < tt.size() && tt[first] < steady_from) ++first;
-  const double omega = irr.wavenumber() * speed;
-  const double w = (params.sprung_mass + params.unsprung_mass) * params.gravity;
-  add_metric(out.metrics, "excitation.frequency", "Hz", omega / (2.0 * M_PI));
-  add_metric(out.metrics, "body.z.amplitude", "m",
-             harmonic_amplitude(tt, out.series["body.z"].values, first, omega));
-  add_metric(out.metrics, "wheel.z.amplitude", "m",
-             harmonic_amplitude(tt, out.series["wheel.z"].values, first, omega));
-  add_metric(out.metrics, "contact.P.amplitude", "N",
-             harmonic_amplitude(tt, out.series["contact.P"].values, first, omega));
-  add_metric(out.metrics, "contact.P.static", "N", w);
-  add_metric(out.metrics, "contact.P.max", "N", p_max);
-  add_metric(out.metrics, "contact.P.min", "N", p_min);
+  add_quarter_car_metrics(s, row, out);
   return out;
 }
 
