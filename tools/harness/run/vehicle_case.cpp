@@ -1,182 +1,32 @@
 // Runner of case.kind = "vehicle" (issues 4, 5, 8): a formation of N cars (VTM: N = 1) through the
 // profile contact on the rigid, equivalent or flexible track, one coupled system
-// (model/system/coupled_train_track.hpp).
+// (model/system/coupled_train_track.hpp). The case is read into its configuration
+// (vehicle_config.hpp) and the model built from it (vehicle_setup.hpp).
 #include "tools/harness/run/vehicle_case.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
 
-#include "model/contact/wheel_rail_pair.hpp"
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/channel_recorder.hpp"
 #include "model/system/coupled_train_track.hpp"
 #include "model/system/threads.hpp"
-#include "model/system/train.hpp"
-#include "model/system/profile_wheelset_contact.hpp"
-#include "model/track/equivalent_track.hpp"
-#include "model/track/alignment.hpp"
-#include "model/vehicle/car.hpp"
 #include "model/vehicle/car_channels.hpp"
-#include "model/vehicle/static_equilibrium.hpp"
-#include "tools/harness/excitation/irregularity_loader.hpp"
 #include "tools/harness/input_error.hpp"
-#include "tools/harness/params/contact_params.hpp"
-#include "tools/harness/params/intercar_params.hpp"
-#include "tools/harness/params/track_params.hpp"
-#include "tools/harness/params/vehicle_case_checks.hpp"
-#include "tools/harness/params/vehicle_params.hpp"
 #include "tools/harness/run/case_kinds.hpp"
 #include "tools/harness/run/post_processing.hpp"
 #include "tools/harness/run/progress.hpp"
+#include "tools/harness/run/vehicle_config.hpp"
 
 namespace ttdyn::harness {
-namespace {
-
-track::Alignment load_line(const ParamTree& t) {
-  std::vector<track::AlignmentSegment> segs;
-  const std::size_t n = t.count_elements("line.segment");
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string k = fmt::format("line.segment.{}", i);
-    track::AlignmentSegment s;
-    const std::string kind = t.text(k + ".kind", {"tangent", "transition", "circle"});
-    s.kind = kind == "tangent"      ? track::SegmentKind::tangent
-             : kind == "transition" ? track::SegmentKind::transition
-                                    : track::SegmentKind::circle;
-    s.length = t.number(k + ".length", Range::positive());
-    if (s.kind == track::SegmentKind::circle) {
-      s.radius = t.number(k + ".radius", Range::positive());
-      s.cant = t.number_or(k + ".cant", 0.0, Range::between(0.0, 0.2,
-          "m over the 1.5 m gauge base; EN 13803 limits cant to about 0.18–0.20 m"));
-      s.hand = t.text(k + ".hand", {"left", "right"}) == "left" ? track::CurveHand::left
-                                                                : track::CurveHand::right;
-    }
-    segs.push_back(s);
-  }
-  const auto ramp = t.text_or("line.ramp", "half-cosine", {"half-cosine", "linear"}) == "linear"
-                        ? track::RampShape::linear
-                        : track::RampShape::half_cosine;
-  const double start = t.number_or("line.start", 0.0, Range::along_line());
-  try {
-    return segs.empty() ? track::Alignment() : track::Alignment(segs, ramp, start);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("{}: {}", t.where("line.segment.0.kind"), e.what()));
-  }
-}
-
-}  // namespace
 
 std::unique_ptr<VehicleSetup> build_vehicle_model(const LoadedCase& c) {
-  const ParamTree& t = c.tree;
-  check_vehicle_case_inputs(t);  // line continuity, speed below the track's critical speed
-  auto s = std::make_unique<VehicleSetup>();
-  s->vehicle = load_vehicle_parameters(t);
-  s->contact = load_contact_parameters(t);
-  // The pairs copy the profiles (contact_geometry.hpp), so these need not outlive the setup.
-  const ContactProfiles profiles =
-      load_contact_profiles(s->contact, reference_data_dir() + "/profiles");
-  const std::string track_model = t.text("track.model", {"rigid", "equivalent", "flexible"});
-  s->track_option = track::parse_track_option(track_model, "track.model");
-  // Track keys are read whatever the model, so that `--set track.model=rigid` on a flexible case
-  // does not leave them unread. Defaults: docs/model.md §6 (paper window and modes, placement).
-  track::TrackDiscretization disc;
-  disc.window_length = t.number_or("track.window_length", disc.window_length, Range::positive());
-  disc.modes_lateral = static_cast<int>(t.integer_or("track.modes_lateral", disc.modes_lateral, Range::positive()));
-  disc.modes_vertical = static_cast<int>(t.integer_or("track.modes_vertical", disc.modes_vertical, Range::positive()));
-  disc.modes_torsion = static_cast<int>(t.integer_or("track.modes_torsion", disc.modes_torsion, Range::positive()));
-  disc.sleeper_modes = static_cast<int>(t.integer_or(
-      "track.sleeper_modes", disc.sleeper_modes,
-      Range::between(2, 40,
-                     "rigid heave and roll at least; beyond 40 the sleeper's beam modes lie far "
-                     "above what the rail modes resolve")));
-  disc.ballast_shear = t.flag_or("track.ballast_shear", disc.ballast_shear);
-  system::CoupledPlacement place;
-  place.front_clearance = t.number_or("track.front_clearance", 60.0, Range::positive());
-  // The track structure set is needed by the flexible and equivalent tracks only; when present it
-  // is read (every key of a set must be read) whatever the model.
-  const bool has_structure = !t.keys_under("track_structure").empty();
-  if (s->track_option != track::TrackOption::rigid && !has_structure)
-    throw InputError(fmt::format("{}: track.model = \"{}\" needs the track structure: add "
-                                 "track_structure = \"ballast-track-chn60\" to [parameter_sets]",
-                                 t.where("track.model"), track_model));
-  track::TrackParameters structure;
-  if (has_structure) structure = load_track_parameters(t);
-  s->irregularity = load_irregularity(t);
-  s->line = load_line(t);
-  s->speed = t.number("run.speed_kmh", Range::positive()) / 3.6;
-  s->distance = t.number("run.distance", Range::positive());
-  s->dt = t.number("run.dt", Range::positive());
-  s->dt_guard_refuses = t.text_or("run.dt_guard", "refuse", {"refuse", "warn"}) == "refuse";
-  s->runaway.force_factor = t.number_or("run.runaway_force_factor",
-                                        system::RunAwayBounds::kDefaultForceFactor,
-                                        Range{1.0, std::nullopt, true, false,
-                                              "a multiple of the static wheel load, above 1"});
-  s->runaway.max_penetration = t.number_or(
-      "run.runaway_penetration", system::RunAwayBounds::kDefaultPenetration, Range::positive());
-  s->s0 = t.number_or("run.start", 0.0, Range::along_line());
-  s->rate = t.number("output.rate_hz", Range::positive());
-  s->floor_height = t.number("output.floor_height", Range::positive());
-  // Formation (issue 5): formation.cars identical cars of the `vehicle` set, joined by the
-  // `intercar` set (car-centre spacing from it). No [formation]: one car (VTM). The intercar set
-  // is read whenever its slot is present, so `--set formation.cars=1` on a train case leaves no
-  // key unread.
-  s->cars = static_cast<int>(t.integer_or("formation.cars", 1, Range::between(1, 64,
-      "one car to 64: the longest trains in service couple 16–20")));
-  const bool has_intercar = !t.keys_under("intercar").empty();
-  if (has_intercar) s->intercar = load_intercar_parameters(t);
-  if (s->cars > 1 && !has_intercar)
-    throw InputError(fmt::format("{}: a formation of {} cars needs the inter-car connections: add "
-                                 "intercar = \"crh380a-intercar\" to [parameter_sets]",
-                                 t.where("formation.cars"), s->cars));
-  // Car-loop threads (OpenMP; results do not depend on it): run.threads, else OMP_NUM_THREADS,
-  // else 1 (the machine may be shared; docs/model.md §13 asks for one-core numbers).
-  if (t.has("run.threads")) {
-    s->threads = static_cast<int>(t.integer("run.threads", Range::between(1, 256,
-        "one thread per core of any machine this runs on")));
-  } else if (const char* env = std::getenv("OMP_NUM_THREADS"); env && std::atoi(env) > 0) {
-    s->threads = std::atoi(env);
-  }
-  try {
-    s->left = std::make_unique<contact::WheelRailPair>(
-        profiles.wheel, profiles.rail, s->contact.mounting, contact::Side::left,
-        s->contact.material, s->contact.search);
-    s->right = std::make_unique<contact::WheelRailPair>(
-        profiles.wheel, profiles.rail, s->contact.mounting, contact::Side::right,
-        s->contact.material, s->contact.search);
-    s->wheel_rail = std::make_unique<system::ProfileWheelsetContact>(
-        *s->left, *s->right, s->line, *s->irregularity, 4 * s->cars,
-        s->vehicle.static_wheel_load());
-    const std::vector<vehicle::VehicleParameters> formation(static_cast<std::size_t>(s->cars),
-                                                            s->vehicle);
-    const std::vector<vehicle::WheelsetContact*> contacts(static_cast<std::size_t>(s->cars),
-                                                          s->wheel_rail.get());
-    s->train = std::make_unique<system::Train>(formation, s->line, contacts, s->intercar,
-                                               system::TrainRunning{s->speed, s->s0});
-    track::FlexibleTrackOptions flex;
-    flex.speed = s->speed;
-    if (s->track_option != track::TrackOption::rigid) {
-      disc.validate(structure);
-      place.window_length = disc.window_length;
-    }
-    s->track = track::make_track(s->track_option, structure, disc, flex);
-    try {
-      s->system = std::make_unique<system::CoupledTrainTrack>(*s->train, *s->wheel_rail,
-                                                              *s->track, place);
-    } catch (const std::invalid_argument& e) {
-      const std::string key = t.has("track.window_length")   ? "track.window_length"
-                              : t.has("track.front_clearance") ? "track.front_clearance"
-                                                               : "track.model";
-      throw InputError(fmt::format("{}: {}", t.where(key), e.what()));
-    }
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("{}: {}", c.path, e.what()));
-  }
-  return s;
+  return build_vehicle_setup(read_vehicle_config(c));
 }
 
 system::CoupledStaticOptions static_options(const VehicleSetup& s) {
