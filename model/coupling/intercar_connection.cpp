@@ -150,7 +150,7 @@ ConnectionFrame connection_frame(const vehicle::TrackFramePose& pose, double s_f
   return f;
 }
 
-ConnectionFrame connection_frame(const track::Alignment& line, double s_front, double s_rear) {
+ConnectionFrame connection_frame(const line::Alignment& line, double s_front, double s_rear) {
   const auto pose = vehicle::track_frame_pose(line, s_front, line.at(s_front), s_rear, line.at(s_rear));
   return connection_frame(pose, s_front, s_rear, 0.0, {}, {});
 }

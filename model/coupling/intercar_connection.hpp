@@ -29,7 +29,7 @@
 #include "model/coupling/axial_element.hpp"
 #include "model/coupling/diaphragm.hpp"
 #include "model/coupling/intercar_parameters.hpp"
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 #include "model/vehicle/track_frame_pose.hpp"
 
 namespace ttdyn::coupling {
@@ -59,7 +59,7 @@ ConnectionFrame connection_frame(const vehicle::TrackFramePose& pose, double s_f
                                  double speed, const vehicle::ChordOffset& front_reference,
                                  const vehicle::ChordOffset& rear_reference);
 // Convenience for tests and tools: bodies at rest on their track points.
-ConnectionFrame connection_frame(const track::Alignment& line, double s_front, double s_rear);
+ConnectionFrame connection_frame(const line::Alignment& line, double s_front, double s_rear);
 
 struct AxialElementState {
   double length = 0.0;      // current, m

@@ -8,7 +8,7 @@ namespace ttdyn::system {
 
 ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& left,
                                                const contact::WheelRailPair& right,
-                                               const track::Alignment& line,
+                                               const line::Alignment& line,
                                                const excitation::Irregularity& irregularity,
                                                int wheelsets, double static_wheel_load)
     : left_(left), right_(right), line_(line), irr_(irregularity),

@@ -17,7 +17,7 @@
 
 #include "model/contact/wheel_rail_pair.hpp"
 #include "model/excitation/irregularity.hpp"
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 #include "model/vehicle/wheelset_contact.hpp"
 
 namespace ttdyn::system {
@@ -48,7 +48,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   // wheelsets: how many wheelsets this contact serves (WheelsetMotion::index 0..n−1).
   // static_wheel_load: P0 [N]. The pairs, alignment and irregularity must outlive this object.
   ProfileWheelsetContact(const contact::WheelRailPair& left, const contact::WheelRailPair& right,
-                         const track::Alignment& line, const excitation::Irregularity& irregularity,
+                         const line::Alignment& line, const excitation::Irregularity& irregularity,
                          int wheelsets, double static_wheel_load);
 
   void evaluate(double t, const vehicle::WheelsetMotion& m,
@@ -88,7 +88,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
 
   const contact::WheelRailPair& left_;
   const contact::WheelRailPair& right_;
-  const track::Alignment& line_;
+  const line::Alignment& line_;
   const excitation::Irregularity& irr_;
   double rolling_radius_;  // static rolling radius of the centred wheelset (free rolling)
   double z0_ = 0.0;

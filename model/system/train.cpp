@@ -6,7 +6,7 @@ namespace ttdyn::system {
 
 using vehicle::Car;
 
-Train::Train(const std::vector<vehicle::VehicleParameters>& cars, const track::Alignment& line,
+Train::Train(const std::vector<vehicle::VehicleParameters>& cars, const line::Alignment& line,
              const std::vector<vehicle::WheelsetContact*>& contacts,
              const coupling::InterCarParameters& intercar, TrainRunning run)
     : line_(line) {

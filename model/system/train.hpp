@@ -20,7 +20,7 @@
 #include "model/coupling/connection_energy.hpp"
 #include "model/coupling/intercar_connection.hpp"
 #include "model/coupling/intercar_parameters.hpp"
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 #include "model/vehicle/car.hpp"
 #include "model/vehicle/vehicle_parameters.hpp"
 #include "model/vehicle/wheelset_contact.hpp"
@@ -39,10 +39,10 @@ class Train {
   // One parameter set and one contact model per car (car 1 first); the alignment and contacts
   // must outlive the train. Car k's wheelsets get contact indices 4k..4k+3. Throws
   // std::invalid_argument when the lists differ in length or are empty.
-  Train(const std::vector<vehicle::VehicleParameters>& cars, const track::Alignment& line,
+  Train(const std::vector<vehicle::VehicleParameters>& cars, const line::Alignment& line,
         const std::vector<vehicle::WheelsetContact*>& contacts,
         const coupling::InterCarParameters& intercar, TrainRunning run);
-  Train(const std::vector<vehicle::VehicleParameters>&, track::Alignment&&,
+  Train(const std::vector<vehicle::VehicleParameters>&, line::Alignment&&,
         const std::vector<vehicle::WheelsetContact*>&, const coupling::InterCarParameters&,
         TrainRunning) = delete;
 
@@ -76,7 +76,7 @@ class Train {
   coupling::CarBodyMotion body_motion(int car, Eigen::Ref<const Vec> x,
                                       Eigen::Ref<const Vec> v) const;
 
-  const track::Alignment& line_;
+  const line::Alignment& line_;
   std::vector<std::unique_ptr<vehicle::Car>> cars_;
   std::vector<coupling::InterCarConnection> connections_;
   std::vector<coupling::ConnectionLoads> loads_;  // one buffer per connection

@@ -8,7 +8,7 @@
 
 namespace ttdyn::vehicle {
 
-Car::Car(const VehicleParameters& p, const track::Alignment& line, WheelsetContact& contact,
+Car::Car(const VehicleParameters& p, const line::Alignment& line, WheelsetContact& contact,
          CarRunning run)
     : p_(p), line_(line), contact_(contact), run_(run) {
   p_.validate();
@@ -319,7 +319,7 @@ void Car::newton_euler(Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a) const {
   const double speed = run_.speed, v2 = speed * speed, g = p_.gravity;
   for (int i = 0; i < kBodies; ++i) {
     const RigidBody& b = bodies_[i];
-    const track::AlignmentState& f = frame_[i];
+    const line::AlignmentState& f = frame_[i];
     const double M = b.inertia.mass;
     const double sc = std::sin(f.cant_angle), cc = std::cos(f.cant_angle);
     const double cant_acc = v2 * f.d2cant_ds2;  // φ̈_se at constant speed
@@ -370,7 +370,7 @@ WheelsetMotion Car::wheelset_motion(int k, double t, Eigen::Ref<const Vec> x,
 }
 
 void Car::apply_frame_velocity_jumps(double t0, double t1, Eigen::Ref<Vec> v) const {
-  if (line_.ramp() != track::RampShape::linear) return;
+  if (line_.ramp() != line::RampShape::linear) return;
   for (int i = 0; i < kBodies; ++i) {
     const double jump = line_.cant_rate_jumps(body_track_position(i, t0), body_track_position(i, t1));
     if (jump == 0.0) continue;

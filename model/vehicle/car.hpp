@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 #include "model/vehicle/force_element.hpp"
 #include "model/vehicle/rigid_body.hpp"
 #include "model/vehicle/track_frame_pose.hpp"
@@ -51,10 +51,10 @@ class Car {
   static int dof(int body, int d) { return body * kDofPerBody + d; }
 
   // The alignment and contact must outlive the car.
-  Car(const VehicleParameters& p, const track::Alignment& line, WheelsetContact& contact,
+  Car(const VehicleParameters& p, const line::Alignment& line, WheelsetContact& contact,
       CarRunning run);
   // The car keeps a reference to the alignment: a temporary would dangle.
-  Car(const VehicleParameters&, track::Alignment&&, WheelsetContact&, CarRunning) = delete;
+  Car(const VehicleParameters&, line::Alignment&&, WheelsetContact&, CarRunning) = delete;
 
   Eigen::Index size() const { return kBodyDofs + static_cast<Eigen::Index>(maxwell_.size()); }
   // The seven bodies' equations of motion: [Ling Eq. 1] [Ling Eq. 2] [Ling Eq. 3].
@@ -84,7 +84,7 @@ class Car {
   // Allocation-free; repeated calls at the same t reuse the last result.
   void update_frames(double t);
   const ChordOffset& chord_reference(int body) const { return chord_[body]; }
-  const track::AlignmentState& frame(int body) const { return frame_[body]; }
+  const line::AlignmentState& frame(int body) const { return frame_[body]; }
   // Pose of body_b's frame in body_a's for a connected pair (last update_frames()).
   const FramePair& frame_pair(int body_a, int body_b) const {
     return pairs_[pair_index_[body_a][body_b]];
@@ -158,7 +158,7 @@ class Car {
   void newton_euler(Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a) const;
 
   VehicleParameters p_;
-  const track::Alignment& line_;
+  const line::Alignment& line_;
   WheelsetContact& contact_;
   CarRunning run_;
   std::vector<RigidBody> bodies_;
@@ -172,7 +172,7 @@ class Car {
   std::array<BodyKinematics, kBodies> kin_{};
   std::array<BodyLoad, kBodies> loads_{};
   std::array<BodyLoad, kBodies> external_{};
-  std::array<track::AlignmentState, kBodies> frame_{};
+  std::array<line::AlignmentState, kBodies> frame_{};
   // The six connected pairs (car body–bogie k, bogie k–its wheelsets) and their frame poses.
   static constexpr int kPairs = 6;
   std::array<std::array<int, 2>, kPairs> pair_bodies_{};

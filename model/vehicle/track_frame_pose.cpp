@@ -31,7 +31,7 @@ Mat3 skew(const Vec3& w) {
   return S;
 }
 // Rotation of the frame per unit length along the line, in its own axes.
-Vec3 frame_rate(const track::AlignmentState& f) {
+Vec3 frame_rate(const line::AlignmentState& f) {
   return Vec3(f.dcant_ds, f.curvature * std::sin(f.cant_angle),
               f.curvature * std::cos(f.cant_angle));
 }
@@ -46,9 +46,9 @@ constexpr double kMaxPanel = 0.5;  // m, Simpson panel length (see the header's 
 Vec3 TrackFramePose::rotation() const { return vee_antisymmetric(R); }
 Vec3 TrackFramePose::drotation_ds() const { return vee_antisymmetric(dR_ds); }
 
-TrackFramePose track_frame_pose(const track::Alignment& line, double s_a,
-                                const track::AlignmentState& a, double s_b,
-                                const track::AlignmentState& b) {
+TrackFramePose track_frame_pose(const line::Alignment& line, double s_a,
+                                const line::AlignmentState& a, double s_b,
+                                const line::AlignmentState& b) {
   TrackFramePose p;
   const Mat3 front_cant_t = rot_x(a.cant_angle).transpose();
   p.R = front_cant_t * rot_z(b.heading - a.heading) * rot_x(b.cant_angle);
@@ -71,7 +71,7 @@ TrackFramePose track_frame_pose(const track::Alignment& line, double s_a,
   return p;
 }
 
-ChordOffset chord_offset(const track::AlignmentState& p, const TrackFramePose& front,
+ChordOffset chord_offset(const line::AlignmentState& p, const TrackFramePose& front,
                          const ChordOffset& cf, double kf, const TrackFramePose& rear,
                          const ChordOffset& cr, double kr) {
   ChordOffset c;

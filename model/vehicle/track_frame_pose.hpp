@@ -21,7 +21,7 @@
 // does (relative yaw ±l·κ, cant difference, the chord's yaw in a transition) is a deflection.
 #include <Eigen/Core>
 
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 
 namespace ttdyn::vehicle {
 
@@ -40,9 +40,9 @@ struct TrackFramePose {
 // Pose of the frame at s_b (state b) in the frame at s_a (state a). The origin integral uses
 // Simpson's rule with panels of at most 0.5 m (the heading is C² along the line; the error is
 // below 1e−8 m for the lengths of a car). Allocation-free.
-TrackFramePose track_frame_pose(const track::Alignment& line, double s_a,
-                                const track::AlignmentState& a, double s_b,
-                                const track::AlignmentState& b);
+TrackFramePose track_frame_pose(const line::Alignment& line, double s_a,
+                                const line::AlignmentState& a, double s_b,
+                                const line::AlignmentState& b);
 
 // Reference offset of a body in its own track frame (zero for a body without supports, such as a
 // wheelset) with its derivatives along the advance.
@@ -57,7 +57,7 @@ struct ChordOffset {
 // and its first derivative are exact; the second derivative is the small-angle form
 // ½·[κ(s + l) + κ(s − l) − 2κ(s)] (d²/ds² of ∫(l − σ)κ dσ for both supports), turned by P's
 // cant, plus the mean of the supports' own — it enters only the frame's inertial load M·v²·c''.
-ChordOffset chord_offset(const track::AlignmentState& p, const TrackFramePose& front,
+ChordOffset chord_offset(const line::AlignmentState& p, const TrackFramePose& front,
                          const ChordOffset& cf, double kf, const TrackFramePose& rear,
                          const ChordOffset& cr, double kr);
 

@@ -12,7 +12,7 @@ namespace {
 
 using namespace ttdyn;
 
-void train_step(benchmark::State& st, const track::Alignment& line, double s0) {
+void train_step(benchmark::State& st, const line::Alignment& line, double s0) {
   const int n = static_cast<int>(st.range(0));
   system::ttest::Formation f(n);
   system::Train train(f.cars(), line, f.pointers, system::ttest::crh380a_intercar(),
@@ -30,7 +30,7 @@ void train_step(benchmark::State& st, const track::Alignment& line, double s0) {
 }
 
 void BM_TrainStepTangent(benchmark::State& st) {
-  const track::Alignment line;
+  const line::Alignment line;
   train_step(st, line, 1000.0);
 }
 BENCHMARK(BM_TrainStepTangent)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16);
@@ -38,9 +38,9 @@ BENCHMARK(BM_TrainStepTangent)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16);
 void BM_TrainStepCurve(benchmark::State& st) {
   // Whole train inside a 2 km circle (R 9000 m, 125 mm cant) after a transition: the curved
   // frames and the alignment's relative frame per connection are exercised.
-  const track::Alignment line({{track::SegmentKind::tangent, 100.0},
-                               {track::SegmentKind::transition, 200.0},
-                               {track::SegmentKind::circle, 2000.0, 9000.0, 0.125}});
+  const line::Alignment line({{line::SegmentKind::tangent, 100.0},
+                               {line::SegmentKind::transition, 200.0},
+                               {line::SegmentKind::circle, 2000.0, 9000.0, 0.125}});
   train_step(st, line, 1200.0);
 }
 BENCHMARK(BM_TrainStepCurve)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16);

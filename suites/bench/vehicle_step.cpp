@@ -14,9 +14,9 @@ using namespace ttdyn::vehicle;
 void BM_CarAccelerations(benchmark::State& st) {
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  const track::Alignment line({{track::SegmentKind::tangent, 100.0},
-                               {track::SegmentKind::transition, 200.0},
-                               {track::SegmentKind::circle, 500.0, 9000.0, 0.125}});
+  const line::Alignment line({{line::SegmentKind::tangent, 100.0},
+                               {line::SegmentKind::transition, 200.0},
+                               {line::SegmentKind::circle, 500.0, 9000.0, 0.125}});
   Car car(p, line, contact, {300.0 / 3.6, 150.0, 0});
   Eigen::VectorXd x = Eigen::VectorXd::Constant(car.size(), 1e-4), v = x, a(car.size());
   double t = 0.0;
@@ -31,7 +31,7 @@ BENCHMARK(BM_CarAccelerations);
 void BM_CarZhaiStep(benchmark::State& st) {
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {300.0 / 3.6, 0.0, 0});
   integrator::ZhaiExplicit z(car.size(), 1.4e-5);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(car.size()), v = x;

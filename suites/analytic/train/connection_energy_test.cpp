@@ -67,7 +67,7 @@ struct RunResult {
 // step samples: the integrator evaluates once per step at exactly the recorded state).
 RunResult run(double dt, double seconds, std::vector<coupling::ConnectionEnergyLedger>* model) {
   ttest::Formation f(3);
-  const track::Alignment line;
+  const line::Alignment line;
   Train train(f.cars(), line, f.pointers, ttest::crh380a_intercar(), {200.0 / 3.6, 100.0});
   const TrainStaticResult st = solve_train_static(train);
   EXPECT_TRUE(st.converged);

@@ -40,7 +40,7 @@ TEST(InterCarCurveGeometry, DamperLengthChangeOnR600IsAboutFiftyMillimetres) {
   const auto p = system::ttest::crh380a_intercar();
   const InterCarConnection c(p, 1.52, 1.52);
   const double R = 600.0;
-  const track::Alignment line({{track::SegmentKind::circle, 2000.0, R, 0.0}});
+  const line::Alignment line({{line::SegmentKind::circle, 2000.0, R, 0.0}});
   const double sf = 1000.0, sr = sf - p.car_centre_spacing;
   const auto fr = connection_frame(line, sf, sr);  // bodies on their track points
   ConnectionLoads L;
@@ -99,8 +99,8 @@ TEST(InterCarCurveGeometry, SettledOnTheCantedCurveTheElementsStrokeByTheChordGe
   // their ends apart by ≈ 2·sin θ·y ≈ 0.042·y, a few tenths of a mm — so 1 mm.
   system::ttest::Formation f(3);
   const double R = 600.0, h = 0.1;
-  const track::Alignment line({{track::SegmentKind::circle, 3000.0, R, h}});
-  const double phi = std::asin(h / track::Alignment::kCantBase);
+  const line::Alignment line({{line::SegmentKind::circle, 3000.0, R, h}});
+  const double phi = std::asin(h / line::Alignment::kCantBase);
   const double vb = std::sqrt(f.car.gravity * R * std::tan(phi));
   system::Train train(f.cars(), line, f.pointers, system::ttest::crh380a_intercar(), {vb, 1000.0});
   integrator::ZhaiExplicit z(train.size(), 1e-4);

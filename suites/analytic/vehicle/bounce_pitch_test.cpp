@@ -63,7 +63,7 @@ std::vector<double> free_decay(Car& car, int dof, double offset, double T, doubl
 TEST(CarBodyModes, BounceAndPitchFromFreeDecayMatchTheTwoDofEstimate) {
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {300.0 / 3.6, 0.0, 0});
   const auto est = reference::car_body_bounce_pitch(p.carbody.mass, p.carbody.Iy,
                                                     p.half_bogie_distance, p.air_spring_kz,

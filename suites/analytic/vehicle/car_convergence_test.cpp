@@ -45,7 +45,7 @@ Samples run(double dt, bool sine, double amplitude) {
   defect.sine = sine;
   defect.A = amplitude;
   LinearConicalContact contact(vtest::conical_contact(p), &defect);
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {300.0 / 3.6, 0.0, 0});
   integrator::ZhaiExplicit z(car.size(), dt);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(car.size());

@@ -46,16 +46,16 @@ class ClampedWheelsets : public WheelsetContact {
 // V5's curve: R = 600 m, 100 mm cant, right hand, after a 100 m half-cosine transition that
 // starts at s = 50 m.
 constexpr double kR = 600.0, kCant = 0.1, kTransitionStart = 50.0, kTransitionLength = 100.0;
-track::Alignment v5_line() {
-  return track::Alignment({{track::SegmentKind::tangent, kTransitionStart},
-                           {track::SegmentKind::transition, kTransitionLength},
-                           {track::SegmentKind::circle, 3000.0, kR, kCant}});
+line::Alignment v5_line() {
+  return line::Alignment({{line::SegmentKind::tangent, kTransitionStart},
+                           {line::SegmentKind::transition, kTransitionLength},
+                           {line::SegmentKind::circle, 3000.0, kR, kCant}});
 }
 // Closed-form cant angle and curvature of that line.
 double ramp_at(double s) {
   return reference::half_cosine_ramp((s - kTransitionStart) / kTransitionLength);
 }
-double cant_at(double s) { return std::asin(kCant * ramp_at(s) / track::Alignment::kCantBase); }
+double cant_at(double s) { return std::asin(kCant * ramp_at(s) / line::Alignment::kCantBase); }
 double curvature_at(double s) { return ramp_at(s) / kR; }
 
 TEST(CurveFrames, RigidBogieWheelsetsDifferInYawByTwoAOverR) {
@@ -66,7 +66,7 @@ TEST(CurveFrames, RigidBogieWheelsetsDifferInYawByTwoAOverR) {
   p.primary_kx *= 1000.0;
   p.primary_ky *= 1000.0;
   LinearConicalContact contact(vtest::conical_contact(p));
-  const track::Alignment line({{track::SegmentKind::circle, 3000.0, kR, kCant}});
+  const line::Alignment line({{line::SegmentKind::circle, 3000.0, kR, kCant}});
   const double vb = std::sqrt(p.gravity * kR * std::tan(std::asin(kCant / 1.5)));
   Car car(p, line, contact, {vb, 100.0, 0});
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(car.size());
@@ -99,7 +99,7 @@ TEST(CurveFrames, PrimaryYawMomentOfARadialWheelsetOnAHeldBogie) {
   // circle: the primary springs carry 2·k_x·b²·a/R per wheelset (≈ 61 kN·m on R = 600 m).
   const auto p = vtest::crh380a();
   ClampedWheelsets clamp(p.static_wheel_load(), p.contact_half_distance());
-  const track::Alignment line({{track::SegmentKind::circle, 3000.0, kR, kCant}});
+  const line::Alignment line({{line::SegmentKind::circle, 3000.0, kR, kCant}});
   Car car(p, line, clamp, {30.0, 1000.0, 0});
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(car.size());
   Eigen::VectorXd a(car.size());
@@ -131,7 +131,7 @@ TEST(CurveFrames, TrackTwistInsideTheBogieUnloadsTheWheels) {
   // heavier). The part common to both wheelsets (cant deficiency, the car-level twist) cancels.
   const auto p = vtest::crh380a();
   ClampedWheelsets clamp(p.static_wheel_load(), p.contact_half_distance());
-  const track::Alignment line = v5_line();
+  const line::Alignment line = v5_line();
   const double v = 2.0, s_mid = kTransitionStart + 0.5 * kTransitionLength;
   const double s_start = 20.0;  // the whole car on the tangent: the zero state is static
   const double s_bogie = s_mid;
@@ -176,7 +176,7 @@ TEST(CurveFrames, YawDamperStrokeRateInTheTransitionIsTheFrameRate) {
   auto p = vtest::crh380a();
   p.maxwell_dampers = false;
   ClampedWheelsets clamp(p.static_wheel_load(), p.contact_half_distance());
-  const track::Alignment line = v5_line();
+  const line::Alignment line = v5_line();
   const double v = 120.0 / 3.6;
   const double s_car = kTransitionStart + 0.5 * kTransitionLength;
   Car car(p, line, clamp, {v, s_car, 0});

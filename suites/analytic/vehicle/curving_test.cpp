@@ -25,21 +25,21 @@ struct CurveResult {
   std::array<double, 4> Fy{};        // mean lateral contact force on the wheelset, N
 };
 
-track::Alignment line(track::RampShape ramp = track::RampShape::half_cosine) {
-  return track::Alignment({{track::SegmentKind::tangent, 30.0},
-                           {track::SegmentKind::transition, 200.0},
-                           {track::SegmentKind::circle, 1000.0, 9000.0, 0.125}},
+line::Alignment line(line::RampShape ramp = line::RampShape::half_cosine) {
+  return line::Alignment({{line::SegmentKind::tangent, 30.0},
+                           {line::SegmentKind::transition, 200.0},
+                           {line::SegmentKind::circle, 1000.0, 9000.0, 0.125}},
                           ramp);
 }
 
 // Runs until the car centre is at s_end and averages over the last `window` metres (the whole car
 // is then more than 400 m into the circle: the car-body lateral mode, 0.6 Hz with ζ ≈ 0.17, has
 // decayed by e^{−5} since the transition).
-CurveResult run(double v, track::RampShape ramp = track::RampShape::half_cosine,
+CurveResult run(double v, line::RampShape ramp = line::RampShape::half_cosine,
                double s_end = 800.0, double window = 150.0) {
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  const track::Alignment al = line(ramp);
+  const line::Alignment al = line(ramp);
   Car car(p, al, contact, {v, 0.0, 0});
   const double dt = 2e-4;  // car limit ≈ 6.8e-4 s
   integrator::ZhaiExplicit z(car.size(), dt);
@@ -141,7 +141,7 @@ TEST(QuasiStaticCurving, LinearRampReachesTheSameCircleState) {
   // does not depend on how it was entered. 0.1 % of P0 and 0.1 mm: the residual transients.
   const auto p = vtest::crh380a();
   const double v = 280.0 / 3.6;
-  const CurveResult a = run(v), b = run(v, track::RampShape::linear);
+  const CurveResult a = run(v), b = run(v, line::RampShape::linear);
   for (int k = 0; k < 4; ++k) {
     EXPECT_NEAR(a.PL[k], b.PL[k], 1e-3 * p.static_wheel_load()) << "wheelset " << k + 1;
     EXPECT_NEAR(a.PR[k], b.PR[k], 1e-3 * p.static_wheel_load()) << "wheelset " << k + 1;

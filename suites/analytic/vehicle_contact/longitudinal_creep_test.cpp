@@ -15,7 +15,7 @@
 #include "model/excitation/irregularity.hpp"
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/profile_wheelset_contact.hpp"
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 #include "model/vehicle/linear_conical_contact.hpp"
 #include "model/vehicle/rigid_body.hpp"
 #include "reference/analytic/creep_longitudinal_wheelset.hpp"
@@ -143,7 +143,7 @@ constexpr double kOmegaTolerance = 0.002;
 TEST(LongitudinalCreep, ProfileContactWheelsetDecaysAsTheClosedForm) {
   auto s = vehicle_setup();
   const auto& p = s->vehicle;
-  const track::Alignment straight;
+  const line::Alignment straight;
   const excitation::NoIrregularity none;
   system::ProfileWheelsetContact pc(*s->left, *s->right, straight, none, 1, p.static_wheel_load());
   const double v = 30.0;  // m/s
@@ -193,7 +193,7 @@ TEST(LongitudinalCreep, ConicalContactWheelsetDecaysAsTheClosedForm) {
 TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
   auto s = vehicle_setup();
   const auto& p = s->vehicle;
-  const track::Alignment straight;
+  const line::Alignment straight;
   const excitation::NoIrregularity none;
   system::ProfileWheelsetContact pc(*s->left, *s->right, straight, none, 1, p.static_wheel_load());
   const double v = 30.0;

@@ -11,7 +11,7 @@
 #include "model/contact/wheel_rail_pair.hpp"
 #include "model/excitation/irregularity.hpp"
 #include "model/system/profile_wheelset_contact.hpp"
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 
 namespace {
 using namespace ttdyn;
@@ -71,7 +71,7 @@ TEST(ConformalClamp, HollowWheelOnCrownIsClampedAndCounted) {
 
 TEST(ConformalClamp, RunCountsEveryClampWithTheWorstTime) {
   ConformalPair p;
-  const track::Alignment straight;
+  const line::Alignment straight;
   const excitation::NoIrregularity none;
   system::ProfileWheelsetContact contact(p.left, p.right, straight, none, 1, 50e3);
   EXPECT_EQ(contact.conformal_clamps().patches, 0);  // the static set-up is not counted

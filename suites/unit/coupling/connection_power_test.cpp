@@ -77,7 +77,7 @@ TEST(ConnectionPower, AppliedLoadsAreTheGradientOfTheClosedFormElasticEnergyOnTa
   auto p = system::ttest::crh380a_intercar();
   p.damper.damping_low = p.damper.damping_high = 0.0;
   const InterCarConnection c(p, kH, kH + 0.1);  // unequal CG heights: the rear arms differ
-  const track::Alignment line;
+  const line::Alignment line;
   const auto fr = connection_frame(line, 100.0, 75.0);
   std::mt19937 rng(16);
   // Relative tolerance: the difference quotient's error (see above) over rates ≥ 1e2 W.
@@ -109,7 +109,7 @@ TEST(ConnectionPower, AppliedLoadsAreTheGradientOfTheClosedFormElasticEnergyOnTa
 TEST(ConnectionPower, BalanceClosesAndDampersDissipateAtEveryEvaluation) {
   const auto p = system::ttest::crh380a_intercar();
   const InterCarConnection c(p, kH, kH);
-  const track::Alignment line;
+  const line::Alignment line;
   const auto fr = connection_frame(line, 100.0, 75.0);
   std::mt19937 rng(7);
   for (int trial = 0; trial < 200; ++trial) {
@@ -135,9 +135,9 @@ TEST(ConnectionPower, BalanceClosesAndDampersDissipateAtEveryEvaluation) {
 TEST(ConnectionPower, OnATransitionTheFramesShareClosesTheBalance) {
   const auto p = system::ttest::crh380a_intercar();
   const InterCarConnection c(p, kH, kH);
-  const track::Alignment line({{track::SegmentKind::tangent, 500.0},
-                               {track::SegmentKind::transition, 1000.0},
-                               {track::SegmentKind::circle, 2000.0, 600.0, 0.1}});
+  const line::Alignment line({{line::SegmentKind::tangent, 500.0},
+                               {line::SegmentKind::transition, 1000.0},
+                               {line::SegmentKind::circle, 2000.0, 600.0, 0.1}});
   const double speed = 300.0 / 3.6;
   const double sf = 1000.0, sr = 975.0;
   const auto pose = vehicle::track_frame_pose(line, sf, line.at(sf), sr, line.at(sr));

@@ -17,7 +17,7 @@ constexpr double kH = 1.52;  // crh380a car-body CG height above rail, m
 
 // Frame of the rear car 25 m behind on tangent track.
 ConnectionFrame tangent_frame() {
-  const track::Alignment line;
+  const line::Alignment line;
   return connection_frame(line, 100.0, 75.0);
 }
 
@@ -127,7 +127,7 @@ TEST(InterCarConnection, BalanceHoldsForGeneralMotionOnACantedCurve) {
   // (nominal gap vector) × f, with the two nominal points O(κ³) apart.
   const auto p = system::ttest::crh380a_intercar();
   const InterCarConnection c(p, kH, kH);
-  const track::Alignment line({{track::SegmentKind::circle, 2000.0, 600.0, 0.1}});
+  const line::Alignment line({{line::SegmentKind::circle, 2000.0, 600.0, 0.1}});
   const double sf = 1000.0, sr = 975.0;
   const auto fr = connection_frame(line, sf, sr);
   CarBodyMotion a, b;

@@ -25,7 +25,7 @@ constexpr double kWheelLoadSum = 1e-8;
 
 TEST(Train, LaysOutCarsFrontToRearInOneState) {
   ttest::Formation f(3);
-  const track::Alignment line;
+  const line::Alignment line;
   Train train(f.cars(), line, f.pointers, ttest::crh380a_intercar(), {kSpeed, 100.0});
   ASSERT_EQ(train.cars(), 3);
   EXPECT_EQ(train.connections(), 2);
@@ -40,7 +40,7 @@ TEST(Train, LaysOutCarsFrontToRearInOneState) {
 
 TEST(Train, AtRestOnLevelTangentTheConnectionsCarryNothingAndWheelLoadsAreSingleCars) {
   ttest::Formation f(4);
-  const track::Alignment line;
+  const line::Alignment line;
   Train train(f.cars(), line, f.pointers, ttest::crh380a_intercar(), {kSpeed, 200.0});
   const TrainStaticResult r = solve_train_static(train);
   ASSERT_TRUE(r.converged);
@@ -77,7 +77,7 @@ TEST(Train, StaticSolverSettlesAFormationWhoseConnectionsAreLoaded) {
   cp.static_load *= 1.3;
   vehicle::LinearConicalContact stiff(cp);
   f.pointers[1] = &stiff;
-  const track::Alignment line;
+  const line::Alignment line;
   Train train(f.cars(), line, f.pointers, ttest::crh380a_intercar(), {kSpeed, 200.0});
   const TrainStaticResult r = solve_train_static(train);
   ASSERT_TRUE(r.converged);
@@ -98,9 +98,9 @@ TEST(Train, CarLoopIsOrderIndependentBitForBit) {
   // (as a thread schedule might) must give the same bits as the train's own loop.
   const ttest::SineDefect defect(100.0, 20.0, 0.004, 0.003);
   ttest::Formation f(4, &defect);
-  const track::Alignment line({{track::SegmentKind::tangent, 50.0},
-                               {track::SegmentKind::transition, 100.0},
-                               {track::SegmentKind::circle, 500.0, 600.0, 0.1}});
+  const line::Alignment line({{line::SegmentKind::tangent, 50.0},
+                               {line::SegmentKind::transition, 100.0},
+                               {line::SegmentKind::circle, 500.0, 600.0, 0.1}});
   Train train(f.cars(), line, f.pointers, ttest::crh380a_intercar(), {kSpeed, 150.0});
   Eigen::VectorXd x(train.size()), v(train.size()), a(train.size()), b(train.size());
   for (Eigen::Index i = 0; i < x.size(); ++i) {  // a deterministic, non-trivial state
@@ -137,7 +137,7 @@ TEST(Train, InertConnectionsReproduceTheSingleCarsCarByCar) {
   // assertion allows integration round-off (1e−12 of the response).
   const ttest::SineDefect defect(115.0, 20.0, 0.010, 0.005);
   ttest::Formation f(3, &defect);
-  const track::Alignment line;
+  const line::Alignment line;
   Train train(f.cars(), line, f.pointers, ttest::inert_intercar(), {kSpeed, 100.0});
   const auto st = solve_train_static(train);
   const int n = 9000, every = 100;  // 0.9 s: the defect passes all three cars
@@ -171,7 +171,7 @@ TEST(Train, TwoIdenticalCarsMirrorALateralDefect) {
                      std::vector<std::array<double, 3>>& forces) {
     const ttest::SineDefect defect(115.0, 20.0, 0.005, lateral);
     ttest::Formation f(2, &defect);
-    const track::Alignment line;
+    const line::Alignment line;
     Train train(f.cars(), line, f.pointers, ttest::crh380a_intercar(), {kSpeed, 100.0});
     const auto st = solve_train_static(train);
     integrator::ZhaiExplicit z(train.size(), kDt);

@@ -19,7 +19,7 @@ using namespace ttdyn::vehicle;
 TEST(Car, HasFortyTwoBodyDofsAndOneStatePerMaxwellDamper) {
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {80.0, 0.0, 0});
   EXPECT_EQ(Car::kBodyDofs, 42);
   ASSERT_EQ(car.bodies().size(), 7u);
@@ -39,7 +39,7 @@ TEST(Car, HasFortyTwoBodyDofsAndOneStatePerMaxwellDamper) {
 TEST(Car, StaticEquilibriumOnTangentTrack) {
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {300.0 / 3.6, 0.0, 0});
   const StaticResult r = solve_static_equilibrium(car);
   ASSERT_TRUE(r.converged);
@@ -60,7 +60,7 @@ TEST(Car, StaticEquilibriumWhenTheContactPreloadDoesNotMatch) {
   auto cp = vtest::conical_contact(p);
   cp.static_load *= 1.03;
   LinearConicalContact contact(cp);
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {300.0 / 3.6, 0.0, 0});
   const StaticResult r = solve_static_equilibrium(car);
   ASSERT_TRUE(r.converged);
@@ -80,9 +80,9 @@ TEST(Car, StaticEquilibriumOnTheCantedCurveAtTheBalanceSpeed) {
   // frame's vertical load M(g cos φ + v²κ sin φ) = Mg/cos φ).
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  const track::Alignment line({{track::SegmentKind::tangent, 100.0},
-                               {track::SegmentKind::transition, 100.0},
-                               {track::SegmentKind::circle, 2000.0, 9000.0, 0.125}});
+  const line::Alignment line({{line::SegmentKind::tangent, 100.0},
+                               {line::SegmentKind::transition, 100.0},
+                               {line::SegmentKind::circle, 2000.0, 9000.0, 0.125}});
   const double phi = std::asin(0.125 / 1.5);
   const double vb = std::sqrt(p.gravity * 9000.0 * std::tan(phi));
   EXPECT_NEAR(vb * 3.6, 309.0, 1.0);
@@ -115,7 +115,7 @@ TEST(Car, ZhaiStepLimitOfTheLinearisedCarIsSharp) {
   // bounded, 1.1× diverges — shown by integrating the full (nonlinear) car from a small offset.
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {300.0 / 3.6, 0.0, 0});
   Eigen::MatrixXd Jx, Jv;
   const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(car.size()), v0 = x0;
@@ -174,10 +174,10 @@ TEST(Car, LinearRampCantRateJumpIsAppliedAsAFrameVelocityChange) {
   // roll about the rail-level axis). apply_frame_velocity_jumps does that once per crossing.
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  const track::Alignment line({{track::SegmentKind::tangent, 100.0},
-                               {track::SegmentKind::transition, 200.0},
-                               {track::SegmentKind::circle, 500.0, 9000.0, 0.125}},
-                              track::RampShape::linear);
+  const line::Alignment line({{line::SegmentKind::tangent, 100.0},
+                               {line::SegmentKind::transition, 200.0},
+                               {line::SegmentKind::circle, 500.0, 9000.0, 0.125}},
+                              line::RampShape::linear);
   const double v = 80.0;
   Car car(p, line, contact, {v, 50.0, 0});
   Eigen::VectorXd vel = Eigen::VectorXd::Zero(car.size());
@@ -192,9 +192,9 @@ TEST(Car, LinearRampCantRateJumpIsAppliedAsAFrameVelocityChange) {
     EXPECT_NEAR(vel[Car::dof(b, kY)], crossed ? -car.bodies()[b].cg_height * v * jump : 0.0, 1e-15);
   }
   // Half-cosine ramp: nothing to apply.
-  const track::Alignment smooth({{track::SegmentKind::tangent, 100.0},
-                                 {track::SegmentKind::transition, 200.0},
-                                 {track::SegmentKind::circle, 500.0, 9000.0, 0.125}});
+  const line::Alignment smooth({{line::SegmentKind::tangent, 100.0},
+                                 {line::SegmentKind::transition, 200.0},
+                                 {line::SegmentKind::circle, 500.0, 9000.0, 0.125}});
   Car car2(p, smooth, contact, {v, 50.0, 0});
   Eigen::VectorXd vel2 = Eigen::VectorXd::Zero(car2.size());
   car2.apply_frame_velocity_jumps(t0, t1, vel2);
@@ -208,7 +208,7 @@ TEST(Car, RestStateIsInEquilibriumOnTangentWithAndWithoutMaxwellStates) {
     auto p = vtest::crh380a();
     p.maxwell_dampers = maxwell;
     LinearConicalContact contact(vtest::conical_contact(p));
-    track::Alignment line;
+    line::Alignment line;
     Car car(p, line, contact, {90.0, 0.0, 0});
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(car.size());
     Eigen::VectorXd a(car.size());
@@ -230,7 +230,7 @@ using namespace ttdyn::vehicle;
 TEST(CarChannels, NamesFollowDesign3AndValuesMatchTheCar) {
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {80.0, 0.0, 0});
   const CarChannels ch(car, "car1", 1.2);
   // 7 bodies × 6 DOF × (x, v, a) + 2 floors × 3 + 8 wheels × 9 (incl. patches, flange_N) + elements (air springs 3 axes,
@@ -274,7 +274,7 @@ TEST(Car, ExternalLoadAndStateSegmentsForTrainAssembly) {
   // first evaluation (the suspension has not moved yet), computed from a segment.
   const auto p = vtest::crh380a();
   LinearConicalContact contact(vtest::conical_contact(p));
-  track::Alignment line;
+  line::Alignment line;
   Car car(p, line, contact, {80.0, 0.0, 0});
   const Eigen::Index n = car.size();
   Eigen::VectorXd train_x = Eigen::VectorXd::Zero(3 * n), train_v = train_x, train_a = train_x;

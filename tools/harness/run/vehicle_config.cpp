@@ -15,32 +15,32 @@
 namespace ttdyn::harness {
 namespace {
 
-track::Alignment load_line(const ParamTree& t) {
-  std::vector<track::AlignmentSegment> segs;
+line::Alignment load_line(const ParamTree& t) {
+  std::vector<line::AlignmentSegment> segs;
   const std::size_t n = t.count_elements("line.segment");
   for (std::size_t i = 0; i < n; ++i) {
     const std::string k = fmt::format("line.segment.{}", i);
-    track::AlignmentSegment s;
+    line::AlignmentSegment s;
     const std::string kind = t.text(k + ".kind", {"tangent", "transition", "circle"});
-    s.kind = kind == "tangent"      ? track::SegmentKind::tangent
-             : kind == "transition" ? track::SegmentKind::transition
-                                    : track::SegmentKind::circle;
+    s.kind = kind == "tangent"      ? line::SegmentKind::tangent
+             : kind == "transition" ? line::SegmentKind::transition
+                                    : line::SegmentKind::circle;
     s.length = t.number(k + ".length", Range::positive());
-    if (s.kind == track::SegmentKind::circle) {
+    if (s.kind == line::SegmentKind::circle) {
       s.radius = t.number(k + ".radius", Range::positive());
       s.cant = t.number_or(k + ".cant", 0.0, Range::between(0.0, 0.2,
           "m over the 1.5 m gauge base; EN 13803 limits cant to about 0.18–0.20 m"));
-      s.hand = t.text(k + ".hand", {"left", "right"}) == "left" ? track::CurveHand::left
-                                                                : track::CurveHand::right;
+      s.hand = t.text(k + ".hand", {"left", "right"}) == "left" ? line::CurveHand::left
+                                                                : line::CurveHand::right;
     }
     segs.push_back(s);
   }
   const auto ramp = t.text_or("line.ramp", "half-cosine", {"half-cosine", "linear"}) == "linear"
-                        ? track::RampShape::linear
-                        : track::RampShape::half_cosine;
+                        ? line::RampShape::linear
+                        : line::RampShape::half_cosine;
   const double start = t.number_or("line.start", 0.0, Range::along_line());
   try {
-    return segs.empty() ? track::Alignment() : track::Alignment(segs, ramp, start);
+    return segs.empty() ? line::Alignment() : line::Alignment(segs, ramp, start);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: {}", t.where("line.segment.0.kind"), e.what()));
   }

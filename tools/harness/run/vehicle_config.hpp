@@ -11,7 +11,7 @@
 #include "model/excitation/irregularity.hpp"
 #include "model/system/coupled_placement.hpp"
 #include "model/system/runaway_guard.hpp"
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 #include "model/track/equivalent_track.hpp"
 #include "model/track/track_parameters.hpp"
 #include "model/vehicle/vehicle_parameters.hpp"
@@ -37,7 +37,7 @@ struct VehicleConfig {
   std::string placement_where;
   track::TrackParameters structure;  // the `track_structure` set; defaults when there is none
   std::unique_ptr<excitation::Irregularity> irregularity;
-  track::Alignment line;
+  line::Alignment line;
   double speed = 0, distance = 0, dt = 0, s0 = 0, rate = 0, floor_height = 0;
   bool dt_guard_refuses = true;  // run.dt_guard = "refuse" (see VehicleSetup)
   system::RunAwayBounds runaway;

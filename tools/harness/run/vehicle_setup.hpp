@@ -12,7 +12,7 @@
 #include "model/system/profile_wheelset_contact.hpp"
 #include "model/system/runaway_guard.hpp"
 #include "model/system/train.hpp"
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 #include "model/track/equivalent_track.hpp"
 #include "model/vehicle/car.hpp"
 #include "model/vehicle/vehicle_parameters.hpp"
@@ -27,7 +27,7 @@ struct VehicleSetup {
   contact::ContactParameters contact;
   std::unique_ptr<contact::WheelRailPair> left, right;
   std::unique_ptr<excitation::Irregularity> irregularity;
-  track::Alignment line;
+  line::Alignment line;
   coupling::InterCarParameters intercar;  // from the `intercar` slot (needed for cars > 1)
   int cars = 1;                           // formation.cars
   int threads = 1;                        // run.threads (or OMP_NUM_THREADS), car-loop threads

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 
 namespace {
 
-using namespace ttdyn::track;
+using namespace ttdyn::line;
 
 // docs/model.md §9 V4: 200 m tangent, 490 m transition, R = 9000 m × 400 m with 125 mm cant, 490 m, 200 m.
 Alignment v4(RampShape ramp = RampShape::half_cosine, CurveHand hand = CurveHand::right) {

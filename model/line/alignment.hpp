@@ -1,7 +1,7 @@
 #pragma once
-// Track alignment (docs/model.md §3, §4): a line of segments — tangent, transition, circular curve, left or
-// right hand — giving the curvature κ(s) and cant angle φ_se(s) with their derivatives, the heading
-// ψ_t(s) = ∫κ ds, and the relative pose of the track frames at two positions (used to carry force
+// The line's design geometry (docs/model.md §1, §3, §4), used by vehicles and track alike: a line
+// of segments — tangent, transition, circular curve, left or right hand — giving the curvature κ(s)
+// and cant angle φ_se(s) with their derivatives, the heading ψ_t(s) = ∫κ ds, and the relative pose of the track frames at two positions (used to carry force
 // elements between bodies that sit at different s on a curve).
 //
 // Signs (docs/model.md §3): κ > 0 for a curve turning right; φ_se > 0 when the left rail is high, so a
@@ -14,7 +14,7 @@
 // (cant_rate_jumps()), never as a sampled impulse.
 #include <vector>
 
-namespace ttdyn::track {
+namespace ttdyn::line {
 
 enum class SegmentKind { tangent, transition, circle };
 enum class CurveHand { left, right };
@@ -85,4 +85,4 @@ class Alignment {
   double linear_cant_slope(const Piece& p) const;  // dh/ds of a linear ramp (m/m), else 0
 };
 
-}  // namespace ttdyn::track
+}  // namespace ttdyn::line

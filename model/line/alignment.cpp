@@ -1,10 +1,10 @@
-#include "model/track/alignment.hpp"
+#include "model/line/alignment.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace ttdyn::track {
+namespace ttdyn::line {
 namespace {
 
 // Ramp r(u), its integral ∫0^u r, and derivatives dr/du, d²r/du².
@@ -155,4 +155,4 @@ double Alignment::cant_rate_jumps(double s0, double s1) const {
   return jump;
 }
 
-}  // namespace ttdyn::track
+}  // namespace ttdyn::line
