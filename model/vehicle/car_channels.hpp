@@ -2,12 +2,16 @@
 // Output channels of one car (docs/model.md §3 naming; issue 4): every body's displacements (from the
 // static state), velocities and accelerations; the car-body acceleration at the floor above each
 // bogie centre; every wheel's P, Q, creep forces, contact position, separation, number of contact
-// patches and flange normal force; every suspension element's force. The names and units are fixed when the car is built, the values are
-// written into a caller's buffer without allocating (call after the integrator step, so that the
-// car's diagnostics belong to the current state).
-#include <Eigen/Core>
+// patches and flange normal force; every suspension element's force. The names, units and getters
+// are fixed when the car is built; the values are written into a caller's buffer without
+// allocating (call after the integrator step, so that the car's diagnostics belong to the current
+// state).
+#include <array>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "model/vehicle/car.hpp"
 
@@ -21,6 +25,15 @@ struct ChannelSpec {
 
 class CarChannels {
  public:
+  // What a channel reads after a step: the car (its contact and element diagnostics), the
+  // integrator's state and accelerations, the static state, and the floor accelerations.
+  struct State {
+    const Car& car;
+    Eigen::Ref<const Eigen::VectorXd> x, v, a, x_static;
+    std::array<Vec3, 2> floor;  // car-body acceleration at the floor above bogie 1, bogie 2
+  };
+  using Getter = std::function<double(const State&)>;
+
   // prefix: "car1"; floor_height: height of the car-body floor above rail top (m) at which the
   // floor accelerations above the bogie centres are taken.
   CarChannels(const Car& car, std::string prefix, double floor_height);
@@ -33,7 +46,14 @@ class CarChannels {
               Eigen::Ref<const Eigen::VectorXd> x_static, double* out) const;
 
  private:
+  // One table: each channel's name, unit and value are declared on the same line.
+  void add(std::string name, std::string unit, Getter get, bool count = false);
+  void add_bodies(const Car& car, const std::string& prefix);
+  void add_wheels(const std::string& prefix);
+  void add_elements(const Car& car, const std::string& prefix);
+
   std::vector<ChannelSpec> specs_;
+  std::vector<Getter> getters_;  // getters_[i] gives the value of specs_[i]
   double floor_dz_;  // z offset of the floor from the car-body CG (z down)
 };
 
