@@ -30,9 +30,7 @@
 // with one square root, the pose folded into one affine map to the rail frame, rail segment slopes);
 // it only brackets the minima, which the refinement then finds on the splines with the exact trace
 // and cached spline segments, so the result does not depend on the coarse arithmetic beyond round-off.
-// Cost of one wheel's contact (geometry + Hertz + creep, suites/bench/contact_wheel.cpp): ≈ 7 µs on
-// the tread, ≈ 9 µs in flange contact (≈ 11–13 µs with the plain trace() coarse pass); no
-// allocation.
+// Nothing allocates; the cost of one wheel's contact is measured by suites/bench/contact_wheel.cpp.
 #include <array>
 #include <cstddef>
 #include <span>
