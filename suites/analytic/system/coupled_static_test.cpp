@@ -94,7 +94,7 @@ TEST(CoupledStatic, RailDeflectionUnderTheWheelsMatchesTheTrackAlone) {
   d.modes_torsion = static_cast<int>(c.tree.integer("track.modes_torsion", ttdyn::test::kReadBack));
   d.sleeper_modes = static_cast<int>(c.tree.integer("track.sleeper_modes", ttdyn::test::kReadBack));
   track::FlexibleTrackOptions o;
-  o.speed = st.s->speed;
+  o.speed = st.s->config.speed;
   track::FlexibleTrack alone(p, d, o);
   std::vector<track::LoadPoint> pts;
   for (int k = 0; k < 4; ++k)

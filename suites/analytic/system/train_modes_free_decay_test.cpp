@@ -81,10 +81,10 @@ Decay free_decay(Model& m, const system::TrainMode& mode, double periods) {
   const double eps = kAmplitude / std::abs(mode.shape[dominant]);
   const Eigen::VectorXd x0 = m.xs + eps * mode.shape.real();
   const Eigen::VectorXd v0 = eps * (mode.eigenvalue * mode.shape).real();
-  integrator::ZhaiExplicit integ(n, m.s->dt);
+  integrator::ZhaiExplicit integ(n, m.s->config.dt);
   integ.initialize(sys, 0.0, x0, v0);
-  const long every = std::lround(kSampleSpacing / m.s->dt);
-  const long steps = std::lround(periods / mode.damped_frequency_hz / m.s->dt);
+  const long every = std::lround(kSampleSpacing / m.s->config.dt);
+  const long steps = std::lround(periods / mode.damped_frequency_hz / m.s->config.dt);
   std::vector<double> y{x0[dominant] - m.xs[dominant]};
   for (long k = 1; k <= steps; ++k) {
     const double t0 = integ.time();
@@ -92,7 +92,7 @@ Decay free_decay(Model& m, const system::TrainMode& mode, double periods) {
     sys.after_step(t0, integ.time(), integ.x_mut(), integ.v_mut());
     if (k % every == 0) y.push_back(integ.x()[dominant] - m.xs[dominant]);
   }
-  return prony(y, every * m.s->dt);
+  return prony(y, every * m.s->config.dt);
 }
 
 void expect_agreement(const system::TrainMode& mode, const Decay& d) {

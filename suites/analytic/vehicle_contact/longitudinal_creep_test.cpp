@@ -142,14 +142,14 @@ constexpr double kOmegaTolerance = 0.002;
 
 TEST(LongitudinalCreep, ProfileContactWheelsetDecaysAsTheClosedForm) {
   auto s = vehicle_setup();
-  const auto& p = s->vehicle;
+  const auto& p = s->config.vehicle;
   const line::Alignment straight;
   const excitation::NoIrregularity none;
   system::ProfileWheelsetContact pc(*s->left, *s->right, straight, none, 1, p.static_wheel_load());
   const double v = 30.0;  // m/s
   const double k = 2.0 * p.primary_kx;
   const double r = pc.static_rolling_radius();
-  const double c = profile_f11_sum(pc, v, s->contact.material) / v;
+  const double c = profile_f11_sum(pc, v, s->config.contact.material) / v;
   HeldWheelset ws{pc, p.wheelset, v, k, 2.0 * p.static_wheel_load() - p.wheelset.mass * 9.81,
                   9.81, {}};
   // Δt: the slip pole c(m+J)/(mJ) ≈ 1.5e3 1/s and the Hertz mode ≈ 1.1e3 rad/s, ×5e−5 s ≪ 2.
@@ -169,7 +169,7 @@ TEST(LongitudinalCreep, ProfileContactWheelsetDecaysAsTheClosedForm) {
 
 TEST(LongitudinalCreep, ConicalContactWheelsetDecaysAsTheClosedForm) {
   auto s = vehicle_setup();
-  const auto& p = s->vehicle;
+  const auto& p = s->config.vehicle;
   LinearConicalContactParameters cp;
   cp.conicity = 0.05;
   cp.wheel_radius = p.wheel_radius;
@@ -192,7 +192,7 @@ TEST(LongitudinalCreep, ConicalContactWheelsetDecaysAsTheClosedForm) {
 
 TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
   auto s = vehicle_setup();
-  const auto& p = s->vehicle;
+  const auto& p = s->config.vehicle;
   const line::Alignment straight;
   const excitation::NoIrregularity none;
   system::ProfileWheelsetContact pc(*s->left, *s->right, straight, none, 1, p.static_wheel_load());
@@ -203,7 +203,7 @@ TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
   cp.wheel_radius = pc.static_rolling_radius();
   cp.half_distance = p.contact_half_distance();
   cp.static_load = p.static_wheel_load();
-  cp.f11 = 0.5 * profile_f11_sum(pc, v, s->contact.material);
+  cp.f11 = 0.5 * profile_f11_sum(pc, v, s->config.contact.material);
   LinearConicalContact lc(cp);
   // ẋ = 1 mm/s: ξx = 3.3e−5, Fx ≈ 370 N per wheel. The profile contact saturates its creep forces
   // by Shen–Hedrick–Elkins, F'/F = 1 − u/3 + u²/27 with u = |F|/(μN), and on the tread each wheel
@@ -225,7 +225,7 @@ TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
     EXPECT_NEAR(fl.force[0], ref, 1e-9 * std::abs(ref));
     EXPECT_NEAR(fp.force[0], fl.force[0], kAgreement * std::abs(fl.force[0]));
     // The difference is the saturation: with each wheel's SHE factor the two agree to 0.1 %.
-    const double eps = mean_saturation(pc, s->contact.material);
+    const double eps = mean_saturation(pc, s->config.contact.material);
     std::printf("  SHE factor of the profile contact %.5f, Fx profile / (factor·conical) − 1 = %.2e\n",
                 eps, fp.force[0] / (eps * fl.force[0]) - 1.0);
     EXPECT_LT(eps, 1.0);

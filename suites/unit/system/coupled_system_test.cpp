@@ -33,9 +33,9 @@ std::unique_ptr<harness::VehicleSetup> setup(const std::string& model, const std
 Eigen::VectorXd run(harness::VehicleSetup& s, long steps, long* allocs = nullptr) {
   auto& sys = *s.system;
   const auto st = sys.static_equilibrium(harness::static_options(s));
-  integrator::ZhaiExplicit integ(sys.size(), s.dt);
+  integrator::ZhaiExplicit integ(sys.size(), s.config.dt);
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
-  system::RunAwayGuard guard(sys, s.runaway);  // as the runner's loop: checked every step
+  system::RunAwayGuard guard(sys, s.config.runaway);  // as the runner's loop: checked every step
   const long before = ttdyn::test::allocation_count();
   for (long n = 0; n < steps; ++n) {
     const double t0 = integ.time();
@@ -88,7 +88,7 @@ TEST(CoupledSystem, RigidTrackReproducesTheCarAlone) {
   auto s = setup("rigid", "V1v-quick.toml");
   ASSERT_EQ(s->system->track_size(), 0);
   const auto car_static = vehicle::solve_static_equilibrium(s->car());
-  integrator::ZhaiExplicit integ(s->car().size(), s->dt);
+  integrator::ZhaiExplicit integ(s->car().size(), s->config.dt);
   integ.initialize(s->car(), 0.0, car_static.x, Eigen::VectorXd::Zero(s->car().size()));
   for (int n = 0; n < 1000; ++n) integ.step(s->car());
   const Eigen::VectorXd coupled = run(*s, 1000);

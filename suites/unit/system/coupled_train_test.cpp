@@ -37,7 +37,7 @@ harness::LoadedCase ttm_case() {
 // Runs `steps` steps from the coupled static state; returns the final state.
 Eigen::VectorXd run(harness::VehicleSetup& s, const system::CoupledStaticResult& st, long steps) {
   auto& sys = *s.system;
-  integrator::ZhaiExplicit integ(sys.size(), s.dt);
+  integrator::ZhaiExplicit integ(sys.size(), s.config.dt);
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
   for (long n = 0; n < steps; ++n) {
     const double t0 = integ.time();
@@ -134,7 +134,7 @@ TEST(CoupledTrain, InertConnectionsOnRigidTrackReproduceTheLoneCarCarByCar) {
   const auto st = train->system->static_equilibrium(harness::static_options(*train));
   const long steps = 16000;
   const Eigen::VectorXd x = run(*train, st, steps);
-  const double spacing = train->intercar.car_centre_spacing;
+  const double spacing = train->config.intercar.car_centre_spacing;
   for (int k = 0; k < 2; ++k) {
     auto ck = ttm_case();
     inert(ck);

@@ -48,10 +48,10 @@ namespace {
 
 system::CoupledStepLimit check_step(VehicleSetup& s, const LoadedCase& c, const Eigen::VectorXd& xs) {
   const auto lim = s.system->step_limit(xs);
-  if (s.dt <= lim.dt_limit) return lim;  // a NaN limit refuses too
-  const std::string msg = fmt::format("{}: dt = {} s {}", c.tree.where("run.dt"), s.dt,
+  if (s.config.dt <= lim.dt_limit) return lim;  // a NaN limit refuses too
+  const std::string msg = fmt::format("{}: dt = {} s {}", c.tree.where("run.dt"), s.config.dt,
                                       system::describe_step_limit_violation(lim));
-  if (s.dt_guard_refuses) throw InputError(msg);
+  if (s.config.dt_guard_refuses) throw InputError(msg);
   std::cerr << "ttdyn: warning (run.dt_guard = \"warn\"): " << msg << "\n";
   return lim;
 }
@@ -60,10 +60,10 @@ system::CoupledStepLimit check_step(VehicleSetup& s, const LoadedCase& c, const 
 
 VehicleStaticReport static_vehicle_case(const LoadedCase& c) {
   auto s = build_vehicle_model(c);
-  system::set_thread_count(s->threads);
+  system::set_thread_count(s->config.threads);
   const auto st = solve_static(*s, c);
   VehicleStaticReport r;
-  r.moving_rails = s->track_option != track::TrackOption::rigid;
+  r.moving_rails = s->config.track_option != track::TrackOption::rigid;
   r.coupled_iterations = st.iterations;
   r.max_connection_force = st.max_connection_force;
   r.max_connection_force_relative = st.max_connection_force_relative;
@@ -91,7 +91,7 @@ VehicleStaticReport static_vehicle_case(const LoadedCase& c) {
 
 void validate_vehicle_case(const LoadedCase& c) {
   auto s = build_vehicle_model(c);
-  system::set_thread_count(s->threads);
+  system::set_thread_count(s->config.threads);
   const auto st = solve_static(*s, c);
   check_step(*s, c, st.x);
 }
@@ -154,27 +154,28 @@ long step_and_record(system::CoupledTrainTrack& sys, integrator::ZhaiExplicit& i
 RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
   const auto t_setup = std::chrono::steady_clock::now();
   auto s = build_vehicle_model(c);
-  system::set_thread_count(s->threads);
+  const VehicleConfig& cfg = s->config;
+  system::set_thread_count(cfg.threads);
   system::CoupledTrainTrack& sys = *s->system;
-  const bool moving_rails = s->track_option != track::TrackOption::rigid;
+  const bool moving_rails = cfg.track_option != track::TrackOption::rigid;
   const auto st = solve_static(*s, c);
   const auto lim = check_step(*s, c, st.x);
 
-  const long steps = std::lround(s->distance / s->speed / s->dt);
-  const long every = std::max(1L, std::lround(1.0 / (s->rate * s->dt)));
-  const VehicleChannels channels(*s->train, sys, moving_rails, s->floor_height,
+  const long steps = std::lround(cfg.distance / cfg.speed / cfg.dt);
+  const long every = std::max(1L, std::lround(1.0 / (cfg.rate * cfg.dt)));
+  const VehicleChannels channels(*s->train, sys, moving_rails, cfg.floor_height,
                                  st.x.head(sys.train_size()));
   system::ChannelRecorder rec(every);
   channels.add_to(rec);
   FullRateMetrics full_rate(c.tree, rec.table());
   RowSink sink{channels, rec, full_rate, std::vector<double>(rec.channels())};
 
-  integrator::ZhaiExplicit integ(sys.size(), s->dt);
+  integrator::ZhaiExplicit integ(sys.size(), cfg.dt);
   s->wheel_rail->reset_conformal_clamps();  // count the run's evaluations, not the static solve's
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
   sink.first(integ, steps);
-  Progress progress(c.id.c_str(), steps, s->speed * s->dt);
-  system::RunAwayGuard guard(sys, s->runaway);
+  Progress progress(c.id.c_str(), steps, cfg.speed * cfg.dt);
+  system::RunAwayGuard guard(sys, cfg.runaway);
   const auto t_loop = std::chrono::steady_clock::now();
   const long done = step_and_record(sys, integ, guard, sink, progress, steps, opt.probe_steps);
   rec.finish();
@@ -184,8 +185,8 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
   RunOutput out;
   out.series = std::move(rec.table());
   out.full_rate_safety = full_rate.safety_maxima();
-  out.info.decimation = rec.describe(s->dt);
-  out.info.dt = s->dt;
+  out.info.decimation = rec.describe(cfg.dt);
+  out.info.dt = cfg.dt;
   out.info.steps = done;
   out.info.planned_steps = steps;
   out.info.simulated_s = integ.time();

@@ -39,7 +39,10 @@ struct VehicleConfig {
   std::unique_ptr<excitation::Irregularity> irregularity;
   line::Alignment line;
   double speed = 0, distance = 0, dt = 0, s0 = 0, rate = 0, floor_height = 0;
-  bool dt_guard_refuses = true;  // run.dt_guard = "refuse" (see VehicleSetup)
+  // run.dt_guard: "refuse" (default) a Δt beyond the stability limit with exit 2, or "warn" and
+  // run anyway (to measure where a case really runs away); run.runaway_force_factor and
+  // run.runaway_penetration: the run-away guard's bounds (model/system/runaway_guard.hpp).
+  bool dt_guard_refuses = true;
   system::RunAwayBounds runaway;
   int cars = 1;                           // formation.cars
   coupling::InterCarParameters intercar;  // from the `intercar` slot (needed for cars > 1)

@@ -12,13 +12,13 @@ VehicleModesReport vehicle_modes(const LoadedCase& c, double min_hz, double max_
     throw InputError(fmt::format("{}: vehicle modes need a case of kind vehicle, not '{}'",
                                  c.tree.where("case.kind"), c.kind));
   auto s = build_vehicle_model(c);
-  if (s->track_option != track::TrackOption::rigid)
+  if (s->config.track_option != track::TrackOption::rigid)
     throw InputError(fmt::format("{}: vehicle modes are those of the train on rigid track "
                                  "(track.model = rigid)", c.tree.where("track.model")));
   const system::CoupledStaticResult st = solve_static(*s, c);
   VehicleModesReport r;
-  r.cars = s->cars;
-  r.speed = s->speed;
+  r.cars = s->config.cars;
+  r.speed = s->config.speed;
   r.modes = system::train_modes(*s->system, st.x, min_hz, max_hz);
   return r;
 }

@@ -23,25 +23,15 @@ namespace ttdyn::harness {
 
 // Everything a vehicle case builds, in dependency order (members reference earlier members).
 struct VehicleSetup {
-  vehicle::VehicleParameters vehicle;
-  contact::ContactParameters contact;
+  // What the case file says (vehicle_config.hpp): parameters, irregularity, line, run settings.
+  // The members below reference it (the pairs, the contact and the train hold references to
+  // config.line and config.irregularity), so it is built first and never replaced.
+  VehicleConfig config;
   std::unique_ptr<contact::WheelRailPair> left, right;
-  std::unique_ptr<excitation::Irregularity> irregularity;
-  line::Alignment line;
-  coupling::InterCarParameters intercar;  // from the `intercar` slot (needed for cars > 1)
-  int cars = 1;                           // formation.cars
-  int threads = 1;                        // run.threads (or OMP_NUM_THREADS), car-loop threads
   std::unique_ptr<system::ProfileWheelsetContact> wheel_rail;  // serves all 4N wheelsets
   std::unique_ptr<system::Train> train;
   std::unique_ptr<track::TrackModel> track;
   std::unique_ptr<system::CoupledTrainTrack> system;
-  track::TrackOption track_option = track::TrackOption::rigid;
-  double speed = 0, distance = 0, dt = 0, rate = 0, floor_height = 0, s0 = 0;
-  // run.dt_guard: "refuse" (default) a Δt beyond the stability limit with exit 2, or "warn" and
-  // run anyway (to measure where a case really runs away); run.runaway_force_factor and
-  // run.runaway_penetration: the run-away guard's bounds (model/system/runaway_guard.hpp).
-  bool dt_guard_refuses = true;
-  system::RunAwayBounds runaway;
   vehicle::Car& car(int k = 0) { return train->car(k); }
 };
 
