@@ -17,7 +17,7 @@
 #include "tools/harness/io/atomic_file.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_audit {
 
 struct Options {
   std::string tier = "quick";
@@ -98,4 +98,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_audit

@@ -19,7 +19,7 @@
 #include "tools/ttdyn/command_registry.hpp"
 #include "tools/ttdyn/positive_finite_option.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_bench {
 
 using ttdyn::cli::kPositiveFinite;
 
@@ -112,4 +112,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_bench

@@ -17,7 +17,7 @@
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_check {
 
 // Machine-readable forms of the results (--json / --csv). Strings are escaped by the shared
 // helper; numbers keep the golden CSV's %.10e form, so JSON and CSV agree digit for digit.
@@ -147,4 +147,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_check

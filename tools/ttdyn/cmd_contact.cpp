@@ -20,7 +20,7 @@
 #include "tools/harness/profiles/profile_reader.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_contact {
 
 struct Options {
   std::string wheel, rail, y_range;
@@ -141,4 +141,4 @@ const bool registered = ttdyn::cli::register_command(
       return [o]() -> int { return run(*o); };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_contact

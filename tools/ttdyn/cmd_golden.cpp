@@ -15,7 +15,7 @@
 #include "tools/harness/run/run_case.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_golden {
 
 struct Options {
   std::vector<std::string> cases;
@@ -88,4 +88,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_golden

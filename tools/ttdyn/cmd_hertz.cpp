@@ -12,7 +12,7 @@
 #include "tools/harness/io/json_text.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_hertz {
 
 struct Options {
   double load = 0.0;
@@ -70,4 +70,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_hertz

@@ -31,7 +31,7 @@
 #include "tools/harness/io/json_text.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_irregularity {
 
 namespace ex = ttdyn::excitation;
 namespace hn = ttdyn::harness;
@@ -216,4 +216,4 @@ const bool registered = ttdyn::cli::register_command(
       return [opt]() -> int { return run(*opt); };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_irregularity

@@ -18,7 +18,7 @@
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_modes {
 
 struct Options {
   double window_length = 420.0;
@@ -161,4 +161,4 @@ const bool registered = ttdyn::cli::register_command(
       return [opt]() -> int { return opt->vehicle ? run_vehicle(*opt) : run(*opt); };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_modes

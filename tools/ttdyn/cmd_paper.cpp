@@ -13,7 +13,7 @@
 #include "tools/ttdyn/command_registry.hpp"
 #include "tools/ttdyn/this_program.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_paper {
 
 struct Options {
   bool quick = false;
@@ -46,4 +46,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_paper

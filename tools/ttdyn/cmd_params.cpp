@@ -10,7 +10,7 @@
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_params {
 
 struct Options {
   std::string case_path;
@@ -67,4 +67,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_params

@@ -15,7 +15,7 @@
 #include "tools/ttdyn/command_registry.hpp"
 #include "tools/ttdyn/positive_finite_option.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_receptance {
 
 using ttdyn::cli::kPositiveFinite;
 
@@ -112,4 +112,4 @@ const bool registered = ttdyn::cli::register_command(
       return [opt]() -> int { return run(*opt); };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_receptance

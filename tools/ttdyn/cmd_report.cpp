@@ -20,7 +20,7 @@
 #include "tools/harness/io/interruption.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_report {
 
 struct Options {
   std::string out = "reports/out";
@@ -118,4 +118,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_report

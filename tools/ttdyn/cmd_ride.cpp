@@ -11,7 +11,7 @@
 #include "tools/harness/study/ride_sensitivity.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_ride {
 
 struct Options {
   std::string in;
@@ -68,4 +68,4 @@ const bool registered = ttdyn::cli::register_command(
       return [o]() -> int { return run(*o); };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_ride

@@ -18,7 +18,7 @@
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_sensitivity {
 
 struct Options {
   std::string case_file;
@@ -83,4 +83,4 @@ const bool registered = ttdyn::cli::register_command(
       return [o]() -> int { return run(*o); };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_sensitivity

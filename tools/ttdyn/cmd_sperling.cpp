@@ -13,7 +13,7 @@
 #include "tools/harness/io/channel_csv.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_sperling {
 
 using ttdyn::harness::InputError;
 using ttdyn::harness::where;
@@ -115,4 +115,4 @@ const bool registered = ttdyn::cli::register_command(
       return [o]() -> int { return run(*o); };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_sperling

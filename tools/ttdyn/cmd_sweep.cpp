@@ -23,7 +23,7 @@
 #include "tools/ttdyn/command_registry.hpp"
 #include "tools/ttdyn/this_program.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_sweep {
 
 struct Options {
   std::string case_file;
@@ -155,4 +155,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_sweep

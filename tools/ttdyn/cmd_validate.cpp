@@ -8,7 +8,7 @@
 #include "tools/harness/run/run_case.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
-namespace {
+namespace ttdyn::cli::cmd_validate {
 
 struct Options {
   std::vector<std::string> cases;
@@ -37,4 +37,4 @@ const bool registered = ttdyn::cli::register_command(
       };
     });
 
-}  // namespace
+}  // namespace ttdyn::cli::cmd_validate

@@ -2,9 +2,11 @@
 // Self-registering subcommands of the `ttdyn` program.
 //
 // Each subcommand lives in tools/ttdyn/cmd_<name>.cpp and registers itself at static-initialisation
-// time:
+// time. Its file-local names live in a namespace named after the file, not in an anonymous one:
+// the files are merged into a few translation units (unity build, cmake/ttdyn_build_speed.cmake),
+// where every file's `Options` and `registered` must stay apart.
 //
-//   namespace {
+//   namespace ttdyn::cli::cmd_hertz {
 //   const bool registered = ttdyn::cli::register_command(
 //       "hertz", "Hertz contact ellipse and approach",
 //       [](CLI::App& sub) -> ttdyn::cli::Runner {
@@ -12,7 +14,7 @@
 //         sub.add_option("--load", opt->load, "normal load [N]")->required();
 //         return [opt]() -> int { ...; return ttdyn::cli::exit_ok; };
 //       });
-//   }
+//   }  // namespace ttdyn::cli::cmd_hertz
 //
 // The runner returns the exit code. Bad input is reported by throwing ttdyn::harness::InputError
 // (or std::invalid_argument from the model); main() prints it and exits with exit_bad_input. A run
