@@ -14,3 +14,7 @@ add_library(ttdyn::model ALIAS ttdyn_model)
 # thread count is set by model/system/threads.hpp (default 1). libgomp comes with Debian's gcc.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(ttdyn_model PUBLIC OpenMP::OpenMP_CXX)
+# A precompiled header, never a unity build (cmake/ttdyn_build_speed.cmake).
+if(TTDYN_FAST_BUILD)
+  target_precompile_headers(ttdyn_model PRIVATE ${TTDYN_MODEL_PCH_HEADERS})
+endif()

@@ -24,4 +24,8 @@ if(TTDYN_FAST_BUILD)
   # With the headers in another order gcc 12 inlines this file's push_back of a literal differently
   # and reports a false -Warray-bounds in <bits/char_traits.h>: compiled without the PCH.
   set_source_files_properties(report/quick_audit.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  # Alone: quick_audit.cpp (above); case_file.cpp, which has a definition of its own; and the two
+  # files with a time loop (integ.step per step), whose code stays what it was.
+  ttdyn_unity_by_folder(ttdyn_harness "${CMAKE_CURRENT_SOURCE_DIR}" ${TTDYN_HARNESS_UNITY_BATCH}
+      ALONE report/quick_audit.cpp case/case_file.cpp run/quarter_car_case.cpp run/vehicle_case.cpp)
 endif()
