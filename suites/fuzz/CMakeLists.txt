@@ -20,8 +20,11 @@ set(CORPUS_profile "${FUZZ_DIR}/corpus/profile" "${ROOT}/reference/data/profiles
 set(CORPUS_irregularity_csv "${FUZZ_DIR}/corpus/irregularity_csv")
 set(CORPUS_golden_folder "${FUZZ_DIR}/corpus/golden_folder")
 
+# The replay main() is the same for every target: compiled once.
+add_library(fuzz_replay_main OBJECT replay_main.cpp)
+target_link_libraries(fuzz_replay_main PRIVATE ttdyn::warnings)
 foreach(t case_file profile irregularity_csv golden_folder)
-  add_executable(fuzz_replay_${t} fuzz_${t}.cpp replay_main.cpp)
+  add_executable(fuzz_replay_${t} fuzz_${t}.cpp $<TARGET_OBJECTS:fuzz_replay_main>)
   target_link_libraries(fuzz_replay_${t} PRIVATE ttdyn::harness ttdyn::model ttdyn::warnings)
   add_test(NAME fuzz.replay.${t} COMMAND fuzz_replay_${t} ${CORPUS_${t}} WORKING_DIRECTORY "${ROOT}")
   set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS unit)
