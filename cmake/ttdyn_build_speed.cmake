@@ -5,8 +5,9 @@
 #  * Unity builds for the test programs, the harness (one translation unit per folder) and ttdyn:
 #    their sources are merged into a few translation units.
 # The model library (model/) gets no unity build: merging its files would change inlining in the
-# time loop. Its precompiled header changes parsing only; its object code stays exactly what it was
-# (objdump -d of every model object compared, with and without the PCH).
+# time loop. Its precompiled header changes parsing only: its object code stays what it was (objdump
+# -dr of every model object compared, with and without; model/CMakeLists.txt names the files that
+# are compiled without it, since their functions came out in another order).
 option(TTDYN_FAST_BUILD "precompiled headers for all, unity builds for tests, harness and ttdyn" ON)
 
 # Headers every test program's translation units parse (GoogleTest, gmock, Eigen via model/ and

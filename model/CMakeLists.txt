@@ -14,7 +14,14 @@ add_library(ttdyn::model ALIAS ttdyn_model)
 # thread count is set by model/system/threads.hpp (default 1). libgomp comes with Debian's gcc.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(ttdyn_model PUBLIC OpenMP::OpenMP_CXX)
-# A precompiled header, never a unity build (cmake/ttdyn_build_speed.cmake).
+# A precompiled header, never a unity build (cmake/ttdyn_build_speed.cmake). It must leave the object
+# code as it was (objdump -dr of every model object compared, with and without it). The files below
+# came out with their functions and constant labels in another order: they are compiled without it.
 if(TTDYN_FAST_BUILD)
   target_precompile_headers(ttdyn_model PRIVATE ${TTDYN_MODEL_PCH_HEADERS})
+  set_source_files_properties(
+      contact/profile.cpp contact/rigid_wheelset.cpp excitation/measured_irregularity.cpp
+      excitation/sampled_irregularity.cpp metrics/sperling.cpp metrics/sperling_filter.cpp
+      metrics/wheel_rail_safety.cpp track/track_parameters.cpp
+      PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
