@@ -178,16 +178,35 @@ ttdyn_bad_input_test(golden_truncated_row GOLDEN H0-quarter-car TRUNCATE "${H0G}
 ttdyn_bad_input_test(golden_truncated_rows GOLDEN H0-quarter-car TRUNCATE "${H0G}/series.csv|2000"
   MATCH "manifest.toml:[0-9]+: golden.series_rows: 4001 rows, but .*series.csv has 1999"
   COMMAND ${CHECK})
+# The H0 manifest lists no override (every channel at its default): each test writes one as an inline
+# array of tables in place of the first comment line, whose rest stays a comment.
+set(H0M "${H0G}/manifest.toml|# Golden outputs of one verification case")
+set(WZ "name = \"wheel.az\"")
 ttdyn_bad_input_test(golden_manifest_missing_channel GOLDEN H0-quarter-car
-  PATCH "${H0G}/manifest.toml|name = \"wheel.az\"|name = \"wheel.ax\""
-  MATCH "manifest.toml:[0-9]+: channel\\[4\\].name: channel 'wheel.ax' is in the manifest but not in"
+  PATCH "${H0M}|channel = [{name = \"wheel.ax\", norm = \"rms-rel\", tolerance = 1e-5, reason = \"r\"}] #"
+  MATCH "manifest.toml:1: channel\\[0\\].name: channel 'wheel.ax' is in the manifest but not in"
+  COMMAND ${CHECK})
+ttdyn_bad_input_test(golden_manifest_missing_metric GOLDEN H0-quarter-car
+  PATCH "${H0M}|metric = [{name = \"body.z.peak\", rel = 1e-5, reason = \"r\"}] #"
+  MATCH "manifest.toml:1: metric\\[0\\].name: metric 'body.z.peak' is in the manifest but not in"
   COMMAND ${CHECK})
 ttdyn_bad_input_test(golden_tolerance_wrong_type GOLDEN H0-quarter-car
-  PATCH "${H0G}/manifest.toml|tolerance = 1e-06|tolerance = \"1e-06\""
-  MATCH "manifest.toml:[0-9]+: channel\\[1\\].tolerance: expected a number" COMMAND ${CHECK})
+  PATCH "${H0M}|channel = [{${WZ}, norm = \"rms-rel\", tolerance = \"1e-06\", reason = \"r\"}] #"
+  MATCH "manifest.toml:1: channel\\[0\\].tolerance: expected a number" COMMAND ${CHECK})
+ttdyn_bad_input_test(golden_tolerance_not_positive GOLDEN H0-quarter-car
+  PATCH "${H0M}|channel = [{${WZ}, norm = \"rms-rel\", tolerance = 0, reason = \"r\"}] #"
+  MATCH "manifest.toml:1: channel\\[0\\].tolerance: must be > 0" COMMAND ${CHECK})
 ttdyn_bad_input_test(golden_unknown_norm GOLDEN H0-quarter-car
-  PATCH "${H0G}/manifest.toml|norm = \"rms-rel\"|norm = \"rms-relative\""
-  MATCH "manifest.toml:[0-9]+: channel\\[1\\].norm: unknown norm 'rms-relative'" COMMAND ${CHECK})
+  PATCH "${H0M}|channel = [{${WZ}, norm = \"rms-relative\", tolerance = 1e-5, reason = \"r\"}] #"
+  MATCH "manifest.toml:1: channel\\[0\\].norm: unknown norm 'rms-relative'" COMMAND ${CHECK})
+ttdyn_bad_input_test(golden_override_without_reason GOLDEN H0-quarter-car
+  PATCH "${H0M}|channel = [{${WZ}, norm = \"rms-rel\", tolerance = 1e-5}] #"
+  MATCH "manifest.toml:1: channel\\[0\\].reason: missing: a listed tolerance overrides the default"
+  COMMAND ${CHECK})
+ttdyn_bad_input_test(golden_update_refuses_override_without_reason GOLDEN H0-quarter-car
+  PATCH "${H0M}|metric = [{name = \"body.z.amplitude\", rel = 1e-5}] #"
+  MATCH "manifest.toml:1: metric\\[0\\].reason: missing"
+  COMMAND golden update ${H0} --golden @WORK@/golden)
 ttdyn_bad_input_test(golden_manifest_syntax GOLDEN H0-quarter-car
   PATCH "${H0G}/manifest.toml|series_rows = 4001|series_rows = 4001 4001"
   MATCH "manifest.toml:[0-9]+: TOML syntax error" COMMAND ${CHECK})

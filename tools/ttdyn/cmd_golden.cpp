@@ -1,7 +1,8 @@
 // ttdyn golden update CASE… — regenerate golden folders (docs/model.md §11). Explicit and separate from
 // `check`: it runs each case and writes golden/<case-id>/ anew (temporary folder, then rename),
-// keeping the hand-edited tolerances of channels that still exist. Review the diff like code; CI
-// never runs this.
+// keeping the manifest's overrides (with their reasons) of channels that still exist. Review the
+// diff like code; CI never runs this. `ttdyn golden tolerances CASE…` lists what a folder's gate
+// checks — every channel and metric, at its default or its override — without running anything.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -23,7 +24,9 @@ struct Options {
 };
 
 const bool registered = ttdyn::cli::register_command(
-    "golden", "Golden outputs: `golden update CASE…` regenerates golden/<case-id>/",
+    "golden",
+    "Golden outputs: `golden update CASE…` regenerates golden/<case-id>/, `golden tolerances "
+    "CASE…` lists what it checks",
     [](CLI::App& sub) -> ttdyn::cli::Runner {
       auto opt = std::make_shared<Options>();
       sub.require_subcommand(1);
@@ -34,8 +37,26 @@ const bool registered = ttdyn::cli::register_command(
                          "FILE@VARIANT for one")
           ->required();
       update->add_option("--golden", opt->golden, "golden root (default <source>/golden)");
-      return [opt, update]() -> int {
+      CLI::App* tolerances = sub.add_subcommand(
+          "tolerances", "list every check of golden folders: channel / metric, norm, tolerance, "
+                        "default or override and its reason");
+      tolerances->add_option("cases", opt->cases,
+                             "case files (TOML) or case ids, each with all its variants; "
+                             "FILE@VARIANT for one")
+          ->required();
+      tolerances->add_option("--golden", opt->golden, "golden root (default <source>/golden)");
+      return [opt, update, tolerances]() -> int {
         namespace g = ttdyn::harness::golden;
+        if (tolerances->parsed()) {
+          const std::string root = opt->golden.empty() ? g::default_golden_root() : opt->golden;
+          for (const auto& arg : opt->cases)
+            for (const auto& v : ttdyn::harness::expand_variants(g::resolve_case_path(arg))) {
+              const std::string id = ttdyn::harness::load_case(v).id;
+              std::cout << "# " << id << "\n"
+                        << g::checks_text(g::read_golden(g::golden_dir(root, id)));
+            }
+          return ttdyn::cli::exit_ok;
+        }
         if (!update->parsed()) return ttdyn::cli::exit_bad_input;
         ttdyn::harness::install_interruption_handlers();
         const std::string root = opt->golden.empty() ? g::default_golden_root() : opt->golden;

@@ -21,7 +21,34 @@ namespace ttdyn::harness::golden {
 namespace fs = std::filesystem;
 namespace {
 
-ChannelTolerance default_tolerance(const system::ChannelTable& series, std::size_t index) {
+bool same_tolerance(const ChannelTolerance& a, const ChannelTolerance& b) {
+  return a.channel == b.channel && a.norm == b.norm && a.tolerance == b.tolerance &&
+         a.significant == b.significant && a.bands == b.bands;
+}
+
+bool same_tolerance(const MetricTolerance& a, const MetricTolerance& b) {
+  return a.name == b.name && a.abs == b.abs && a.rel == b.rel;
+}
+
+double first_value(const system::Channel& c) { return c.values.empty() ? 0.0 : c.values.front(); }
+
+// Fills g.channel_checks and g.metric_checks: each channel's overrides, or else its default.
+void work_out_checks(GoldenFolder& g) {
+  for (std::size_t c = 0; c < g.series.channels.size(); ++c) {
+    const auto listed = g.manifest.channel_overrides(g.series.channels[c].name);
+    if (listed.empty()) g.channel_checks.push_back(default_channel_tolerance(g.series, c));
+    for (const auto& o : listed) g.channel_checks.push_back(o.tolerance);
+  }
+  for (const auto& m : g.metrics.channels) {
+    const MetricOverride* listed = g.manifest.metric_override(m.name);
+    g.metric_checks.push_back(listed ? listed->tolerance
+                                     : default_metric_tolerance(m.name, first_value(m)));
+  }
+}
+
+}  // namespace
+
+ChannelTolerance default_channel_tolerance(const system::ChannelTable& series, std::size_t index) {
   const auto& ch = series.channels[index];
   ChannelTolerance t;
   t.channel = ch.name;
@@ -46,8 +73,6 @@ ChannelTolerance default_tolerance(const system::ChannelTable& series, std::size
   }
   return t;
 }
-
-}  // namespace
 
 double round_off_floor(const std::string& unit) {
   if (unit == "m" || unit == "rad") return 1e-9;
@@ -97,25 +122,50 @@ GoldenFolder read_golden(const std::string& dir) {
   for (const auto& ch : g.metrics.channels) require_safe_channel_name(ch.name, metrics + ":1");
   const GoldenManifest& gm = g.manifest;
   for (std::size_t k = 0; k < gm.channels.size(); ++k)
-    require_safe_channel_name(gm.channels[k].channel, gm.place(fmt::format("channel[{}].name", k)));
+    require_safe_channel_name(gm.channels[k].tolerance.channel,
+                              gm.place(fmt::format("channel[{}].name", k)));
   for (std::size_t k = 0; k < gm.metrics.size(); ++k)
-    require_safe_channel_name(gm.metrics[k].name, gm.place(fmt::format("metric[{}].name", k)));
+    require_safe_channel_name(gm.metrics[k].tolerance.name,
+                              gm.place(fmt::format("metric[{}].name", k)));
   // A truncated series.csv (rows lost at the end) is caught here: the manifest counts the rows.
   if (gm.info.series_rows > 0 && static_cast<std::size_t>(gm.info.series_rows) != g.series.rows())
     throw InputError(fmt::format("{}: {} rows, but {} has {} (truncated or replaced?)",
                                  gm.place("golden.series_rows"), gm.info.series_rows, series,
                                  g.series.rows()));
   for (std::size_t k = 0; k < gm.channels.size(); ++k)
-    if (!g.series.has(gm.channels[k].channel))
+    if (!g.series.has(gm.channels[k].tolerance.channel))
       throw InputError(fmt::format("{}: channel '{}' is in the manifest but not in {}",
                                    gm.place(fmt::format("channel[{}].name", k)),
-                                   gm.channels[k].channel, series));
+                                   gm.channels[k].tolerance.channel, series));
   for (std::size_t k = 0; k < gm.metrics.size(); ++k)
-    if (!g.metrics.has(gm.metrics[k].name))
+    if (!g.metrics.has(gm.metrics[k].tolerance.name))
       throw InputError(fmt::format("{}: metric '{}' is in the manifest but not in {}",
-                                   gm.place(fmt::format("metric[{}].name", k)), gm.metrics[k].name,
-                                   metrics));
+                                   gm.place(fmt::format("metric[{}].name", k)),
+                                   gm.metrics[k].tolerance.name, metrics));
+  work_out_checks(g);
   return g;
+}
+
+std::string checks_text(const GoldenFolder& golden) {
+  const GoldenManifest& m = golden.manifest;
+  std::string s;
+  const auto line = [&s](const ChannelTolerance& t, const std::string& source) {
+    s += fmt::format("channel {} {} {}", t.channel, norm_name(t.norm), t.tolerance);
+    if (t.norm == Norm::max_rel) s += fmt::format(" significant {}", t.significant);
+    for (const auto& [lo, hi] : t.bands) s += fmt::format(" band [{}, {})", lo, hi);
+    s += " " + source + "\n";
+  };
+  for (std::size_t c = 0; c < golden.series.channels.size(); ++c) {
+    const auto listed = m.channel_overrides(golden.series.channels[c].name);
+    if (listed.empty()) line(default_channel_tolerance(golden.series, c), "default");
+    for (const auto& o : listed) line(o.tolerance, "override: " + o.reason);
+  }
+  for (const auto& t : golden.metric_checks) {
+    const MetricOverride* listed = m.metric_override(t.name);
+    s += fmt::format("metric {} abs {} rel {} {}\n", t.name, t.abs, t.rel,
+                     listed ? "override: " + listed->reason : std::string("default"));
+  }
+  return s;
 }
 
 Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run) {
@@ -126,7 +176,7 @@ Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run)
   const auto& gx = gs.channels.front();
   const std::string x_name = gx.header();
   // Report the worst sample at the golden abscissa: it exists even when the new run is short.
-  for (const auto& tol : golden.manifest.channels) {
+  for (const auto& tol : golden.channel_checks) {
     const auto& g = gs[tol.channel];
     if (!ns.has(tol.channel)) {
       out.checks.push_back(missing_result(id, tol.channel, g.unit, false));
@@ -141,7 +191,7 @@ Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run)
     }
     out.checks.push_back(std::move(r));
   }
-  for (const auto& tol : golden.manifest.metrics) {
+  for (const auto& tol : golden.metric_checks) {
     const auto& g = golden.metrics[tol.name];
     if (!run.metrics.has(tol.name) || run.metrics[tol.name].values.empty()) {
       out.checks.push_back(missing_result(id, tol.name, g.unit, true));
@@ -156,10 +206,6 @@ Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run)
     }
     out.checks.push_back(std::move(r));
   }
-  for (const auto& c : gs.channels)
-    if (golden.manifest.channel_tolerances(c.name).empty())
-      out.notes.push_back(fmt::format("{}: golden channel {} has no tolerance in the manifest: "
-                                      "not compared", id, c.name));
   for (const auto& c : ns.channels)
     if (!gs.has(c.name))
       out.notes.push_back(fmt::format("{}: new channel {} is not in the golden folder: not "
@@ -203,19 +249,25 @@ GoldenManifest make_manifest(const RunOutput& run, const GoldenManifest* previou
     if (i.series_rate > 0.0 && r.dt > 0.0)
       i.series_decimation = std::lround(1.0 / (i.series_rate * r.dt));
   }
-  for (std::size_t c = 0; c < run.series.channels.size(); ++c) {
-    const auto& name = run.series.channels[c].name;
-    auto kept = previous ? previous->channel_tolerances(name) : std::vector<ChannelTolerance>{};
-    if (kept.empty()) kept.push_back(default_tolerance(run.series, c));
-    for (auto& k : kept) m.channels.push_back(std::move(k));
-  }
-  for (const auto& c : run.metrics.channels) {
-    const MetricTolerance* kept = previous ? previous->metric_tolerance(c.name) : nullptr;
-    m.metrics.push_back(kept ? *kept
-                             : default_metric_tolerance(
-                                   c.name, c.values.empty() ? 0.0 : c.values.front()));
-  }
+  if (previous) keep_overrides(*previous, run.series, run.metrics, m);
   return m;
+}
+
+void keep_overrides(const GoldenManifest& previous, const system::ChannelTable& series,
+                    const system::ChannelTable& metrics, GoldenManifest& into) {
+  for (std::size_t c = 0; c < series.channels.size(); ++c) {
+    auto kept = previous.channel_overrides(series.channels[c].name);
+    // One entry equal to the default says nothing; several replace the default together.
+    if (kept.size() == 1 &&
+        same_tolerance(kept.front().tolerance, default_channel_tolerance(series, c)))
+      continue;
+    for (auto& k : kept) into.channels.push_back(std::move(k));
+  }
+  for (const auto& c : metrics.channels) {
+    const MetricOverride* kept = previous.metric_override(c.name);
+    if (kept && !same_tolerance(kept->tolerance, default_metric_tolerance(c.name, first_value(c))))
+      into.metrics.push_back(*kept);
+  }
 }
 
 std::string write_golden_folder(const RunOutput& run, const std::string& golden_root) {
@@ -231,13 +283,21 @@ std::string write_golden_folder(const RunOutput& run, const std::string& golden_
   GoldenManifest previous;
   const bool have_previous = fs::exists(manifest_path);
   if (have_previous) previous = read_manifest(manifest_path.string());  // bad edits: refuse
-  const GoldenManifest m = make_manifest(run, have_previous ? &previous : nullptr);
 
   AtomicFolder folder(dir.string());
   const fs::path tmp = folder.temporary();
   write_channel_csv((tmp / "series.csv").string(), run.series);
   // No metrics → no metrics.csv (an empty CSV has no header and would not read back).
   if (!run.metrics.channels.empty()) write_channel_csv((tmp / "metrics.csv").string(), run.metrics);
+  // The reader computes the defaults from the CSV's %.10e values, whose abscissa differs from the
+  // run's in the last digits: an override is dropped only if it equals the default the reader sees.
+  GoldenManifest m = make_manifest(run, nullptr);
+  if (have_previous)
+    keep_overrides(previous, read_channel_csv((tmp / "series.csv").string()),
+                   run.metrics.channels.empty()
+                       ? system::ChannelTable{}
+                       : read_channel_csv((tmp / "metrics.csv").string()),
+                   m);
   write_file_atomically((tmp / "manifest.toml").string(), manifest_text(m));
   folder.commit();
   return dir.string();

@@ -2,7 +2,9 @@
 // A golden folder golden/<case-id>/ = manifest.toml + series.csv + metrics.csv (docs/model.md §11):
 // reading it, comparing a new run against it, and writing it (`ttdyn golden update`).
 //
-// Default tolerances written for a channel that has none yet (decided here, justified):
+// Default tolerances: what a channel of series.csv or a metric of metrics.csv is gated by when the
+// manifest does not list it, computed by the reader from the golden values as stored (decided here,
+// justified; tools/harness/golden/README.md says the same for reviewers):
 //   * the abscissa (first column, t[s]): max-abs 1e-6 × the sample interval + 1e-10 × max|t| —
 //     the time grid is n·Δt·decimation and must not move at all; the second term covers the
 //     %.10e rounding of the golden CSV (5e-11 relative) with a factor 2 of margin.
@@ -21,8 +23,8 @@
 //     steps. 1e-6 is four orders above both. A 1 % change of a stiffness or mass moves a natural
 //     frequency by ≈0.5 % and the response amplitude and phase by 1e-3…1e-2 relative, three to four
 //     orders above 1e-6, so the gate catches it. Cases with chaotic or strongly nonlinear response
-//     (flange contact, long random-track runs) may need a looser hand-edited tolerance or a
-//     correlation / band-db norm; the update keeps such edits.
+//     (flange contact, long random-track runs) may need a looser tolerance or a correlation /
+//     band-db norm: an override in the manifest, with its reason, which the update keeps.
 //   * scalar metrics: abs 1e-12 + rel 1e-6 × |golden|, for the same reasons — except a solver's
 //     leftover residual (a metric named "…residual"): abs max(1e-6, 10 × |golden|), rel 0. It is a
 //     convergence diagnostic whose bound the analytic tests assert (≤ 1e-6 of a weight), not a
@@ -46,6 +48,8 @@ inline constexpr double default_residual_abs = 1e-6;
 
 // The round-off floor of a channel unit (0 for units without one): see the defaults above.
 double round_off_floor(const std::string& unit);
+// Default tolerance of channel `index` of `series` (index 0: the abscissa), from its values.
+ChannelTolerance default_channel_tolerance(const system::ChannelTable& series, std::size_t index);
 // Default tolerance of a metric without one (see above).
 MetricTolerance default_metric_tolerance(const std::string& name, double golden_value);
 
@@ -54,13 +58,18 @@ struct GoldenFolder {
   GoldenManifest manifest;
   system::ChannelTable series;   // channels[0] is the abscissa
   system::ChannelTable metrics;  // one row
+  // What the gate checks, in series / metrics.csv order: every channel by its overrides in the
+  // manifest or else by its default, every metric likewise (set by read_golden).
+  std::vector<ChannelTolerance> channel_checks;
+  std::vector<MetricTolerance> metric_checks;
 };
 
 // Folder of a case inside a golden root: <root>/<case-id>.
 std::string golden_dir(const std::string& golden_root, const std::string& case_id);
 
-// Reads a golden folder; throws InputError (file:line: key) when it is missing or inconsistent
-// (a manifest channel that series.csv does not have, a metrics.csv with more than one row).
+// Reads a golden folder and works out its checks; throws InputError (file:line: key) when it is
+// missing or inconsistent (a manifest channel that series.csv does not have, a manifest metric
+// that metrics.csv does not have, a metrics.csv with more than one row).
 GoldenFolder read_golden(const std::string& dir);
 
 struct Comparison {
@@ -70,16 +79,28 @@ struct Comparison {
   std::size_t failures() const;
 };
 
-// Every (channel, norm) and metric of the manifest against the new run. A channel or metric the
-// new run lacks, a unit change, a length mismatch or a NaN is a failed check with its message.
+// The checks of a folder, one line each, saying which are defaults and why the others are not:
+// "channel <name> <norm> <tolerance> default" or "… override: <reason>", then "metric <name> abs
+// <a> rel <r> default|override: <reason>"; numbers in their shortest exact form.
+std::string checks_text(const GoldenFolder& golden);
+
+// Every check of the folder (channel_checks, metric_checks) against the new run. A channel or
+// metric the new run lacks, a unit change, a length mismatch or a NaN is a failed check with its
+// message.
 Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run);
 
 // The manifest `golden update` writes for `run`: provenance from run.info and the current date,
-// the tolerances of `previous` for every channel / metric that still exists (hand edits are kept),
-// the defaults above for the rest.
+// and the overrides of `previous` (with their reasons) for every channel / metric that still
+// exists — but not an override that now equals the default computed from `run`, which is dropped.
+// Nothing else: every other channel and metric is gated at its default.
 GoldenManifest make_manifest(const RunOutput& run, const GoldenManifest* previous);
+// Appends to `into` the overrides of `previous` that a folder of these series and metrics keeps
+// (the rule of make_manifest, with the defaults computed from `series` and `metrics`).
+void keep_overrides(const GoldenManifest& previous, const system::ChannelTable& series,
+                    const system::ChannelTable& metrics, GoldenManifest& into);
 
-// Writes <root>/<case-id>/ anew: the folder is assembled under a temporary name and swapped into
+// Writes <root>/<case-id>/ anew, keeping the overrides of the folder it replaces with the defaults
+// judged from the series as written to the CSV (as the reader computes them). The folder is assembled under a temporary name and swapped into
 // place as a whole (io/atomic_folder.hpp), so an interrupted or failed update (OutputError: full
 // disk, unwritable root) leaves either the old or the new folder, never a mix. Returns its path.
 std::string write_golden_folder(const RunOutput& run, const std::string& golden_root);

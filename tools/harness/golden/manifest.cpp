@@ -54,6 +54,17 @@ double number(const std::string& file, const toml::value& table, const std::stri
   bad(file, *v, prefix + key, "expected a number");
 }
 
+// An override's reason: a non-empty string (a tolerance nobody can explain is not kept).
+std::string reason(const std::string& file, const toml::value& table, const std::string& prefix) {
+  const std::string r = text(file, table, prefix, "reason", false);
+  if (!lookup(table, "reason"))
+    bad(file, table, prefix + "reason",
+        "missing: a listed tolerance overrides the default and must say why (reason = \"…\")");
+  if (r.find_first_not_of(" \t") == std::string::npos)
+    bad(file, *lookup(table, "reason"), prefix + "reason", "empty: say why the default does not do");
+  return r;
+}
+
 double non_negative(const std::string& file, const toml::value& table, const std::string& prefix,
                     const std::string& key, bool required, double fallback) {
   const double x = number(file, table, prefix, key, required, fallback);
@@ -153,10 +164,11 @@ std::vector<std::pair<double, double>> band_list(const std::string& file, const 
 }
 
 // One [[channel]] table (p: "channel[k]."); records the line of its name in m.key_lines.
-ChannelTolerance channel_tolerance(const std::string& file, const toml::value& c,
-                                   const std::string& p, GoldenManifest& m) {
-  only_keys(file, c, p, {"name", "norm", "tolerance", "significant", "bands"});
-  ChannelTolerance t;
+ChannelOverride channel_override(const std::string& file, const toml::value& c,
+                                 const std::string& p, GoldenManifest& m) {
+  only_keys(file, c, p, {"name", "norm", "tolerance", "significant", "bands", "reason"});
+  ChannelOverride o;
+  ChannelTolerance& t = o.tolerance;
   t.channel = text(file, c, p, "name", true);
   m.key_lines[p + "name"] = line_of(*lookup(c, "name"));
   const std::string norm = text(file, c, p, "norm", true);
@@ -164,38 +176,45 @@ ChannelTolerance channel_tolerance(const std::string& file, const toml::value& c
   if (!parsed) bad(file, *lookup(c, "norm"), p + "norm", "unknown norm '" + norm + "' (expected " +
                                                           norm_names() + ")");
   t.norm = *parsed;
-  t.tolerance = non_negative(file, c, p, "tolerance", true, 0.0);
+  t.tolerance = number(file, c, p, "tolerance", true, 0.0);
+  // 0 would demand bit-identity with a golden that the CSV has rounded to 11 digits.
+  if (!(t.tolerance > 0.0)) bad(file, *lookup(c, "tolerance"), p + "tolerance", "must be > 0");
   t.significant = number(file, c, p, "significant", false, 0.1);
   if (!(t.significant > 0.0 && t.significant <= 1.0))
     bad(file, *lookup(c, "significant"), p + "significant", "must be in (0, 1]");
   if (const toml::value* b = lookup(c, "bands")) t.bands = band_list(file, *b, p);
   if (t.norm == Norm::band_db && t.bands.empty())
     bad(file, c, p + "bands", "band-db needs bands = [[lo, hi], ...]");
-  return t;
+  o.reason = reason(file, c, p);
+  return o;
 }
 
 // One [[metric]] table (p: "metric[k]."); records the line of its name in m.key_lines and refuses
 // a name m already holds.
-MetricTolerance metric_tolerance(const std::string& file, const toml::value& c,
-                                 const std::string& p, GoldenManifest& m) {
-  only_keys(file, c, p, {"name", "abs", "rel"});
-  MetricTolerance t;
+MetricOverride metric_override(const std::string& file, const toml::value& c,
+                               const std::string& p, GoldenManifest& m) {
+  only_keys(file, c, p, {"name", "abs", "rel", "reason"});
+  MetricOverride o;
+  MetricTolerance& t = o.tolerance;
   t.name = text(file, c, p, "name", true);
   m.key_lines[p + "name"] = line_of(*lookup(c, "name"));
   t.abs = non_negative(file, c, p, "abs", false, 0.0);
   t.rel = non_negative(file, c, p, "rel", false, 0.0);
   if (!lookup(c, "abs") && !lookup(c, "rel"))
     bad(file, c, p + "abs", "a metric needs abs and/or rel");
-  if (m.metric_tolerance(t.name)) bad(file, c, p + "name", "duplicate metric '" + t.name + "'");
-  return t;
+  if (t.abs == 0.0 && t.rel == 0.0)
+    bad(file, c, p + "abs", "abs and rel are both 0: the tolerance must be > 0");
+  if (m.metric_override(t.name)) bad(file, c, p + "name", "duplicate metric '" + t.name + "'");
+  o.reason = reason(file, c, p);
+  return o;
 }
 
 }  // namespace
 
-std::vector<ChannelTolerance> GoldenManifest::channel_tolerances(const std::string& name) const {
-  std::vector<ChannelTolerance> out;
+std::vector<ChannelOverride> GoldenManifest::channel_overrides(const std::string& name) const {
+  std::vector<ChannelOverride> out;
   for (const auto& c : channels)
-    if (c.channel == name) out.push_back(c);
+    if (c.tolerance.channel == name) out.push_back(c);
   return out;
 }
 
@@ -204,9 +223,9 @@ std::string GoldenManifest::place(const std::string& key) const {
   return where(file, it == key_lines.end() ? 0 : it->second, key);
 }
 
-const MetricTolerance* GoldenManifest::metric_tolerance(const std::string& name) const {
+const MetricOverride* GoldenManifest::metric_override(const std::string& name) const {
   for (const auto& m : metrics)
-    if (m.name == name) return &m;
+    if (m.tolerance.name == name) return &m;
   return nullptr;
 }
 
@@ -227,10 +246,10 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
   m.info = golden_info(file, *g);
   std::size_t k = 0;
   for (const auto& c : array_of_tables(file, root, "channel"))
-    m.channels.push_back(channel_tolerance(file, c, fmt::format("channel[{}].", k++), m));
+    m.channels.push_back(channel_override(file, c, fmt::format("channel[{}].", k++), m));
   k = 0;
   for (const auto& c : array_of_tables(file, root, "metric"))
-    m.metrics.push_back(metric_tolerance(file, c, fmt::format("metric[{}].", k++), m));
+    m.metrics.push_back(metric_override(file, c, fmt::format("metric[{}].", k++), m));
   return m;
 }
 
@@ -245,9 +264,10 @@ GoldenManifest read_manifest(const std::string& path) {
 std::string manifest_text(const GoldenManifest& m) {
   const auto& i = m.info;
   std::string s;
-  s += "# Golden outputs of one verification case (docs/model.md §11). Written by `ttdyn golden update`;\n"
-       "# tolerances may be edited by hand and are kept by the next update for channels that\n"
-       "# still exist. Review changes to this folder like code.\n";
+  s += "# Golden outputs of one verification case (docs/model.md §11). Written by `ttdyn golden update`.\n"
+       "# Every channel and metric is gated at its default (tools/harness/golden/README.md) unless\n"
+       "# listed here with its reason; listed ones are kept by the next update while they exist.\n"
+       "# Review changes to this folder like code.\n";
   s += "[golden]\n";
   s += fmt::format("case = {}\n", quoted(i.case_id));
   s += fmt::format("case_path = {}\n", quoted(i.case_path));
@@ -262,7 +282,7 @@ std::string manifest_text(const GoldenManifest& m) {
   s += fmt::format("series_rate = {}  # rows per unit of the abscissa\n", real(i.series_rate));
   s += fmt::format("series_decimation = {}  # solver steps per row\n", i.series_decimation);
   if (!i.series_filter.empty()) s += fmt::format("series_filter = {}\n", quoted(i.series_filter));
-  for (const auto& c : m.channels) {
+  for (const auto& [c, why] : m.channels) {
     s += "\n[[channel]]\n";
     s += fmt::format("name = {}\n", quoted(c.channel));
     s += fmt::format("norm = {}\n", quoted(std::string(norm_name(c.norm))));
@@ -276,12 +296,14 @@ std::string manifest_text(const GoldenManifest& m) {
                          real(c.bands[b].second));
       s += "]\n";
     }
+    s += fmt::format("reason = {}\n", quoted(why));
   }
-  for (const auto& t : m.metrics) {
+  for (const auto& [t, why] : m.metrics) {
     s += "\n[[metric]]\n";
     s += fmt::format("name = {}\n", quoted(t.name));
     s += fmt::format("abs = {}\n", real(t.abs));
     s += fmt::format("rel = {}\n", real(t.rel));
+    s += fmt::format("reason = {}\n", quoted(why));
   }
   return s;
 }

@@ -1,6 +1,8 @@
 #pragma once
-// golden/<case-id>/manifest.toml: provenance of a golden folder and the tolerance of every
-// channel and metric it gates (docs/model.md §11). Example:
+// golden/<case-id>/manifest.toml: provenance of a golden folder and the tolerances that differ from
+// the documented defaults (golden_folder.hpp, tools/harness/golden/README.md), each with its reason;
+// every channel of series.csv and metric of metrics.csv the manifest does not list is gated at its
+// default (docs/model.md §11). Example:
 //
 //   [golden]
 //   case = "H0-quarter-car"
@@ -17,17 +19,19 @@
 //   series_decimation = 10       # solver steps per row
 //   series_filter = "anti-aliased: …"  # how the rows were taken from the steps (docs/model.md §17)
 //
-//   [[channel]]                  # one entry per (channel, norm); a channel may have several
-//   name = "body.z"
-//   norm = "rms-rel"             # max-abs | max-rel | rms | rms-rel | correlation | band-db
-//   tolerance = 1.0e-6
+//   [[channel]]                  # an override: replaces the channel's default; a channel may have
+//   name = "body.z"              # several entries (one per norm), together they replace it
+//   norm = "correlation"         # max-abs | max-rel | rms | rms-rel | correlation | band-db
+//   tolerance = 1.0e-4           # > 0
+//   reason = "…"                 # required: the physics or numerics that need it
 //   # significant = 0.1          # max-rel: fraction of the golden peak that is "significant"
 //   # bands = [[1.0, 2.0], [2.0, 4.0]]   # band-db: [lo, hi) in abscissa units
 //
-//   [[metric]]
-//   name = "body.z.amplitude"
-//   abs = 1.0e-12                # metric units
-//   rel = 1.0e-6
+//   [[metric]]                   # an override of a metric's default
+//   name = "static.car_relative_residual"
+//   abs = 1.0e-5                 # metric units
+//   rel = 0.0                    # abs and rel >= 0, not both 0
+//   reason = "…"
 #include <map>
 #include <string>
 #include <vector>
@@ -46,23 +50,35 @@ struct GoldenInfo {
   std::string series_filter;  // ChannelRecorder::describe; "" in manifests older than the filter
 };
 
+// A manifest entry: a tolerance other than the default, and why it is needed.
+struct ChannelOverride {
+  ChannelTolerance tolerance;
+  std::string reason;
+};
+struct MetricOverride {
+  MetricTolerance tolerance;
+  std::string reason;
+};
+
 struct GoldenManifest {
   GoldenInfo info;
-  std::vector<ChannelTolerance> channels;
-  std::vector<MetricTolerance> metrics;
+  std::vector<ChannelOverride> channels;
+  std::vector<MetricOverride> metrics;
   // Where each read key stood, for the checks made after reading (a channel the series lacks):
   // "channel[k].name", "metric[k].name", "golden.<key>" → line in `file`.
   std::string file;
   std::map<std::string, long> key_lines;
   // "file:line: key" of a read key ("file: key" when it was not in the file).
   std::string place(const std::string& key) const;
-  // Tolerances of one channel / metric (empty when the manifest does not gate it).
-  std::vector<ChannelTolerance> channel_tolerances(const std::string& name) const;
-  const MetricTolerance* metric_tolerance(const std::string& name) const;
+  // The overrides of one channel / metric (empty, nullptr: it is gated at its default).
+  std::vector<ChannelOverride> channel_overrides(const std::string& name) const;
+  const MetricOverride* metric_override(const std::string& name) const;
 };
 
 // Reads and validates a manifest. Throws InputError naming file:line and the key on an unknown
-// key, a wrong type, an unknown norm, a negative tolerance, or a band-db entry without bands.
+// key, a wrong type, an unknown norm, a tolerance that is not > 0, an entry without a reason, a
+// duplicate metric, or a band-db entry without bands. Whether the named channels and metrics exist
+// is checked against the series by read_golden.
 GoldenManifest read_manifest(const std::string& path);
 GoldenManifest parse_manifest(const std::string& text, const std::string& name);
 

@@ -1,5 +1,6 @@
-// Golden folder: manifest round trip and validation, `golden update` defaults and kept hand
-// edits, and the whole-run comparison (missing channel, unit change, the gate on a 1 % change).
+// Golden folder: manifest round trip and validation, the default tolerances and the overrides
+// `golden update` keeps, and the whole-run comparison (missing channel, unit change, the gate on a
+// 1 % change).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -51,10 +52,42 @@ RunOutput synthetic_run(double gain = 1.0) {
   return r;
 }
 
+// Overrides built member by member: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on
+// the nested brace-initialised temporaries.
+ChannelOverride channel_override(const std::string& name, Norm norm, double tolerance,
+                                 const std::string& why,
+                                 std::vector<std::pair<double, double>> bands = {},
+                                 double significant = 0.1) {
+  ChannelOverride o;
+  o.tolerance.channel = name;
+  o.tolerance.norm = norm;
+  o.tolerance.tolerance = tolerance;
+  o.tolerance.significant = significant;
+  o.tolerance.bands = std::move(bands);
+  o.reason = why;
+  return o;
+}
+
+MetricOverride metric_override(const std::string& name, double abs, double rel,
+                               const std::string& why) {
+  MetricOverride o;
+  o.tolerance.name = name;
+  o.tolerance.abs = abs;
+  o.tolerance.rel = rel;
+  o.reason = why;
+  return o;
+}
+
 TEST(Manifest, RoundTripIsExact) {
   GoldenManifest m = make_manifest(synthetic_run(), nullptr);
-  m.channels.push_back({"body.z", Norm::max_rel, 1.0 / 3.0, 0.2, {}});
-  m.channels.push_back({"wheel.z", Norm::band_db, 0.5, 0.1, {{1.0, 2.5}, {2.5, 1e3}}});
+  EXPECT_TRUE(m.channels.empty());  // a new folder: every channel and metric at its default
+  EXPECT_TRUE(m.metrics.empty());
+  m.channels.push_back(
+      channel_override("body.z", Norm::max_rel, 1.0 / 3.0, "a \"quoted\" why", {}, 0.2));
+  m.channels.push_back(
+      channel_override("wheel.z", Norm::band_db, 0.5, "bands", {{1.0, 2.5}, {2.5, 1e3}}));
+  m.metrics.push_back(metric_override("body.z.amplitude", 1e-9, 0.0, "why"));
+  m.metrics.push_back(metric_override("wheel.P.max", 0.0, 1e-4, "why not"));
   m.info.case_id = "quote\"and\\back";
   const GoldenManifest back = parse_manifest(manifest_text(m), "round-trip.toml");
   EXPECT_EQ(back.info.case_id, m.info.case_id);
@@ -66,29 +99,34 @@ TEST(Manifest, RoundTripIsExact) {
   EXPECT_NEAR(back.info.series_rate, 1000.0, 1e-9);
   ASSERT_EQ(back.channels.size(), m.channels.size());
   for (std::size_t i = 0; i < m.channels.size(); ++i) {
-    EXPECT_EQ(back.channels[i].channel, m.channels[i].channel);
-    EXPECT_EQ(back.channels[i].norm, m.channels[i].norm);
-    EXPECT_EQ(back.channels[i].tolerance, m.channels[i].tolerance);
-    EXPECT_EQ(back.channels[i].significant, m.channels[i].significant);
-    EXPECT_EQ(back.channels[i].bands, m.channels[i].bands);
+    const ChannelTolerance &b = back.channels[i].tolerance, &o = m.channels[i].tolerance;
+    EXPECT_EQ(b.channel, o.channel);
+    EXPECT_EQ(b.norm, o.norm);
+    EXPECT_EQ(b.tolerance, o.tolerance);
+    EXPECT_EQ(b.significant, o.significant);
+    EXPECT_EQ(b.bands, o.bands);
+    EXPECT_EQ(back.channels[i].reason, m.channels[i].reason);
   }
   ASSERT_EQ(back.metrics.size(), 2u);
-  EXPECT_EQ(back.metrics[1].name, "wheel.P.max");
-  EXPECT_EQ(back.metrics[1].rel, default_metric_rel);
+  EXPECT_EQ(back.metrics[1].tolerance.name, "wheel.P.max");
+  EXPECT_EQ(back.metrics[1].tolerance.abs, 0.0);
+  EXPECT_EQ(back.metrics[1].tolerance.rel, 1e-4);
+  EXPECT_EQ(back.metrics[1].reason, "why not");
 }
 
 TEST(Manifest, DefaultsFollowTheDocumentedRule) {
-  const GoldenManifest m = make_manifest(synthetic_run(), nullptr);
-  ASSERT_EQ(m.channels.size(), 4u);
-  EXPECT_EQ(m.channels[0].channel, "t");
-  EXPECT_EQ(m.channels[0].norm, Norm::max_abs);
+  const ttdyn::system::ChannelTable& series = synthetic_run().series;
+  const ChannelTolerance t = default_channel_tolerance(series, 0);
+  EXPECT_EQ(t.channel, "t");
+  EXPECT_EQ(t.norm, Norm::max_abs);
   // 1e-6 of the 1 ms interval + 1e-10 of the 0.5 s span (CSV rounding)
-  EXPECT_NEAR(m.channels[0].tolerance, 1e-6 * 1e-3 + 1e-10 * 0.5, 1e-18);
-  EXPECT_EQ(m.channels[1].norm, Norm::rms_rel);
-  EXPECT_EQ(m.channels[1].tolerance, 1e-6);
-  EXPECT_EQ(m.channels[3].channel, "wheel.y");  // identically zero → max-abs 1e-12
-  EXPECT_EQ(m.channels[3].norm, Norm::max_abs);
-  EXPECT_EQ(m.channels[3].tolerance, 1e-12);
+  EXPECT_NEAR(t.tolerance, 1e-6 * 1e-3 + 1e-10 * 0.5, 1e-18);
+  EXPECT_EQ(default_channel_tolerance(series, 1).norm, Norm::rms_rel);
+  EXPECT_EQ(default_channel_tolerance(series, 1).tolerance, 1e-6);
+  const ChannelTolerance zero = default_channel_tolerance(series, 3);
+  EXPECT_EQ(zero.channel, "wheel.y");  // identically zero → max-abs 1e-12
+  EXPECT_EQ(zero.norm, Norm::max_abs);
+  EXPECT_EQ(zero.tolerance, 1e-12);
 }
 
 TEST(Manifest, RoundOffChannelsAndSolverResidualsGetAbsoluteDefaults) {
@@ -101,22 +139,21 @@ TEST(Manifest, RoundOffChannelsAndSolverResidualsGetAbsoluteDefaults) {
   }
   r.series.channels.push_back(noise);
   r.series.channels.push_back(acc);
-  add_metric(r.metrics, "static.car_relative_residual", "1", 4.6e-8);
-  add_metric(r.metrics, "static.track_relative_residual", "1", 3e-6);
-  const GoldenManifest m = make_manifest(r, nullptr);
-  ASSERT_EQ(m.channels.size(), 6u);
-  EXPECT_EQ(m.channels[1].norm, Norm::rms_rel);  // a physical channel (2 mm) keeps rms-rel
-  EXPECT_EQ(m.channels[4].channel, "body.y");
-  EXPECT_EQ(m.channels[4].norm, Norm::max_abs);
-  EXPECT_EQ(m.channels[4].tolerance, 1e-9);
-  EXPECT_EQ(m.channels[5].norm, Norm::max_abs);
-  EXPECT_EQ(m.channels[5].tolerance, 1e-5);
-  ASSERT_EQ(m.metrics.size(), 4u);
-  EXPECT_EQ(m.metrics[0].abs, default_metric_abs);  // an ordinary metric
-  EXPECT_EQ(m.metrics[2].abs, 1e-6);                // residual: the bound, at least
-  EXPECT_EQ(m.metrics[2].rel, 0.0);
-  EXPECT_DOUBLE_EQ(m.metrics[3].abs, 3e-5);         // 10 × a larger residual
-  EXPECT_EQ(round_off_floor("-"), 0.0);              // no floor for dimensionless channels
+  const ChannelTolerance physical = default_channel_tolerance(r.series, 1);
+  EXPECT_EQ(physical.norm, Norm::rms_rel);  // a physical channel (2 mm) keeps rms-rel
+  const ChannelTolerance y = default_channel_tolerance(r.series, 4);
+  EXPECT_EQ(y.channel, "body.y");
+  EXPECT_EQ(y.norm, Norm::max_abs);
+  EXPECT_EQ(y.tolerance, 1e-9);
+  EXPECT_EQ(default_channel_tolerance(r.series, 5).norm, Norm::max_abs);
+  EXPECT_EQ(default_channel_tolerance(r.series, 5).tolerance, 1e-5);
+  // An ordinary metric; a residual: the bound, at least; 10 × a larger residual.
+  EXPECT_EQ(default_metric_tolerance("wheel.P.max", 7.1e4).abs, default_metric_abs);
+  EXPECT_EQ(default_metric_tolerance("wheel.P.max", 7.1e4).rel, default_metric_rel);
+  EXPECT_EQ(default_metric_tolerance("static.car_relative_residual", 4.6e-8).abs, 1e-6);
+  EXPECT_EQ(default_metric_tolerance("static.car_relative_residual", 4.6e-8).rel, 0.0);
+  EXPECT_DOUBLE_EQ(default_metric_tolerance("static.track_relative_residual", 3e-6).abs, 3e-5);
+  EXPECT_EQ(round_off_floor("-"), 0.0);  // no floor for dimensionless channels
 }
 
 void expect_input_error(const std::string& text, const std::string& what) {
@@ -133,7 +170,18 @@ TEST(Manifest, BadManifestsAreRefusedWithFileLineAndKey) {
   expect_input_error(head + "\n[[channel]]\nname = \"z\"\nnorm = \"l2\"\ntolerance = 1.0\n",
                      "bad.toml:8: channel[0].norm: unknown norm 'l2'");
   expect_input_error(head + "\n[[channel]]\nname = \"z\"\nnorm = \"rms\"\ntolerance = -1.0\n",
-                     "channel[0].tolerance: must be >= 0");
+                     "bad.toml:9: channel[0].tolerance: must be > 0");
+  expect_input_error(head + "\n[[channel]]\nname = \"z\"\nnorm = \"rms\"\ntolerance = 0\n",
+                     "bad.toml:9: channel[0].tolerance: must be > 0");
+  expect_input_error(head + "\n[[channel]]\nname = \"z\"\nnorm = \"rms\"\ntolerance = 1.0\n",
+                     "bad.toml:6: channel[0].reason: missing: a listed tolerance overrides");
+  expect_input_error(head + "\n[[channel]]\nname = \"z\"\nnorm = \"rms\"\ntolerance = 1.0\n"
+                            "reason = \" \"\n",
+                     "bad.toml:10: channel[0].reason: empty");
+  expect_input_error(head + "\n[[metric]]\nname = \"m\"\nabs = 1e-6\n",
+                     "bad.toml:6: metric[0].reason: missing");
+  expect_input_error(head + "\n[[metric]]\nname = \"m\"\nabs = 0.0\nrel = 0.0\nreason = \"r\"\n",
+                     "metric[0].abs: abs and rel are both 0");
   expect_input_error(head + "\n[[channel]]\nname = \"z\"\nnorm = \"rms\"\ntolerance = 1.0\n"
                             "tolerence = 2.0\n",
                      "bad.toml:10: channel[0].tolerence: unknown key");
@@ -146,7 +194,7 @@ TEST(Manifest, BadManifestsAreRefusedWithFileLineAndKey) {
   expect_input_error(head + "\n[[metric]]\nname = \"m\"\n", "metric[0].abs: a metric needs");
 }
 
-TEST(GoldenFolder, UpdateWritesAFolderThatComparesEqualAndKeepsHandEdits) {
+TEST(GoldenFolder, UpdateWritesAFolderThatComparesEqualAndKeepsOverrides) {
   const fs::path root = golden_scratch("update");
   const RunOutput run = synthetic_run();
   const std::string dir = write_golden_folder(run, root.string());
@@ -155,32 +203,50 @@ TEST(GoldenFolder, UpdateWritesAFolderThatComparesEqualAndKeepsHandEdits) {
     EXPECT_TRUE(fs::exists(fs::path(dir) / f)) << f;
 
   GoldenFolder g = read_golden(dir);
+  EXPECT_TRUE(g.manifest.channels.empty());  // nothing but defaults
+  EXPECT_TRUE(g.manifest.metrics.empty());
   const Comparison same = compare_with_golden(g, run);
   // 4 channels + 2 metrics; the %.10e round trip (≤ 5e-11 relative) is far inside 1e-6.
   EXPECT_EQ(same.checks.size(), 6u);
   EXPECT_TRUE(same.passed());
   for (const auto& c : same.checks) EXPECT_TRUE(c.pass) << c.message;
 
-  // Hand-edit the body tolerance and add a correlation check; drop a channel from the next run.
+  // Overrides: body.z loosened and with a second norm, wheel.z "overridden" by its own default,
+  // a channel the next run will not have, a metric loosened and one set to its default.
   GoldenManifest edited = g.manifest;
-  edited.channels[1].tolerance = 5e-3;
-  edited.channels.push_back({"body.z", Norm::correlation, 1e-5, 0.1, {}});
-  edited.channels.push_back({"gone.channel", Norm::rms, 1.0, 0.1, {}});
-  edited.metrics[0].rel = 1e-3;
+  edited.channels.push_back(channel_override("body.z", Norm::rms_rel, 5e-3, "loose"));
+  edited.channels.push_back(channel_override("body.z", Norm::correlation, 1e-5, "shape"));
+  edited.channels.push_back(channel_override("wheel.z", Norm::rms_rel, default_rms_rel, "same"));
+  edited.channels.push_back(channel_override("wheel.y", Norm::max_abs, 1e-6, "gone next run"));
+  edited.metrics.push_back(metric_override("body.z.amplitude", 1e-12, 1e-3, "amplitude"));
+  edited.metrics.push_back(
+      metric_override("wheel.P.max", default_metric_abs, default_metric_rel, "same"));
   write_file_atomically(dir + "/manifest.toml", manifest_text(edited));
 
   RunOutput next = run;
   next.series.channels.pop_back();  // wheel.y no longer recorded
   write_golden_folder(next, root.string());
   const GoldenManifest kept = read_manifest(dir + "/manifest.toml");
-  const auto body = kept.channel_tolerances("body.z");
+  const auto body = kept.channel_overrides("body.z");
   ASSERT_EQ(body.size(), 2u);
-  EXPECT_EQ(body[0].tolerance, 5e-3);
-  EXPECT_EQ(body[1].norm, Norm::correlation);
-  EXPECT_TRUE(kept.channel_tolerances("wheel.y").empty());
-  EXPECT_TRUE(kept.channel_tolerances("gone.channel").empty());
-  EXPECT_EQ(kept.metric_tolerance("body.z.amplitude")->rel, 1e-3);
-  EXPECT_EQ(kept.metric_tolerance("wheel.P.max")->rel, default_metric_rel);
+  EXPECT_EQ(body[0].tolerance.tolerance, 5e-3);
+  EXPECT_EQ(body[0].reason, "loose");
+  EXPECT_EQ(body[1].tolerance.norm, Norm::correlation);
+  EXPECT_EQ(body[1].reason, "shape");
+  EXPECT_TRUE(kept.channel_overrides("wheel.z").empty());  // equal to the default: dropped
+  EXPECT_TRUE(kept.channel_overrides("wheel.y").empty());  // its channel is gone
+  EXPECT_EQ(kept.channels.size(), 2u);
+  ASSERT_NE(kept.metric_override("body.z.amplitude"), nullptr);
+  EXPECT_EQ(kept.metric_override("body.z.amplitude")->tolerance.rel, 1e-3);
+  EXPECT_EQ(kept.metric_override("body.z.amplitude")->reason, "amplitude");
+  EXPECT_EQ(kept.metric_override("wheel.P.max"), nullptr);
+  // The folder gates what it says: body.z by its two overrides, the rest at their defaults.
+  const GoldenFolder h = read_golden(dir);
+  ASSERT_EQ(h.channel_checks.size(), 4u);  // t, body.z twice, wheel.z
+  EXPECT_EQ(h.channel_checks[1].tolerance, 5e-3);
+  EXPECT_EQ(h.channel_checks[2].norm, Norm::correlation);
+  EXPECT_EQ(h.channel_checks[3].tolerance, default_rms_rel);
+  EXPECT_EQ(h.metric_checks[1].rel, default_metric_rel);
   // No temporary or old folder is left behind.
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(root)) { (void)e; ++entries; }

@@ -189,8 +189,12 @@ TEST(GoldenChannelNames, HostileNamesInAGoldenFolderAreRefused) {
     for (const auto& e : fs::directory_iterator(src)) fs::copy_file(e.path(), dir / e.path().filename());
     const fs::path file = dir / (where == "series" ? "series.csv" : "manifest.toml");
     std::string text = hostile_read_text(file);
-    const std::string from = where == "series" ? "body.az[" : "name = \"body.az\"";
-    const std::string to = where == "series" ? "body.az`touch pwned`[" : "name = \"../../x\"";
+    // The H0 manifest lists no override: one is written in place of its first comment line.
+    const std::string from = where == "series" ? "body.az[" : "# Golden outputs";
+    const std::string to = where == "series"
+                               ? "body.az`touch pwned`["
+                               : "channel = [{name = \"../../x\", norm = \"rms\", tolerance = 1.0, "
+                                 "reason = \"r\"}] #";
     const auto at = text.find(from);
     ASSERT_NE(at, std::string::npos);
     text.replace(at, from.size(), to);
