@@ -119,6 +119,8 @@ class FlexibleTrack final : public TrackModel {
   template <int NS>
   void sleeper_forces(const MovingWindow::Geometry& g, const ConstVecRef& x, const ConstVecRef& v,
                       VecRef f);
+  // The static solve's steps (flexible_track_static.cpp): K·p by a force evaluation, and the
+  // block preconditioner.
   void apply_stiffness(double t, const Vec& p, Vec& out);
   void apply_preconditioner(const Vec& r, Vec& z) const;
   void build_preconditioner();
