@@ -55,9 +55,10 @@ void WheelRailPair::evaluate(const WheelOnRailKinematics& k, WheelRailContactRes
   // Everything below is in the side-local frame (mirror y for the left wheel): lateral
   // displacements, rolls, yaws and their rates change sign; vertical ones and Ω do not.
   const double m = geometry_.side() == Side::right ? 1.0 : -1.0;
-  const LocalPose pose{{m * k.y, k.z, m * k.roll, m * k.yaw},
-                       {m * (k.rail_y + k.irregularity_y), k.rail_z + k.irregularity_z,
-                        m * k.rail_roll}};
+  const kinematics::Pose& w = k.wheelset.pose;
+  const LocalPose pose{{m * w.y, w.z, m * w.roll, m * w.yaw},
+                       {m * (k.rail.pose.y + k.irregularity.pose.y),
+                        k.rail.pose.z + k.irregularity.pose.z, m * k.rail.pose.roll}};
   ContactGeometry& g = out.geometry;
   geometry_.evaluate_local(pose, g);
   if (!g.found) return;
@@ -278,19 +279,18 @@ void WheelRailPair::resolve(const WheelOnRailKinematics& k, const LocalPose& pos
   const Vec3 r = point - centre;
   const Vec3 axle{-spsi * cphi, cpsi * cphi, sphi};
   const Vec3 w_frame{m * k.frame_roll_rate, 0.0, m * k.frame_yaw_rate};
-  const Vec3 w_wheel =
-      w_frame + Vec3{m * k.roll_rate, 0.0, m * k.yaw_rate} - k.rolling_speed * axle;
+  const kinematics::Rate& wr = k.wheelset.rate;
+  const Vec3 w_wheel = w_frame + Vec3{m * wr.roll, 0.0, m * wr.yaw} - k.rolling_speed * axle;
   // Wheel material at the contact: frame origin speed v, the frame's rotation carrying the axle
   // centre, the centre's velocity in the frame, and the wheelset's absolute rotation.
-  const Vec3 v_wheel = Vec3{k.speed, m * k.y_dot, k.z_dot} + cross(w_frame, centre) +
-                       cross(w_wheel, r);
+  const Vec3 v_wheel = Vec3{k.speed, m * wr.y, wr.z} + cross(w_frame, centre) + cross(w_wheel, r);
   // Rail material at the contact: its translation (vibration + irregularity rate) and its roll
   // about the torsion centre.
   const Vec3 torsion_centre{0.0, geometry_.rail_origin_y() + pose.rail.y,
                             pose.rail.z + geometry_.torsion_centre_z()};
-  const Vec3 w_rail{m * k.rail_roll_rate, 0.0, 0.0};
-  const Vec3 v_rail = Vec3{0.0, m * (k.rail_y_dot + k.irregularity_y_dot),
-                           k.rail_z_dot + k.irregularity_z_dot} +
+  const Vec3 w_rail{m * k.rail.rate.roll, 0.0, 0.0};
+  const Vec3 v_rail = Vec3{0.0, m * (k.rail.rate.y + k.irregularity.rate.y),
+                           k.rail.rate.z + k.irregularity.rate.z} +
                       cross(w_rail, point - torsion_centre);
   const Vec3 dv = v_wheel - v_rail;
   const double cd = std::cos(g.contact_angle), sd = std::sin(g.contact_angle);

@@ -35,6 +35,7 @@
 #include "model/contact/contact_geometry.hpp"
 #include "model/contact/creep.hpp"
 #include "model/contact/hertz.hpp"
+#include "model/kinematics/motion.hpp"
 
 namespace ttdyn::contact {
 
@@ -62,16 +63,15 @@ struct ContactMaterial {
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
+// Motions in the vocabulary of model/kinematics/motion.hpp: the wheelset's y, z, roll, yaw (its x
+// is not used), the rail's y, z, roll, the irregularity's y, z.
 struct WheelOnRailKinematics {
-  double y = 0, z = 0, roll = 0, yaw = 0;                  // wheelset [m, rad]
-  double y_dot = 0, z_dot = 0, roll_rate = 0, yaw_rate = 0;  // [m/s, rad/s]
-  double rolling_speed = 0;                                // Ω [rad/s]
-  double speed = 0;                                        // v [m/s]
-  double frame_yaw_rate = 0, frame_roll_rate = 0;          // [rad/s]
-  double rail_y = 0, rail_z = 0, rail_roll = 0;            // [m, rad]
-  double rail_y_dot = 0, rail_z_dot = 0, rail_roll_rate = 0;
-  double irregularity_y = 0, irregularity_z = 0;           // [m]
-  double irregularity_y_dot = 0, irregularity_z_dot = 0;   // [m/s]
+  kinematics::Motion wheelset;
+  double rolling_speed = 0;                        // Ω [rad/s]
+  double speed = 0;                                // v [m/s]
+  double frame_yaw_rate = 0, frame_roll_rate = 0;  // [rad/s]
+  kinematics::Motion rail;
+  kinematics::Motion irregularity;
 };
 
 // One contact patch: a penetrating local minimum of the wheel–rail distance with its own Hertz

@@ -16,10 +16,10 @@ Eigen::Vector3d load_on_rail(const RailLoad& L) {
   return Eigen::Vector3d(L.force[1], L.force[2], L.torsion_moment);
 }
 
-// The q or q̇ entry i of a RailAtWheel (0: y, 1: z, 2: roll).
-double& entry(RailAtWheel& r, int i, bool rate) {
-  if (rate) return i == 0 ? r.y_dot : i == 1 ? r.z_dot : r.roll_rate;
-  return i == 0 ? r.y : i == 1 ? r.z : r.roll;
+// The q or q̇ entry i of a rail's motion (0: y, 1: z, 2: roll).
+double& entry(kinematics::Motion& r, int i, bool rate) {
+  if (rate) return i == 0 ? r.rate.y : i == 1 ? r.rate.z : r.rate.roll;
+  return i == 0 ? r.pose.y : i == 1 ? r.pose.z : r.pose.roll;
 }
 
 }  // namespace
@@ -27,7 +27,7 @@ double& entry(RailAtWheel& r, int i, bool rate) {
 ContactOnRail linearise_contact_on_rail(ProfileWheelsetContact& contact, double t,
                                         const vehicle::WheelsetMotion& m, int side) {
   const int w = m.index;
-  const RailAtWheel base = contact.rail_motion(w, side);
+  const kinematics::Motion base = contact.rail_motion(w, side);
   vehicle::WheelsetContactForces out;
   ContactOnRail c;
   for (bool rate : {false, true}) {
@@ -35,7 +35,7 @@ ContactOnRail linearise_contact_on_rail(ProfileWheelsetContact& contact, double 
     for (int i = 0; i < 3; ++i) {
       Eigen::Vector3d f[2];
       for (int k = 0; k < 2; ++k) {
-        RailAtWheel r = base;
+        kinematics::Motion r = base;
         entry(r, i, rate) += k == 0 ? h : -h;
         contact.set_rail_motion(w, side, r);
         contact.evaluate(t, m, out);

@@ -15,7 +15,7 @@
 namespace ttdyn::system {
 
 // K = −∂F/∂q, C = −∂F/∂q̇ with F = (F_y, F_z, M_x) the load on the rail (track axes, moment about
-// the torsion centre) and q = (y, z, φ) the rail's motion at the wheel (RailAtWheel).
+// the torsion centre) and q = (y, z, φ) the rail's motion at the wheel (kinematics::Motion).
 struct ContactOnRail {
   Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();  // N/m, N, N·m/rad …
   Eigen::Matrix3d damping = Eigen::Matrix3d::Zero();    // N·s/m …

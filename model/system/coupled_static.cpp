@@ -32,7 +32,7 @@ class CoupledStaticSolver {
   bool irregular_start(int c) const;
   void rails_from_track() { s_.push_rails(x_.tail(s_.nt_), Vec::Zero(s_.nt_)); }
   vehicle::StaticResult car_alone(int c, const Vec& start, double bound);
-  void heave_cars_with_rails(const std::vector<std::array<track::RailMotion, 2>>& before);
+  void heave_cars_with_rails(const std::vector<std::array<kinematics::Motion, 2>>& before);
   std::vector<vehicle::BodyResidual> train_residual();  // on the current rails, at x_
   double wheel_load_change();                            // since the last call, of P0
   void fill_result();
@@ -144,12 +144,12 @@ double CoupledStaticSolver::wheel_load_change() {
 }
 
 void CoupledStaticSolver::heave_cars_with_rails(
-    const std::vector<std::array<track::RailMotion, 2>>& before) {
+    const std::vector<std::array<kinematics::Motion, 2>>& before) {
   for (int c = 0; c < train_.cars(); ++c) {
     double dz = 0.0;
     for (int k = 0; k < 4; ++k)
       for (int side = 0; side < 2; ++side)
-        dz += (s_.rails_[4 * c + k][side].z - before[4 * c + k][side].z) / 8.0;
+        dz += (s_.rails_[4 * c + k][side].pose.z - before[4 * c + k][side].pose.z) / 8.0;
     for (int b = 0; b < vehicle::Car::kBodies; ++b)
       x_[train_.offset(c) + vehicle::Car::dof(b, vehicle::kZ)] += dz;
   }
@@ -171,8 +171,8 @@ void CoupledStaticSolver::settle_on_track() {
         const auto& a = s_.rails_[w][side];
         const auto& b = before[w][side];
         r_.last_deflection_change =  // roll weighted by a 0.1 m lever
-            std::max({r_.last_deflection_change, std::abs(a.z - b.z), std::abs(a.y - b.y),
-                      0.1 * std::abs(a.phi - b.phi)});
+            std::max({r_.last_deflection_change, std::abs(a.pose.z - b.pose.z),
+                      std::abs(a.pose.y - b.pose.y), 0.1 * std::abs(a.pose.roll - b.pose.roll)});
       }
     heave_cars_with_rails(before);
     settle_train("step 4 (the train on the deflected rails)");

@@ -42,9 +42,9 @@ void CoupledTrainTrack::push_rails(const Eigen::Ref<const Vec>& xt,
   const int n = wheelsets();
   for (int w = 0; w < n; ++w)
     for (int s = 0; s < 2; ++s) {
-      const track::RailMotion m = track_.rail_motion(point_of(w, s), xt, vt);
+      const kinematics::Motion m = track_.rail_motion(point_of(w, s), xt, vt);
       rails_[w][s] = m;
-      contact_.set_rail_motion(w, s, RailAtWheel{m.y, m.z, m.phi, m.ydot, m.zdot, m.phidot});
+      contact_.set_rail_motion(w, s, m);
     }
 }
 

@@ -89,7 +89,7 @@ class CoupledTrainTrack {
 
   // Window coordinate of wheelset w (0-based over the train: car c's wheelset k is 4c + k).
   double load_point(int wheelset) const { return xi_[wheelset]; }
-  const track::RailMotion& rail_at_wheel(int wheelset, int side) const {
+  const kinematics::Motion& rail_at_wheel(int wheelset, int side) const {
     return rails_[wheelset][side];
   }
   Train& train() { return train_; }
@@ -110,7 +110,7 @@ class CoupledTrainTrack {
   track::TrackModel& track_;
   Eigen::Index nc_ = 0, nt_ = 0;
   std::vector<double> xi_;
-  std::vector<std::array<track::RailMotion, 2>> rails_;
+  std::vector<std::array<kinematics::Motion, 2>> rails_;
 };
 
 }  // namespace ttdyn::system

@@ -24,7 +24,7 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
   // zero converges to round-off.
   vehicle::WheelsetMotion m;
   m.speed = 1.0;
-  const std::array<RailAtWheel, 2> still{};
+  const std::array<kinematics::Motion, 2> still{};
   std::array<contact::WheelRailContactResult, 2> res;
   auto load = [&](double z) {
     evaluate_sides(m, z, 0.0, res, still);
@@ -83,7 +83,7 @@ void ProfileWheelsetContact::reset_conformal_clamps() {
 void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, double z,
                                             double frame_roll_rate,
                                             std::array<contact::WheelRailContactResult, 2>& res,
-                                            const std::array<RailAtWheel, 2>& rails) const {
+                                            const std::array<kinematics::Motion, 2>& rails) const {
   excitation::WheelsetIrregularity irr = irr_.at(m.s);
   if (irr_scale_ != 1.0 || irr_lateral_scale_ != 1.0)  // exactly as given otherwise
     for (auto* r : {&irr.left, &irr.right}) {
@@ -93,17 +93,11 @@ void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, do
       r->d_lateral_ds *= irr_lateral_scale_;
     }
   for (int side = 0; side < 2; ++side) {
-    const auto& r = rails[side];
     const auto& e = side == 0 ? irr.left : irr.right;
     contact::WheelOnRailKinematics k;
-    k.y = m.y;
-    k.z = z;
-    k.roll = m.roll;
-    k.yaw = m.yaw;
-    k.y_dot = m.dy;
-    k.z_dot = m.dz;
-    k.roll_rate = m.droll;
-    k.yaw_rate = m.dyaw;
+    k.wheelset.pose = m.pose;
+    k.wheelset.pose.z = z;
+    k.wheelset.rate = m.rate;
     // Vehicle: ω_y = −v/r0 + perturbation; contact: axle angular velocity −Ω along +y.
     k.rolling_speed = m.speed / rolling_radius_ - m.spin_rate_perturbation;
     // The axle centre's forward speed: the frame's v plus the wheelset's own ẋ in the frame, so
@@ -111,19 +105,14 @@ void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, do
     // spin adds I_y/r² to the longitudinal mass). The contact divides the creepages by this same
     // speed: Kalker's creepages are relative to the rolling speed; the difference from v is
     // second order (ẋ/v times the creepage).
-    k.speed = m.speed + m.dx;
+    k.speed = m.speed + m.rate.x;
     k.frame_yaw_rate = m.speed * m.curvature;
     k.frame_roll_rate = frame_roll_rate;
-    k.rail_y = r.y;
-    k.rail_z = r.z;
-    k.rail_roll = r.roll;
-    k.rail_y_dot = r.y_dot;
-    k.rail_z_dot = r.z_dot;
-    k.rail_roll_rate = r.roll_rate;
-    k.irregularity_y = e.lateral;
-    k.irregularity_z = e.vertical;
-    k.irregularity_y_dot = m.speed * e.d_lateral_ds;
-    k.irregularity_z_dot = m.speed * e.d_vertical_ds;
+    k.rail = rails[side];
+    k.irregularity.pose.y = e.lateral;
+    k.irregularity.pose.z = e.vertical;
+    k.irregularity.rate.y = m.speed * e.d_lateral_ds;
+    k.irregularity.rate.z = m.speed * e.d_vertical_ds;
     (side == 0 ? left_ : right_).evaluate(k, res[side]);
   }
 }
@@ -133,7 +122,7 @@ void ProfileWheelsetContact::evaluate(double t, const vehicle::WheelsetMotion& m
   const auto w = static_cast<std::size_t>(m.index);
   auto& res = results_.at(w);
   const double frame_roll_rate = m.speed * line_.at(m.s).dcant_ds;
-  evaluate_sides(m, m.z + z0_, frame_roll_rate, res, rails_[w]);
+  evaluate_sides(m, m.pose.z + z0_, frame_roll_rate, res, rails_[w]);
   out.force = {0.0, 0.0, 0.0};
   out.moment = {0.0, 0.0, 0.0};
   for (int side = 0; side < 2; ++side) {

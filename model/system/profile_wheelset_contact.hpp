@@ -17,15 +17,11 @@
 
 #include "model/contact/wheel_rail_pair.hpp"
 #include "model/excitation/irregularity.hpp"
+#include "model/kinematics/motion.hpp"
 #include "model/line/alignment.hpp"
 #include "model/vehicle/wheelset_contact.hpp"
 
 namespace ttdyn::system {
-
-// Rail state at one wheel (track frame; y right, z down; roll about the torsion centre).
-struct RailAtWheel {
-  double y = 0, z = 0, roll = 0, y_dot = 0, z_dot = 0, roll_rate = 0;
-};
 
 // Load of one wheel on its rail (track frame), for the track model.
 struct RailLoad {
@@ -55,8 +51,8 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
                 vehicle::WheelsetContactForces& out) override;
   double vertical_stiffness_bound() const override { return stiffness_bound_; }
 
-  void set_rail_motion(int wheelset, int side, const RailAtWheel& r) { rails_[wheelset][side] = r; }
-  const RailAtWheel& rail_motion(int wheelset, int side) const { return rails_[wheelset][side]; }
+  void set_rail_motion(int wheelset, int side, const kinematics::Motion& r) { rails_[wheelset][side] = r; }
+  const kinematics::Motion& rail_motion(int wheelset, int side) const { return rails_[wheelset][side]; }
   const RailLoad& rail_load(int wheelset, int side) const { return loads_[wheelset][side]; }
   const contact::WheelRailContactResult& result(int wheelset, int side) const {
     return results_[wheelset][side];
@@ -84,7 +80,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
  private:
   void evaluate_sides(const vehicle::WheelsetMotion& m, double z, double roll_rate_frame,
                       std::array<contact::WheelRailContactResult, 2>& res,
-                      const std::array<RailAtWheel, 2>& rails) const;
+                      const std::array<kinematics::Motion, 2>& rails) const;
 
   const contact::WheelRailPair& left_;
   const contact::WheelRailPair& right_;
@@ -95,7 +91,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   double irr_scale_ = 1.0, irr_lateral_scale_ = 1.0;
   double stiffness_bound_ = 0.0;
   std::array<double, 2> nominal_contact_y_{};
-  std::vector<std::array<RailAtWheel, 2>> rails_;
+  std::vector<std::array<kinematics::Motion, 2>> rails_;
   std::vector<std::array<RailLoad, 2>> loads_;
   std::vector<std::array<contact::WheelRailContactResult, 2>> results_;
   std::vector<ConformalClampStats> clamp_;

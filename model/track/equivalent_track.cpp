@@ -58,11 +58,12 @@ void EquivalentTrack::set_load_points(const std::vector<LoadPoint>& points) {
       t.static_equilibrium(0.0, x);
     };
     auto head_y = [&](std::size_t j) {
-      const RailMotion m = t.rail_motion(static_cast<int>(j), x, v);
-      return m.y + h * m.phi;
+      const kinematics::Motion m = t.rail_motion(static_cast<int>(j), x, v);
+      return m.pose.y + h * m.pose.roll;
     };
     solve({1.0, 0.0, 0.0});
-    for (std::size_t j = 0; j < n; ++j) cz[j] += 0.5 * t.rail_motion(static_cast<int>(j), x, v).z;
+    for (std::size_t j = 0; j < n; ++j)
+      cz[j] += 0.5 * t.rail_motion(static_cast<int>(j), x, v).pose.z;
     solve({0.0, 1.0, 0.0});
     for (std::size_t j = 0; j < n; ++j) ch[j] += 0.5 * head_y(j);
     solve({0.0, 0.0, 1.0});
@@ -83,12 +84,13 @@ double EquivalentTrack::head_force(std::size_t j) const {
   return l.Fy + moment_coupling_[j] * (l.Mx - p_.rail.torsion_centre_to_top * l.Fy);
 }
 
-RailMotion EquivalentTrack::rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const {
-  RailMotion m;
-  m.y = x[2 * j];
-  m.z = x[2 * j + 1];
-  m.ydot = v[2 * j];
-  m.zdot = v[2 * j + 1];
+kinematics::Motion EquivalentTrack::rail_motion(int j, const ConstVecRef& x,
+                                               const ConstVecRef& v) const {
+  kinematics::Motion m;
+  m.pose.y = x[2 * j];
+  m.pose.z = x[2 * j + 1];
+  m.rate.y = v[2 * j];
+  m.rate.z = v[2 * j + 1];
   return m;
 }
 

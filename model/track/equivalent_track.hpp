@@ -42,7 +42,7 @@ class EquivalentTrack final : public TrackModel {
   void set_load_points(const std::vector<LoadPoint>& points) override;
   int load_point_count() const override { return static_cast<int>(points_.size()); }
   void set_load(int j, const PointLoad& load) override { loads_[j] = load; }
-  RailMotion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const override;
+  kinematics::Motion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const override;
   void accelerations(double t, const ConstVecRef& x, const ConstVecRef& v, VecRef a) override;
   // The co-moving mass under the head force F_y + β·(M_x − h·F_y); φ does not move; each load
   // point has its own mass (zero for j ≠ l).
@@ -77,7 +77,7 @@ class RigidTrack final : public TrackModel {
   void set_load_points(const std::vector<LoadPoint>& points) override { n_ = static_cast<int>(points.size()); }
   int load_point_count() const override { return n_; }
   void set_load(int, const PointLoad&) override {}
-  RailMotion rail_motion(int, const ConstVecRef&, const ConstVecRef&) const override { return {}; }
+  kinematics::Motion rail_motion(int, const ConstVecRef&, const ConstVecRef&) const override { return {}; }
   void accelerations(double, const ConstVecRef&, const ConstVecRef&, VecRef) override {}
   Eigen::Matrix3d point_inverse_mass(int, int) const override { return Eigen::Matrix3d::Zero(); }
   double highest_omega() const override { return 0.0; }

@@ -115,15 +115,16 @@ void FlexibleTrack::move_load_point(int j, double xi) {
   for (int k = 1; k <= mt_; ++k) shape_tor_(k - 1, j) = tor_.shape_amplitude() * std::sin(k * M_PI * xi / L);
 }
 
-RailMotion FlexibleTrack::rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const {
+kinematics::Motion FlexibleTrack::rail_motion(int j, const ConstVecRef& x,
+                                              const ConstVecRef& v) const {
   const Rail r = points_[j].rail;
-  RailMotion m;
-  m.y = shape_lat_.col(j).dot(x.segment(lateral_q(r), my_));
-  m.ydot = shape_lat_.col(j).dot(v.segment(lateral_q(r), my_));
-  m.z = shape_ver_.col(j).dot(x.segment(vertical_q(r), mz_));
-  m.zdot = shape_ver_.col(j).dot(v.segment(vertical_q(r), mz_));
-  m.phi = shape_tor_.col(j).dot(x.segment(torsion_q(r), mt_));
-  m.phidot = shape_tor_.col(j).dot(v.segment(torsion_q(r), mt_));
+  kinematics::Motion m;
+  m.pose.y = shape_lat_.col(j).dot(x.segment(lateral_q(r), my_));
+  m.rate.y = shape_lat_.col(j).dot(v.segment(lateral_q(r), my_));
+  m.pose.z = shape_ver_.col(j).dot(x.segment(vertical_q(r), mz_));
+  m.rate.z = shape_ver_.col(j).dot(v.segment(vertical_q(r), mz_));
+  m.pose.roll = shape_tor_.col(j).dot(x.segment(torsion_q(r), mt_));
+  m.rate.roll = shape_tor_.col(j).dot(v.segment(torsion_q(r), mt_));
   return m;
 }
 
@@ -136,24 +137,24 @@ Eigen::Matrix3d FlexibleTrack::point_inverse_mass(int j, int l) const {
   return m;
 }
 
-RailMotion FlexibleTrack::rail_motion_at(Rail r, double xi, const ConstVecRef& x,
+kinematics::Motion FlexibleTrack::rail_motion_at(Rail r, double xi, const ConstVecRef& x,
                                          const ConstVecRef& v) const {
   const double L = window_.length();
-  RailMotion m;
+  kinematics::Motion m;
   for (int k = 1; k <= my_; ++k) {
     const double s = lat_.shape_amplitude() * std::sin(k * M_PI * xi / L);
-    m.y += s * x[lateral_q(r) + k - 1];
-    m.ydot += s * v[lateral_q(r) + k - 1];
+    m.pose.y += s * x[lateral_q(r) + k - 1];
+    m.rate.y += s * v[lateral_q(r) + k - 1];
   }
   for (int k = 1; k <= mz_; ++k) {
     const double s = ver_.shape_amplitude() * std::sin(k * M_PI * xi / L);
-    m.z += s * x[vertical_q(r) + k - 1];
-    m.zdot += s * v[vertical_q(r) + k - 1];
+    m.pose.z += s * x[vertical_q(r) + k - 1];
+    m.rate.z += s * v[vertical_q(r) + k - 1];
   }
   for (int k = 1; k <= mt_; ++k) {
     const double s = tor_.shape_amplitude() * std::sin(k * M_PI * xi / L);
-    m.phi += s * x[torsion_q(r) + k - 1];
-    m.phidot += s * v[torsion_q(r) + k - 1];
+    m.pose.roll += s * x[torsion_q(r) + k - 1];
+    m.rate.roll += s * v[torsion_q(r) + k - 1];
   }
   return m;
 }

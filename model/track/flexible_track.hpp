@@ -58,9 +58,9 @@ class FlexibleTrack final : public TrackModel {
   // Moves load point j to window position xi (O(modes), no allocation): a load travelling over
   // a ground-fixed rail.
   void move_load_point(int j, double xi);
-  RailMotion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const override;
+  kinematics::Motion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const override;
   // Rail motion at any window position (O(modes) with std::sin; for tests and outputs).
-  RailMotion rail_motion_at(Rail rail, double xi, const ConstVecRef& x,
+  kinematics::Motion rail_motion_at(Rail rail, double xi, const ConstVecRef& x,
                             const ConstVecRef& v) const;
 
   void accelerations(double t, const ConstVecRef& x, const ConstVecRef& v, VecRef a) override;

@@ -42,8 +42,8 @@ ReceptanceResult point_receptance(const TrackParameters& p, const TrackDiscretiz
     const double F = force(ti);
     t.set_load(0, vert ? PointLoad{F, 0.0, 0.0} : PointLoad{0.0, F, 0.0});
     integ.step();
-    const RailMotion m = t.rail_motion(0, integ.x(), integ.v());
-    xs[i] = vert ? m.z : m.y;
+    const kinematics::Motion m = t.rail_motion(0, integ.x(), integ.v());
+    xs[i] = vert ? m.pose.z : m.pose.y;
     fs[i] = F;
     xmax = std::max(xmax, std::abs(xs[i]));
   }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "model/kinematics/motion.hpp"
+
 namespace ttdyn::track {
 
 using Vec = Eigen::VectorXd;
@@ -31,13 +33,6 @@ struct PointLoad {
   double Fz = 0.0, Fy = 0.0, Mx = 0.0;
 };
 
-// Rail motion at a point (torsion centre): lateral y, vertical z [m], roll φ [rad] and their
-// time derivatives at the fixed window point.
-struct RailMotion {
-  double y = 0.0, z = 0.0, phi = 0.0;
-  double ydot = 0.0, zdot = 0.0, phidot = 0.0;
-};
-
 struct StaticSolveReport {
   int iterations = 0;
   double relative_residual = 0.0;
@@ -55,7 +50,9 @@ class TrackModel {
   virtual int load_point_count() const = 0;
   // Per step (no allocation): the current load at point j.
   virtual void set_load(int j, const PointLoad& load) = 0;
-  virtual RailMotion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const = 0;
+  // Rail motion at load point j (its torsion centre, at the fixed window point): pose and rate
+  // y, z, roll (kinematics/motion.hpp; x and yaw 0).
+  virtual kinematics::Motion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const = 0;
 
   // The System concept of the Zhai integrator: a = M⁻¹(loads − K·x − C·v) at time t. No
   // allocation.
@@ -65,7 +62,7 @@ class TrackModel {
   virtual void after_step(double /*t*/, VecRef /*x*/, VecRef /*v*/) {}
 
   // The rail's instantaneous response at load point j to a load at point l: d(ÿ, z̈, φ̈)_j /
-  // d(F_y, F_z, M_x)_l, the accelerations of RailMotion's (y, z, φ) per unit PointLoad before any
+  // d(F_y, F_z, M_x)_l, the accelerations of the rail motion's (y, z, roll) per unit PointLoad before any
   // spring or damper of the track reacts — the high-frequency limit of the (transfer) mobility
   // (×iω). For modal rails the sum over the modes of the mass-normalised shapes at the two points;
   // zero for points on different rails and where the rail does not move (rigid). The time-step

@@ -355,16 +355,16 @@ WheelsetMotion Car::wheelset_motion(int k, double t, Eigen::Ref<const Vec> x,
   m.speed = run_.speed;
   m.curvature = frame_[W].curvature;
   m.cant_angle = frame_[W].cant_angle;
-  m.x = x[o];
-  m.y = x[o + kY];
-  m.z = x[o + kZ];
-  m.roll = x[o + kRoll];
-  m.yaw = x[o + kYaw];
-  m.dx = v[o];
-  m.dy = v[o + kY];
-  m.dz = v[o + kZ];
-  m.droll = v[o + kRoll];
-  m.dyaw = v[o + kYaw];
+  m.pose.x = x[o];
+  m.pose.y = x[o + kY];
+  m.pose.z = x[o + kZ];
+  m.pose.roll = x[o + kRoll];
+  m.pose.yaw = x[o + kYaw];
+  m.rate.x = v[o];
+  m.rate.y = v[o + kY];
+  m.rate.z = v[o + kZ];
+  m.rate.roll = v[o + kRoll];
+  m.rate.yaw = v[o + kYaw];
   m.spin_rate_perturbation = v[o + kPitch];
   return m;
 }

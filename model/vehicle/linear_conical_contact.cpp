@@ -47,30 +47,30 @@ void LinearConicalContact::evaluate(double, const WheelsetMotion& m, WheelsetCon
   out.moment = {0.0, 0.0, 0.0};
   for (int j = 0; j < 2; ++j) {
     const double side = j == kRight ? 1.0 : -1.0;  // lateral position sign of the wheel
-    const double y_rel = m.y - rails.y[j];
-    const double dy_rel = m.dy - v * rails.dy_ds[j];
+    const double y_rel = m.pose.y - rails.y[j];
+    const double dy_rel = m.rate.y - v * rails.dy_ds[j];
     // Radius change: the cone is larger toward the flange (inside), so a shift toward this
     // wheel's side (side·y_rel > 0) increases its radius.
     const double dr = lam * side * y_rel;
-    const double compression = m.z + side * b0 * m.roll + dr - rails.z[j];
+    const double compression = m.pose.z + side * b0 * m.pose.roll + dr - rails.z[j];
     const double n_lin = p_.static_load + k_h_ * compression;
     const double N = n_lin > 0.0 ? n_lin : 0.0;
     // Up-pointing surface normal: lateral component = surface slope dz/dy (z down) of the cone
     // (−λ right, +λ left: the normal pushes toward the track centre) plus the wheelset roll.
-    const double slope = -side * lam + m.roll;
+    const double slope = -side * lam + m.pose.roll;
     // Creepages.
-    const double yaw_rate = m.dyaw / v + m.curvature;
+    const double yaw_rate = m.rate.yaw / v + m.curvature;
     const double xi_x =
-        m.dx / v - dr / r0 + r0 * m.spin_rate_perturbation / v - side * b0 * yaw_rate;
-    const double xi_y = (dy_rel - r0 * m.droll) / v - m.yaw;
+        m.rate.x / v - dr / r0 + r0 * m.spin_rate_perturbation / v - side * b0 * yaw_rate;
+    const double xi_y = (dy_rel - r0 * m.rate.roll) / v - m.pose.yaw;
     const double xi_sp = yaw_rate - side * lam / r0;
     const double scale = N > 0.0 ? std::pow(N / p_.static_load, 2.0 / 3.0) : 0.0;
     const double fx = -scale * p_.f11 * xi_x;
     const double fy = -scale * (p_.f22 * xi_y + p_.f23 * xi_sp);
     const double mz = scale * (p_.f23 * xi_y - p_.f33 * xi_sp);
     // Wheel frame (yawed by ψ) to track frame.
-    const double fx_t = fx - m.yaw * fy;
-    const double fy_t = fy + m.yaw * fx;
+    const double fx_t = fx - m.pose.yaw * fy;
+    const double fy_t = fy + m.pose.yaw * fx;
     const double Fx = fx_t, Fy = N * slope + fy_t, Fz = -N;
     // Contact point relative to the CG: on the knife-edge rail, below the axle by r.
     const double rho_y = side * b0 - y_rel, rho_z = r0 + dr;

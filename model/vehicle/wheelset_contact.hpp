@@ -10,6 +10,8 @@
 // profile-based contact (model/contact/) is adapted to this interface.
 #include <array>
 
+#include "model/kinematics/motion.hpp"
+
 namespace ttdyn::vehicle {
 
 enum Side : int { kLeft = 0, kRight = 1 };
@@ -20,9 +22,10 @@ struct WheelsetMotion {
   double speed = 0.0; // forward speed v, m/s (> 0)
   double curvature = 0.0;  // κ at s, 1/m (the frame's yaw rate is v·κ)
   double cant_angle = 0.0; // φ_se at s, rad
-  // Displacements relative to the track frame (from the static state), and their rates.
-  double x = 0.0, y = 0.0, z = 0.0, roll = 0.0, yaw = 0.0;
-  double dx = 0.0, dy = 0.0, dz = 0.0, droll = 0.0, dyaw = 0.0;
+  // Displacement relative to the track frame (from the static state) and its rate: x, y, z,
+  // roll, yaw (model/kinematics/motion.hpp).
+  kinematics::Pose pose;
+  kinematics::Rate rate;
   // Spin: ω_y = −v/r0 + spin_rate_perturbation (rolling forward has ω_y < 0 with y to the right).
   double spin_rate_perturbation = 0.0;  // rad/s
 };

@@ -37,19 +37,20 @@ void evaluate_wheel(benchmark::State& state, double y, bool kik_piotrowski = fal
   // Pressed 60 µm below the rigid wheelset's touching height: tens of kN on the tread.
   const contact::RigidWheelset ws(s.left.geometry(), s.right.geometry());
   const auto st = ws.equilibrium(y, 1e-3);
-  k.y = y;
-  k.z = st.pose.z + 60e-6;
-  k.roll = st.pose.roll;
-  k.yaw = 1e-3;
+  k.wheelset.pose.y = y;
+  k.wheelset.pose.z = st.pose.z + 60e-6;
+  k.wheelset.pose.roll = st.pose.roll;
+  k.wheelset.pose.yaw = 1e-3;
   k.speed = 97.2;  // 350 km/h
   k.rolling_speed = k.speed / 0.43;
-  k.y_dot = 0.01;
+  k.wheelset.rate.y = 0.01;
   contact::WheelRailContactResult r;
   double flip = 1.0;
   for (auto _ : state) {
     (kik_piotrowski ? s.right_kik_piotrowski : s.right).evaluate(k, r);
     benchmark::DoNotOptimize(r.force_on_wheelset);
-    k.y += (flip = -flip) * 1e-9;  // alternate by 1 nm: no caching, no drift of the pose
+    // Alternate by 1 nm: no caching, no drift of the pose.
+    k.wheelset.pose.y += (flip = -flip) * 1e-9;
   }
   state.counters["N_kN"] = r.normal_force * 1e-3;
 }

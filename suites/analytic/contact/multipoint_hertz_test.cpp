@@ -36,10 +36,10 @@ TEST(MultiPointHertz, EachPatchIsItsOwnHertzContact) {
   for (double y = 7.8e-3; y <= 9.3e-3; y += 0.1e-3) {
     for (double press : {10e-6, 30e-6, 100e-6}) {
       contact::WheelOnRailKinematics k;
-      k.y = y;
+      k.wheelset.pose.y = y;
       contact::WheelRailContactResult r;
       right.evaluate(k, r);
-      k.z = r.geometry.separation + press;
+      k.wheelset.pose.z = r.geometry.separation + press;
       right.evaluate(k, r);
       if (r.patch_count >= 2) ++two_patch_states;
       for (std::size_t i = 0; i < r.patch_count; ++i) {

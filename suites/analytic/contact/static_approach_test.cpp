@@ -37,14 +37,14 @@ TEST(StaticApproach, VehicleWheelAtItsStaticLoad) {
   // Press the wheelset down until the right wheel's normal force is the static load (bisection on
   // the vertical displacement beyond touching).
   contact::WheelOnRailKinematics k;
-  k.y = y;
-  k.roll = st.pose.roll;
+  k.wheelset.pose.y = y;
+  k.wheelset.pose.roll = st.pose.roll;
   k.speed = 1.0;
   k.rolling_speed = 1.0 / st.right.rolling_radius;
   contact::WheelRailContactResult r;
   double lo = 0.0, hi = 1e-3;
   for (int i = 0; i < 200; ++i) {
-    k.z = st.pose.z + 0.5 * (lo + hi);
+    k.wheelset.pose.z = st.pose.z + 0.5 * (lo + hi);
     right.evaluate(k, r);
     (r.normal_force < P_static ? lo : hi) = 0.5 * (lo + hi);
   }

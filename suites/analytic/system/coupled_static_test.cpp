@@ -113,8 +113,8 @@ TEST(CoupledStatic, RailDeflectionUnderTheWheelsMatchesTheTrackAlone) {
   eq.set_load_points(pts);
   for (int k = 0; k < 4; ++k)
     for (int s = 0; s < 2; ++s) {
-      const double z = st.r.rails[0][k][s].z;
-      const double z_alone = alone.rail_motion(2 * k + s, x, v).z;
+      const double z = st.r.rails[0][k][s].pose.z;
+      const double z_alone = alone.rail_motion(2 * k + s, x, v).pose.z;
       // Same static solver and loads: agreement to the iterative solver's tolerance.
       EXPECT_REL_NEAR(z, z_alone, kTrackAlone) << "ws" << k + 1 << " side " << s;
       // Order of magnitude of docs/model.md §10.4 (≈ 1 mm under a 64.7 kN wheel on this track).
@@ -134,9 +134,9 @@ TEST(CoupledStatic, WheelDeflectionOrderingRigidEquivalentFlexible) {
   double rail_f = 0.0, rail_e = 0.0;
   for (int k = 0; k < 4; ++k)
     for (int s = 0; s < 2; ++s) {
-      rail_f += flex.r.rails[0][k][s].z / 8.0;
-      rail_e += eq.r.rails[0][k][s].z / 8.0;
-      EXPECT_EQ(rigid.r.rails[0][k][s].z, 0.0);
+      rail_f += flex.r.rails[0][k][s].pose.z / 8.0;
+      rail_e += eq.r.rails[0][k][s].pose.z / 8.0;
+      EXPECT_EQ(rigid.r.rails[0][k][s].pose.z, 0.0);
     }
   EXPECT_LT(zr, ze);
   EXPECT_LT(zr, zf);

@@ -41,7 +41,7 @@ double worst_relative_error(double speed_ratio) {
     t.move_load_point(0, std::min(l, c * i * dt));  // load position at t_{n+1}
     integ.step(t);
     if (i % 50 == 0) {
-      const double zm = t.rail_motion_at(Rail::left, 0.5 * l, integ.x(), v0).z;
+      const double zm = t.rail_motion_at(Rail::left, 0.5 * l, integ.x(), v0).pose.z;
       const double zr = ref::fryba_deflection(P, c, EI, mu, l, 0.5 * l, integ.time());
       max_ref = std::max(max_ref, std::abs(zr));
       max_err = std::max(max_err, std::abs(zm - zr));

@@ -40,7 +40,7 @@ TEST(SleeperPassing, SteadyLoadGivesPeriodicResponseAtSleeperPassingFrequency) {
   for (long i = 0; i < run_in + record; ++i) {
     integ.step(t);
     t.after_step(integ.time(), integ.x_mut(), integ.v_mut());
-    if (i >= run_in) z.push_back(t.rail_motion(0, integ.x(), integ.v()).z);
+    if (i >= run_in) z.push_back(t.rail_motion(0, integ.x(), integ.v()).pose.z);
   }
   double zmin = 1e9, zmax = -1e9;
   for (double v : z) zmin = std::min(zmin, v), zmax = std::max(zmax, v);

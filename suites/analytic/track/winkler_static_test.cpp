@@ -54,7 +54,7 @@ Result static_deflection(double window, int modes, bool shear, bool between, boo
   Vec x = Vec::Zero(t.dofs());
   const auto rep = t.static_equilibrium(0.0, x);
   const Vec v = Vec::Zero(t.dofs());
-  return {t.rail_motion(0, x, v).z, rep.iterations};
+  return {t.rail_motion(0, x, v).pose.z, rep.iterations};
 }
 
 double winkler_w0() {

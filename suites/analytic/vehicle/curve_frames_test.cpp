@@ -28,12 +28,13 @@ class ClampedWheelsets : public WheelsetContact {
   static constexpr double kHold = 1e8, kHoldDamp = 1e5;  // x, y (N/m, N·s/m); yaw per m²
   void evaluate(double, const WheelsetMotion& m, WheelsetContactForces& out) override {
     // Left wheel at y = −b0: it moves down by z − b0·φ (z down).
-    const double zl = m.z - b0_ * m.roll, zr = m.z + b0_ * m.roll;
-    const double dzl = m.dz - b0_ * m.droll, dzr = m.dz + b0_ * m.droll;
+    const double zl = m.pose.z - b0_ * m.pose.roll, zr = m.pose.z + b0_ * m.pose.roll;
+    const double dzl = m.rate.z - b0_ * m.rate.roll, dzr = m.rate.z + b0_ * m.rate.roll;
     const double nl = P0_ + kWheel * zl + kWheelDamp * dzl;
     const double nr = P0_ + kWheel * zr + kWheelDamp * dzr;
-    out.force = {-kHold * m.x - kHoldDamp * m.dx, -kHold * m.y - kHoldDamp * m.dy, -(nl + nr)};
-    out.moment = {b0_ * (nl - nr), 0.0, -kHold * m.yaw - kHoldDamp * m.dyaw};
+    out.force = {-kHold * m.pose.x - kHoldDamp * m.rate.x, -kHold * m.pose.y - kHoldDamp * m.rate.y,
+                 -(nl + nr)};
+    out.moment = {b0_ * (nl - nr), 0.0, -kHold * m.pose.yaw - kHoldDamp * m.rate.yaw};
     out.wheel[kLeft].P = nl;
     out.wheel[kRight].P = nr;
   }

@@ -31,8 +31,8 @@ struct FreeWheelset {
     WheelsetMotion m;
     m.s = speed * t;
     m.speed = speed;
-    m.x = x[kX], m.y = x[kY], m.z = x[kZ], m.roll = x[kRoll], m.yaw = x[kYaw];
-    m.dx = v[kX], m.dy = v[kY], m.dz = v[kZ], m.droll = v[kRoll], m.dyaw = v[kYaw];
+    m.pose = {x[kX], x[kY], x[kZ], x[kRoll], x[kYaw]};
+    m.rate = {v[kX], v[kY], v[kZ], v[kRoll], v[kYaw]};
     m.spin_rate_perturbation = v[kPitch];
     contact.evaluate(t, m, out);
     const double wy = -speed / r0 + v[kPitch];

@@ -46,8 +46,8 @@ struct HeldWheelset {
     WheelsetMotion m;
     m.s = speed * t;
     m.speed = speed;
-    m.x = x[kX], m.y = x[kY], m.z = x[kZ], m.roll = x[kRoll], m.yaw = x[kYaw];
-    m.dx = v[kX], m.dy = v[kY], m.dz = v[kZ], m.droll = v[kRoll], m.dyaw = v[kYaw];
+    m.pose = {x[kX], x[kY], x[kZ], x[kRoll], x[kYaw]};
+    m.rate = {v[kX], v[kY], v[kZ], v[kRoll], v[kYaw]};
     m.spin_rate_perturbation = v[kPitch];
     contact.evaluate(t, m, out);
     a[kX] = (out.force[0] - k_long * x[kX]) / I.mass;
@@ -215,7 +215,7 @@ TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
   for (double xdot : {1e-3, -1e-3}) {
     WheelsetMotion m;
     m.speed = v;
-    m.dx = xdot;
+    m.rate.x = xdot;
     WheelsetContactForces fp, fl;
     pc.evaluate(0.0, m, fp);
     lc.evaluate(0.0, m, fl);

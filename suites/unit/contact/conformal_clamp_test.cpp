@@ -57,7 +57,7 @@ TEST(ConformalClamp, HollowWheelOnCrownIsClampedAndCounted) {
   ConformalPair p;
   ASSERT_LT(expected_ratio(), p.material.min_curvature_ratio);  // the case is beyond the bound
   contact::WheelOnRailKinematics k;
-  k.z = 50e-6;  // 50 µm below touching (z = 0 touches at the crown)
+  k.wheelset.pose.z = 50e-6;  // 50 µm below touching (z = 0 touches at the crown)
   contact::WheelRailContactResult r;
   p.right.evaluate(k, r);
   ASSERT_EQ(r.patch_count, 1u);
@@ -79,7 +79,8 @@ TEST(ConformalClamp, RunCountsEveryClampWithTheWorstTime) {
   m.speed = 10.0;
   vehicle::WheelsetContactForces f;
   contact.evaluate(0.5, m, f);
-  m.z = 1e-5;  // deeper: the same curvature ratio up to round-off, so either time may be the worst
+  // Deeper: the same curvature ratio up to round-off, so either time may be the worst.
+  m.pose.z = 1e-5;
   contact.evaluate(0.75, m, f);
   const auto c = contact.conformal_clamps();
   EXPECT_EQ(c.patches, 4);  // two wheels, two evaluations

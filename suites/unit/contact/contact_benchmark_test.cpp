@@ -48,16 +48,16 @@ WheelRailContactResult at_load(const WheelRailPair& pair, double y, double yaw, 
   WheelOnRailKinematics k;
   k.speed = 2.0;  // [m/s] VS = 2000 mm/s
   k.rolling_speed = rolling_speed;
-  k.y = y;
-  k.yaw = yaw;
-  k.roll = roll;
+  k.wheelset.pose.y = y;
+  k.wheelset.pose.yaw = yaw;
+  k.wheelset.pose.roll = roll;
   WheelRailContactResult r;
   pair.evaluate(k, r);
   double lo = r.geometry.separation, hi = lo + 1e-3;
   for (int i = 0; i < 80; ++i) {
-    k.z = 0.5 * (lo + hi);
+    k.wheelset.pose.z = 0.5 * (lo + hi);
     pair.evaluate(k, r);
-    (r.P < load ? lo : hi) = k.z;
+    (r.P < load ? lo : hi) = k.wheelset.pose.z;
   }
   return r;
 }

@@ -39,17 +39,17 @@ struct RightWheel {
 // load is P0 (bisection on z from touching; 100 halvings of 1 mm reach round-off).
 inline WheelRailContactResult loaded_at(const WheelRailPair& pair, double y, double* z = nullptr) {
   WheelOnRailKinematics k;
-  k.y = y;
+  k.wheelset.pose.y = y;
   WheelRailContactResult r;
   pair.evaluate(k, r);
   const double touch = r.geometry.separation;  // Δz falls one-for-one with z (z down)
   double lo = touch, hi = touch + 1e-3;
   for (int i = 0; i < 100; ++i) {
-    k.z = 0.5 * (lo + hi);
+    k.wheelset.pose.z = 0.5 * (lo + hi);
     pair.evaluate(k, r);
-    (r.P < kP0 ? lo : hi) = k.z;
+    (r.P < kP0 ? lo : hi) = k.wheelset.pose.z;
   }
-  if (z) *z = k.z;
+  if (z) *z = k.wheelset.pose.z;
   return r;
 }
 
@@ -59,13 +59,13 @@ inline WheelRailContactResult loaded_at(const WheelRailPair& pair, double y, dou
 inline WheelRailContactResult pressed_at(const WheelRailPair& pair, double y, double press,
                                          double yaw = 0.0, double* z = nullptr) {
   WheelOnRailKinematics k;
-  k.y = y;
-  k.yaw = yaw;
+  k.wheelset.pose.y = y;
+  k.wheelset.pose.yaw = yaw;
   WheelRailContactResult r;
   pair.evaluate(k, r);
-  k.z = r.geometry.separation + press;
+  k.wheelset.pose.z = r.geometry.separation + press;
   pair.evaluate(k, r);
-  if (z) *z = k.z;
+  if (z) *z = k.wheelset.pose.z;
   return r;
 }
 

@@ -117,14 +117,14 @@ TEST(MultiPointContact, OnePatchPerSeparatePenetration) {
 TEST(MultiPointContact, WheelAndRailTakeTheSumOfThePatches) {
   RightWheel w(vehicle_mounting());
   WheelOnRailKinematics k;
-  k.y = 8.5e-3;  // the outer tread jump: two patches (see above)
+  k.wheelset.pose.y = 8.5e-3;  // the outer tread jump: two patches (see above)
   // Running, so that every patch has creep forces too.
   k.speed = 50.0;
   k.rolling_speed = k.speed / 0.46;
-  k.y_dot = 0.01;
+  k.wheelset.rate.y = 0.01;
   WheelRailContactResult r0;
   w.pair.evaluate(k, r0);
-  k.z = r0.geometry.separation + 30e-6;  // 30 µm below touching: both minima in
+  k.wheelset.pose.z = r0.geometry.separation + 30e-6;  // 30 µm below touching: both minima in
   WheelRailContactResult r;
   w.pair.evaluate(k, r);
   ASSERT_EQ(r.patch_count, 2u);

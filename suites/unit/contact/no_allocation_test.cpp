@@ -23,12 +23,12 @@ void evaluate_without_allocation(const ContactMaterial& material) {
   WheelOnRailKinematics k;
   k.speed = 80.0;
   k.rolling_speed = 80.0 / 0.46;
-  k.z = 0.25e-3;
+  k.wheelset.pose.z = 0.25e-3;
   WheelRailContactResult r;
   const long before = ttdyn::test::allocation_count();
   for (int i = 0; i < 50; ++i) {
-    k.y = -8e-3 + 16e-3 * i / 49.0;  // tread and flange contacts, and separations
-    k.yaw = 1e-3 * (i % 3 - 1);
+    k.wheelset.pose.y = -8e-3 + 16e-3 * i / 49.0;  // tread and flange contacts, and separations
+    k.wheelset.pose.yaw = 1e-3 * (i % 3 - 1);
     pair.evaluate(k, r);
   }
   EXPECT_EQ(ttdyn::test::allocation_count() - before, 0);

@@ -25,9 +25,9 @@ WheelOnRailKinematics running(const Pairs& p, double y = -1.5e-3) {
   const RigidWheelset ws(p.left.geometry(), p.right.geometry());
   const auto st = ws.equilibrium(y, 0.0);
   WheelOnRailKinematics k;
-  k.y = y;
-  k.z = st.pose.z + 60e-6;
-  k.roll = st.pose.roll;
+  k.wheelset.pose.y = y;
+  k.wheelset.pose.z = st.pose.z + 60e-6;
+  k.wheelset.pose.roll = st.pose.roll;
   k.speed = 80.0;
   k.rolling_speed = k.speed / st.right.rolling_radius;
   return k;
@@ -76,18 +76,20 @@ TEST(WheelRailPair, RailTorsionMomentAboutTheTorsionCentre) {
 TEST(WheelRailPair, LeftIsTheMirrorOfRight) {
   Pairs p;
   auto k = running(p, 2.3e-3);
-  k.y_dot = 0.02;
-  k.yaw = 1.5e-3;
-  k.yaw_rate = 0.01;
-  k.roll_rate = 0.003;
+  k.wheelset.rate.y = 0.02;
+  k.wheelset.pose.yaw = 1.5e-3;
+  k.wheelset.rate.yaw = 0.01;
+  k.wheelset.rate.roll = 0.003;
   k.frame_yaw_rate = 80.0 / 3000.0;
-  k.rail_y = 0.2e-3;
-  k.rail_roll = 1e-4;
-  k.rail_roll_rate = 0.01;
-  k.irregularity_y_dot = 0.01;
+  k.rail.pose.y = 0.2e-3;
+  k.rail.pose.roll = 1e-4;
+  k.rail.rate.roll = 0.01;
+  k.irregularity.rate.y = 0.01;
   WheelOnRailKinematics mk = k;  // mirror image: lateral, roll and yaw quantities change sign
-  for (double* v : {&mk.y, &mk.y_dot, &mk.yaw, &mk.yaw_rate, &mk.roll, &mk.roll_rate, &mk.frame_yaw_rate,
-                    &mk.rail_y, &mk.rail_roll, &mk.rail_roll_rate, &mk.irregularity_y_dot})
+  for (double* v : {&mk.wheelset.pose.y, &mk.wheelset.rate.y, &mk.wheelset.pose.yaw,
+                    &mk.wheelset.rate.yaw, &mk.wheelset.pose.roll, &mk.wheelset.rate.roll,
+                    &mk.frame_yaw_rate, &mk.rail.pose.y, &mk.rail.pose.roll, &mk.rail.rate.roll,
+                    &mk.irregularity.rate.y})
     *v = -*v;
   WheelRailContactResult r, l;
   p.right.evaluate(k, r);
@@ -111,18 +113,18 @@ TEST(WheelRailPair, RailMotionIsRelativeMotion) {
   // Rail displaced by d (and moving at u) ≡ wheelset displaced by −d (moving at −u); the
   // irregularity acts exactly like a rail displacement.
   auto a = base, b = base, c = base;
-  a.rail_y = 0.4e-3;
-  a.rail_z = 30e-6;
-  a.rail_y_dot = 0.05;
-  a.rail_z_dot = -0.02;
-  b.y -= 0.4e-3;
-  b.z -= 30e-6;
-  b.y_dot -= 0.05;
-  b.z_dot += 0.02;
-  c.irregularity_y = 0.4e-3;
-  c.irregularity_z = 30e-6;
-  c.irregularity_y_dot = 0.05;
-  c.irregularity_z_dot = -0.02;
+  a.rail.pose.y = 0.4e-3;
+  a.rail.pose.z = 30e-6;
+  a.rail.rate.y = 0.05;
+  a.rail.rate.z = -0.02;
+  b.wheelset.pose.y -= 0.4e-3;
+  b.wheelset.pose.z -= 30e-6;
+  b.wheelset.rate.y -= 0.05;
+  b.wheelset.rate.z += 0.02;
+  c.irregularity.pose.y = 0.4e-3;
+  c.irregularity.pose.z = 30e-6;
+  c.irregularity.rate.y = 0.05;
+  c.irregularity.rate.z = -0.02;
   WheelRailContactResult ra, rb, rc;
   p.right.evaluate(a, ra);
   p.right.evaluate(b, rb);
@@ -144,7 +146,7 @@ TEST(WheelRailPair, RailMotionIsRelativeMotion) {
 TEST(WheelRailPair, YawGivesLateralCreepage) {
   Pairs p;
   auto k = running(p);
-  k.yaw = 2e-3;  // nose to the right: the wheel runs to the right over the rail
+  k.wheelset.pose.yaw = 2e-3;  // nose to the right: the wheel runs to the right over the rail
   WheelRailContactResult r;
   p.right.evaluate(k, r);
   ASSERT_TRUE(r.in_contact);
@@ -176,7 +178,7 @@ TEST(WheelRailPair, CurveRotationGivesDifferentialLongitudinalCreepage) {
 TEST(WheelRailPair, SeparatedWheelCarriesNothing) {
   Pairs p;
   auto k = running(p);
-  k.z -= 1e-3;  // lift 1 mm
+  k.wheelset.pose.z -= 1e-3;  // lift 1 mm
   WheelRailContactResult r;
   p.right.evaluate(k, r);
   EXPECT_TRUE(r.geometry.found);

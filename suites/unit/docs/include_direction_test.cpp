@@ -20,16 +20,18 @@ namespace fs = std::filesystem;
 
 // part → the parts it may include (besides itself).
 const std::map<std::string, std::set<std::string>> kAllowed = {
+    {"kinematics", {}},
     {"line", {}},
     {"metrics", {}},
     {"integrator", {}},
     {"excitation", {}},
-    {"contact", {}},
-    {"track", {"integrator"}},                         // the modal step's stability limit
-    {"vehicle", {"line", "integrator", "excitation"}},  // frames of the line; the quarter car's input
-    {"coupling", {"line", "vehicle"}},                 // connections join cars on the line
-    {"system", {"line", "metrics", "integrator", "excitation", "contact", "track", "vehicle",
-                "coupling"}},                          // the assembly of them all
+    {"contact", {"kinematics"}},  // the wheelset's and the rail's motion
+    {"track", {"kinematics", "integrator"}},  // the rail's motion; the modal step's stability limit
+    // The wheelsets' and the rails' motion; frames of the line; the quarter car's input.
+    {"vehicle", {"kinematics", "line", "integrator", "excitation"}},
+    {"coupling", {"line", "vehicle"}},  // connections join cars on the line
+    {"system", {"kinematics", "line", "metrics", "integrator", "excitation", "contact", "track",
+                "vehicle", "coupling"}},  // the assembly of them all
 };
 
 struct Include {

@@ -48,13 +48,13 @@ TEST(FlexibleTrack, StaticEquilibriumHasZeroAccelerations) {
   t.generalized_forces(0.0, Vec::Zero(t.dofs()), v, 0.0, true, F);
   EXPECT_LT(f.norm() / F.norm(), 1e-11);
   // Vertical load pushes the rail down, lateral load to the right.
-  const RailMotion m = t.rail_motion(0, x, v);
-  EXPECT_GT(m.z, 0.0);
-  EXPECT_GT(m.y, 0.0);
+  const ttdyn::kinematics::Motion m = t.rail_motion(0, x, v);
+  EXPECT_GT(m.pose.z, 0.0);
+  EXPECT_GT(m.pose.y, 0.0);
   // A lateral force at the torsion centre, resisted at the foot 0.082 m below, tilts the head
   // toward the force: φ > 0 about x (axes of docs/model.md §3; the right rail is pushed the other way).
-  EXPECT_GT(m.phi, 0.0);
-  EXPECT_LT(t.rail_motion(1, x, v).phi, 0.0);
+  EXPECT_GT(m.pose.roll, 0.0);
+  EXPECT_LT(t.rail_motion(1, x, v).pose.roll, 0.0);
   // Total vertical pad force on the left rail balances the two left loads (114.7 kN). The sum
   // over seats of the rail's modal equilibrium holds to the truncation of the modal basis, not
   // exactly: 0.5 % (measured 3e-5).
@@ -113,7 +113,7 @@ TEST(FlexibleTrack, RailAloneMatchesSimplySupportedTimoshenkoBeam) {
   const double EI = p.rail.E * p.rail.I_vertical, kGA = p.rail.kappa_vertical * p.rail.G * p.rail.A;
   const double ref = P * 216.0 / (48.0 * EI) + P * 6.0 / (4.0 * kGA);
   // Modal tail beyond 2000 modes: ≈ l·P/(π²·κGA·2000) relative 1e-5 of w; 1e-4 margin.
-  EXPECT_REL_NEAR(t.rail_motion(0, x, Vec::Zero(t.dofs())).z, ref, kModalTail);
+  EXPECT_REL_NEAR(t.rail_motion(0, x, Vec::Zero(t.dofs())).pose.z, ref, kModalTail);
 }
 
 TEST(FlexibleTrack, ConvectivePadRateIsMinusSpeedTimesSlope) {
@@ -139,8 +139,8 @@ TEST(FlexibleTrack, ConvectivePadRateIsMinusSpeedTimesSlope) {
     const double xi = o.initial_offset + n * p.sleeper.spacing;
     // Rail slope at the seat by central differences of the modal shape (h = 1 mm: O(h²) ≈ 1e-7).
     const double h = 1e-3;
-    const double slope = (t.rail_motion_at(Rail::left, xi + h, x, v).z -
-                          t.rail_motion_at(Rail::left, xi - h, x, v).z) / (2 * h);
+    const double slope = (t.rail_motion_at(Rail::left, xi + h, x, v).pose.z -
+                          t.rail_motion_at(Rail::left, xi - h, x, v).pose.z) / (2 * h);
     // Rail-side generalized force −R_z changes by −C_pv·(−v·slope) = C_pv·v·slope.
     const double expected = p.fastener.C_vertical * o.speed * slope;
     worst = std::max(worst, std::abs((moving[n] - still[n]) - expected));
@@ -213,18 +213,18 @@ TEST(FlexibleTrack, PadForcesMatchTheRailMotionAtEverySeatForUnequalModeCounts) 
                          p.sleeper.C_lateral_ballast * v[b + ns];
     for (Rail r : {Rail::left, Rail::right}) {
       const int h = r == Rail::left ? 0 : 1;
-      const RailMotion m = t.rail_motion_at(r, xi, x, v);
+      const ttdyn::kinematics::Motion m = t.rail_motion_at(r, xi, x, v);
       double zs = 0.0, zsd = 0.0;
       for (int j = 0; j < ns; ++j) {
         zs += sm.shape(j, y_seat[h]) * x[b + j];
         zsd += sm.shape(j, y_seat[h]) * v[b + j];
       }
-      const double Rz = fp.K_vertical * (m.z - zs) + fp.C_vertical * (m.zdot - zsd);
+      const double Rz = fp.K_vertical * (m.pose.z - zs) + fp.C_vertical * (m.rate.z - zsd);
       const double got = t.seat_vertical_forces(r)[n];
       worst_z = std::max(worst_z, std::abs(got + Rz));
       scale_z = std::max(scale_z, std::abs(Rz));
-      fy_expected += fp.K_lateral * (m.y - fp.lateral_lever * m.phi - x[b + ns]) +
-                     fp.C_lateral * (m.ydot - fp.lateral_lever * m.phidot - v[b + ns]);
+      fy_expected += fp.K_lateral * (m.pose.y - fp.lateral_lever * m.pose.roll - x[b + ns]) +
+                     fp.C_lateral * (m.rate.y - fp.lateral_lever * m.rate.roll - v[b + ns]);
     }
     worst_y = std::max(worst_y, std::abs(f[b + ns] - fy_expected));
     scale_y = std::max(scale_y, std::abs(fy_expected));
@@ -346,7 +346,7 @@ TEST(FlexibleTrack, SteppingDoesNotAllocate) {
     t.set_load(0, {64.7e3 + i, 1e3, 10.0});
     integ.step(t);
     t.after_step(integ.time(), integ.x_mut(), integ.v_mut());
-    volatile double z = t.rail_motion(0, integ.x(), integ.v()).z;
+    volatile double z = t.rail_motion(0, integ.x(), integ.v()).pose.z;
     (void)z;
   }
   EXPECT_EQ(ttdyn::test::allocation_count() - before, 0);

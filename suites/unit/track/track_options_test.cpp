@@ -46,7 +46,7 @@ TEST(EquivalentTrack, StaticStiffnessEqualsTheFlexibleTracksAndMassIs155kg) {
     f.set_load(1, {1.0, 0.0, 0.0});
     Vec x(f.dofs());
     f.static_equilibrium(0.0, x);
-    c += 0.5 * f.rail_motion(0, x, Vec::Zero(f.dofs())).z;
+    c += 0.5 * f.rail_motion(0, x, Vec::Zero(f.dofs())).pose.z;
   }
   // Same solves (CG to 1e-12): agreement to 1e-9.
   EXPECT_REL_NEAR(e.vertical_stiffness(0), 1.0 / c, kSameSolves);
@@ -63,7 +63,7 @@ TEST(EquivalentTrack, StaticStiffnessEqualsTheFlexibleTracksAndMassIs155kg) {
   eq->set_load(1, {64.7e3, 0.0, 0.0});
   Vec x(eq->dofs());
   eq->static_equilibrium(0.0, x);
-  EXPECT_NEAR(eq->rail_motion(0, x, Vec::Zero(eq->dofs())).z, 64.7e3 * c, 1e-9 * 64.7e3 * c);
+  EXPECT_NEAR(eq->rail_motion(0, x, Vec::Zero(eq->dofs())).pose.z, 64.7e3 * c, 1e-9 * 64.7e3 * c);
 }
 
 // Issue 15 item 5: the wheel loads the rail head, h = 0.09453 m above the torsion centre, and the
@@ -86,37 +86,37 @@ TEST(EquivalentTrack, StaticHeadDeflectionUnderALateralLoadEqualsTheFlexibleTrac
     for (int j = 0; j < 2; ++j) f.set_load(j, load);
     Vec x(f.dofs());
     f.static_equilibrium(0.0, x);
-    const RailMotion m = f.rail_motion(0, x, Vec::Zero(f.dofs()));
-    head += 0.5 * (m.y + h * m.phi);
-    spread += (eps == 0.0 ? -1.0 : 1.0) * (m.y + h * m.phi);
+    const ttdyn::kinematics::Motion m = f.rail_motion(0, x, Vec::Zero(f.dofs()));
+    head += 0.5 * (m.pose.y + h * m.pose.roll);
+    spread += (eps == 0.0 ? -1.0 : 1.0) * (m.pose.y + h * m.pose.roll);
     // The old equivalent's view: a force at the torsion centre, read there.
     f.set_load(0, {0.0, 1.0, 0.0});
     f.set_load(1, {0.0, 1.0, 0.0});
     f.static_equilibrium(0.0, x);
-    centre += 0.5 * f.rail_motion(0, x, Vec::Zero(f.dofs())).y;
+    centre += 0.5 * f.rail_motion(0, x, Vec::Zero(f.dofs())).pose.y;
   }
   auto eq = make_track(TrackOption::equivalent, p, d);
   eq->set_load_points(pts);
   for (int j = 0; j < 2; ++j) eq->set_load(j, load);
   Vec x(eq->dofs());
   eq->static_equilibrium(0.0, x);
-  const RailMotion m = eq->rail_motion(0, x, Vec::Zero(eq->dofs()));
+  const ttdyn::kinematics::Motion m = eq->rail_motion(0, x, Vec::Zero(eq->dofs()));
   const auto& E = static_cast<const EquivalentTrack&>(*eq);
-  std::cout << "[equivalent] head deflection " << m.y << " m (flexible " << head
+  std::cout << "[equivalent] head deflection " << m.pose.y << " m (flexible " << head
             << " m, sleeper-passing spread " << spread << " m); head stiffness "
             << E.lateral_stiffness(0) << " N/m vs " << 1.0 / centre
             << " N/m at the torsion centre (ratio " << 1.0 / (centre * E.lateral_stiffness(0))
             << "), moment coupling " << E.lateral_moment_coupling(0) << " 1/m\n";
   // The same static solves (CG to 1e-12) and exact superposition: agreement to 1e-8.
-  EXPECT_NEAR(m.y, head, 1e-8 * std::abs(head));
-  EXPECT_EQ(m.phi, 0.0);  // roll is not a coordinate: the head displacement is all of y
+  EXPECT_NEAR(m.pose.y, head, 1e-8 * std::abs(head));
+  EXPECT_EQ(m.pose.roll, 0.0);  // roll is not a coordinate: the head displacement is all of y
   // The head is markedly softer than the torsion centre (issue: the old model was ≈ 1.5–2× stiff).
   EXPECT_GT(1.0 / (centre * E.lateral_stiffness(0)), 1.3);
   // Through the time-stepping interface the head settles at the same place.
   ttdyn::integrator::ZhaiExplicit integ(eq->dofs(), 1.4e-5);
   integ.initialize(*eq, 0.0, Vec::Zero(eq->dofs()), Vec::Zero(eq->dofs()));
   for (int i = 0; i < 50000; ++i) integ.step(*eq);  // 0.7 s ≫ the decay time 2m/c ≈ 0.014 s
-  EXPECT_REL_NEAR(eq->rail_motion(0, integ.x(), integ.v()).y, head, kSettledHead);
+  EXPECT_REL_NEAR(eq->rail_motion(0, integ.x(), integ.v()).pose.y, head, kSettledHead);
 }
 
 TEST(EquivalentTrack, StepsAsAnOscillatorThroughTheCommonInterface) {
@@ -131,7 +131,7 @@ TEST(EquivalentTrack, StepsAsAnOscillatorThroughTheCommonInterface) {
   // 0.7 s = 32 decay times 2m/c ≈ 0.0215 s: the transient is below e^{−32} ≈ 1e-14.
   for (int i = 0; i < 50000; ++i) integ.step(*eq);
   // Settles at F/k (to the integrator's rounding).
-  EXPECT_REL_NEAR(eq->rail_motion(0, integ.x(), integ.v()).z * e.vertical_stiffness(0), 10e3,
+  EXPECT_REL_NEAR(eq->rail_motion(0, integ.x(), integ.v()).pose.z * e.vertical_stiffness(0), 10e3,
                   kSettledAtForceOverStiffness);
 }
 
@@ -142,7 +142,7 @@ TEST(RigidTrack, HasNoCoordinatesAndDoesNotMove) {
   EXPECT_EQ(r->dofs(), 0);
   EXPECT_EQ(r->load_point_count(), 2);
   const Vec none(0);
-  EXPECT_EQ(r->rail_motion(0, none, none).z, 0.0);
+  EXPECT_EQ(r->rail_motion(0, none, none).pose.z, 0.0);
   EXPECT_NO_THROW(r->check_time_step(1e-3));
 }
 

@@ -82,7 +82,7 @@ VehicleStaticReport static_vehicle_case(const LoadedCase& c) {
     if (r.moving_rails) {
       std::array<std::array<double, 2>, 4> z{};
       for (int w = 0; w < 4; ++w)
-        for (int side = 0; side < 2; ++side) z[w][side] = st.rails[k][w][side].z;
+        for (int side = 0; side < 2; ++side) z[w][side] = st.rails[k][w][side].pose.z;
       r.rail_deflection.push_back(z);
     }
   }

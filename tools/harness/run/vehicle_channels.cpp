@@ -30,11 +30,13 @@ void VehicleChannels::add_rail_columns() {
   for (int w = 0; w < sys_.wheelsets(); ++w)
     for (int side = 0; side < 2; ++side) {
       const std::string p = fmt::format("track.ws{}.{}.", w + 1, side ? "R" : "L");
-      auto rail = [this, w, side]() -> const track::RailMotion& { return sys_.rail_at_wheel(w, side); };
+      auto rail = [this, w, side]() -> const kinematics::Pose& {
+        return sys_.rail_at_wheel(w, side).pose;
+      };
       const auto f = system::Sampling::filtered;
       tail_.push_back({p + "rail_z", "m", f, [rail](const auto&) { return rail().z; }});
       tail_.push_back({p + "rail_y", "m", f, [rail](const auto&) { return rail().y; }});
-      tail_.push_back({p + "rail_roll", "rad", f, [rail](const auto&) { return rail().phi; }});
+      tail_.push_back({p + "rail_roll", "rad", f, [rail](const auto&) { return rail().roll; }});
     }
 }
 

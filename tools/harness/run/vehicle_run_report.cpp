@@ -67,7 +67,7 @@ void add_static_metrics(const system::CoupledStaticResult& st, const system::Cou
         for (int side = 0; side < 2; ++side)
           add_metric(metrics,
                      fmt::format("static.car{}.ws{}.{}.rail_z", k + 1, w + 1, side ? "R" : "L"), "m",
-                     st.rails[k][w][side].z);
+                     st.rails[k][w][side].pose.z);
     add_metric(metrics, "dt_limit", "s", lim.dt_limit);
   }
   if (cars > 1)
