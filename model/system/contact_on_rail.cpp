@@ -12,7 +12,7 @@ namespace ttdyn::system {
 
 namespace {
 
-Eigen::Vector3d load_on_rail(const RailLoad& L) {
+Eigen::Vector3d load_on_rail(const vehicle::RailLoad& L) {
   return Eigen::Vector3d(L.force[1], L.force[2], L.torsion_moment);
 }
 
@@ -25,9 +25,8 @@ double& entry(kinematics::Motion& r, int i, bool rate) {
 }  // namespace
 
 ContactOnRail linearise_contact_on_rail(ProfileWheelsetContact& contact, double t,
-                                        const vehicle::WheelsetMotion& m, int side) {
-  const int w = m.index;
-  const kinematics::Motion base = contact.rail_motion(w, side);
+                                        const vehicle::WheelsetMotion& m,
+                                        const vehicle::WheelsetRails& rails, int side) {
   vehicle::WheelsetContactForces out;
   ContactOnRail c;
   for (bool rate : {false, true}) {
@@ -35,16 +34,14 @@ ContactOnRail linearise_contact_on_rail(ProfileWheelsetContact& contact, double 
     for (int i = 0; i < 3; ++i) {
       Eigen::Vector3d f[2];
       for (int k = 0; k < 2; ++k) {
-        kinematics::Motion r = base;
-        entry(r, i, rate) += k == 0 ? h : -h;
-        contact.set_rail_motion(w, side, r);
-        contact.evaluate(t, m, out);
-        f[k] = load_on_rail(contact.rail_load(w, side));
+        vehicle::WheelsetRails r = rails;
+        entry(r[side], i, rate) += k == 0 ? h : -h;
+        contact.evaluate(t, m, r, out);
+        f[k] = load_on_rail(out.wheel[side].on_rail);
       }
       (rate ? c.damping : c.stiffness).col(i) = -(f[0] - f[1]) / (2.0 * h);
     }
   }
-  contact.set_rail_motion(w, side, base);
   return c;
 }
 

@@ -22,11 +22,12 @@ struct ContactOnRail {
 };
 
 // By central differences of ProfileWheelsetContact::evaluate in the rail motion of wheel `side`
-// of wheelset m.index, the wheelset at motion m (steps: 1e-8 m or rad in position, 1e-6·v in
-// rate, inside the creep law's linear range). Leaves the contact's rail motion as it found it;
-// the contact's last results are overwritten.
+// of wheelset m.index, the wheelset at motion m on `rails` (steps: 1e-8 m or rad in position,
+// 1e-6·v in rate, inside the creep law's linear range). The contact's diagnostics (last results,
+// counters) see these evaluations.
 ContactOnRail linearise_contact_on_rail(ProfileWheelsetContact& contact, double t,
-                                        const vehicle::WheelsetMotion& m, int side);
+                                        const vehicle::WheelsetMotion& m,
+                                        const vehicle::WheelsetRails& rails, int side);
 
 struct ContactOnRailLimit {
   double dt_limit = 0.0;     // s, kContactGuardMargin × model_limit; +∞ when no rail moves

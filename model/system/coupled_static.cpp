@@ -30,9 +30,9 @@ class CoupledStaticSolver {
   void settle_on_track();
   // Helpers.
   bool irregular_start(int c) const;
-  void rails_from_track() { s_.push_rails(x_.tail(s_.nt_), Vec::Zero(s_.nt_)); }
+  void rails_from_track() { s_.rails_from_track(x_.tail(s_.nt_), Vec::Zero(s_.nt_)); }
   vehicle::StaticResult car_alone(int c, const Vec& start, double bound);
-  void heave_cars_with_rails(const std::vector<std::array<kinematics::Motion, 2>>& before);
+  void heave_cars_with_rails(const std::vector<vehicle::CarRails>& before);
   std::vector<vehicle::BodyResidual> train_residual();  // on the current rails, at x_
   double wheel_load_change();                            // since the last call, of P0
   void fill_result();
@@ -68,6 +68,7 @@ vehicle::StaticResult CoupledStaticSolver::car_alone(int c, const Vec& start, do
   so.newton.relative_bound = bound;
   so.t = opt_.t;
   so.start = start;
+  so.rails = s_.rails_[c];
   try {
     return vehicle::solve_static_equilibrium(car, so);
   } catch (const vehicle::StaticNotConverged& e) {
@@ -104,6 +105,7 @@ void CoupledStaticSolver::settle_train(const char* step) {
   to.newton.relative_bound = bound_;
   to.t = opt_.t;
   to.start = x_.head(s_.nc_);
+  to.rails = s_.rails_;
   try {
     const TrainStaticResult tr = solve_train_static(train_, to);
     x_.head(s_.nc_) = tr.x;
@@ -116,7 +118,7 @@ void CoupledStaticSolver::settle_train(const char* step) {
 }
 
 std::vector<vehicle::BodyResidual> CoupledStaticSolver::train_residual() {
-  const vehicle::StaticProblem p = train_static_problem(train_, opt_.t);
+  const vehicle::StaticProblem p = train_static_problem(train_, opt_.t, s_.rails_);
   Vec r(s_.nc_);
   p.residual(x_.head(s_.nc_), r);
   return vehicle::body_residuals(p, r);
@@ -143,13 +145,12 @@ double CoupledStaticSolver::wheel_load_change() {
   return change / p0;
 }
 
-void CoupledStaticSolver::heave_cars_with_rails(
-    const std::vector<std::array<kinematics::Motion, 2>>& before) {
+void CoupledStaticSolver::heave_cars_with_rails(const std::vector<vehicle::CarRails>& before) {
   for (int c = 0; c < train_.cars(); ++c) {
     double dz = 0.0;
     for (int k = 0; k < 4; ++k)
       for (int side = 0; side < 2; ++side)
-        dz += (s_.rails_[4 * c + k][side].pose.z - before[4 * c + k][side].pose.z) / 8.0;
+        dz += (s_.rails_[c][k][side].pose.z - before[c][k][side].pose.z) / 8.0;
     for (int b = 0; b < vehicle::Car::kBodies; ++b)
       x_[train_.offset(c) + vehicle::Car::dof(b, vehicle::kZ)] += dz;
   }
@@ -166,10 +167,10 @@ void CoupledStaticSolver::settle_on_track() {
     r_.track = s_.track_.static_equilibrium(opt_.t, x_.tail(s_.nt_));
     rails_from_track();
     r_.last_deflection_change = 0.0;
-    for (std::size_t w = 0; w < before.size(); ++w)
+    for (int w = 0; w < s_.wheelsets(); ++w)
       for (int side = 0; side < 2; ++side) {
-        const auto& a = s_.rails_[w][side];
-        const auto& b = before[w][side];
+        const auto& a = s_.rails_[w / 4][w % 4][side];
+        const auto& b = before[w / 4][w % 4][side];
         r_.last_deflection_change =  // roll weighted by a 0.1 m lever
             std::max({r_.last_deflection_change, std::abs(a.pose.z - b.pose.z),
                       std::abs(a.pose.y - b.pose.y), 0.1 * std::abs(a.pose.roll - b.pose.roll)});
@@ -215,7 +216,7 @@ void CoupledStaticSolver::fill_result() {
   const int ncars = train_.cars();
   rails_from_track();
   // The final evaluation: the contact outputs and the connection buffers belong to x_.
-  const vehicle::StaticProblem p = train_static_problem(train_, opt_.t);
+  const vehicle::StaticProblem p = train_static_problem(train_, opt_.t, s_.rails_);
   Vec r(s_.nc_);
   p.residual(x_.head(s_.nc_), r);
   r_.bodies = vehicle::body_residuals(p, r);
@@ -237,10 +238,7 @@ void CoupledStaticSolver::fill_result() {
   r_.max_connection_force_relative = r_.max_connection_force / lightest;
   for (int c = 0; c < ncars; ++c) {
     r_.wheel_loads.push_back(r_.cars[c].wheel_loads);
-    RailArray rails{};
-    for (int k = 0; k < 4; ++k)
-      for (int side = 0; side < 2; ++side) rails[k][side] = s_.rails_[4 * c + k][side];
-    r_.rails.push_back(rails);
+    r_.rails.push_back(s_.rails_[c]);
   }
 }
 

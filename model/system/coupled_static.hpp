@@ -25,7 +25,6 @@
 #include <array>
 #include <vector>
 
-#include "model/kinematics/motion.hpp"
 #include "model/track/track_model.hpp"
 #include "model/vehicle/static_equilibrium.hpp"
 
@@ -48,7 +47,7 @@ struct CoupledStaticOptions {
 };
 
 using WheelArray = std::array<std::array<double, 2>, 4>;                 // [wheelset][L/R]
-using RailArray = std::array<std::array<kinematics::Motion, 2>, 4>;      // [wheelset][L/R]
+using RailArray = vehicle::CarRails;                                    // [wheelset][L/R]
 
 struct CoupledStaticResult {
   Eigen::VectorXd x;  // static state of the coupled system (velocities zero)

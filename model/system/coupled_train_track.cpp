@@ -25,7 +25,7 @@ CoupledTrainTrack::CoupledTrainTrack(Train& train, ProfileWheelsetContact& conta
     : train_(train), contact_(contact), track_(track), nc_(train.size()) {
   const int n = wheelsets();
   xi_ = wheelset_load_points(train, placement);
-  rails_.assign(static_cast<std::size_t>(n), {});
+  rails_.assign(static_cast<std::size_t>(train.cars()), vehicle::kStillRails);
   if (contact.wheelsets() < n)
     throw std::invalid_argument("coupled system: the contact serves " +
                                 std::to_string(contact.wheelsets()) + " wheelsets, the train has " +
@@ -37,15 +37,11 @@ CoupledTrainTrack::CoupledTrainTrack(Train& train, ProfileWheelsetContact& conta
   nt_ = track_.dofs();  // the equivalent track's size follows its load points
 }
 
-void CoupledTrainTrack::push_rails(const Eigen::Ref<const Vec>& xt,
-                                   const Eigen::Ref<const Vec>& vt) {
+void CoupledTrainTrack::rails_from_track(const Eigen::Ref<const Vec>& xt,
+                                         const Eigen::Ref<const Vec>& vt) {
   const int n = wheelsets();
   for (int w = 0; w < n; ++w)
-    for (int s = 0; s < 2; ++s) {
-      const kinematics::Motion m = track_.rail_motion(point_of(w, s), xt, vt);
-      rails_[w][s] = m;
-      contact_.set_rail_motion(w, s, m);
-    }
+    for (int s = 0; s < 2; ++s) rails_[w / 4][w % 4][s] = track_.rail_motion(point_of(w, s), xt, vt);
 }
 
 void CoupledTrainTrack::push_loads() {
@@ -54,14 +50,14 @@ void CoupledTrainTrack::push_loads() {
     for (int s = 0; s < 2; ++s) {
       // RailLoad::force is the force ON the rail in track axes (y right, z down), the frame of
       // track::PointLoad; the torsion moment is about +x through the torsion centre, as Mx.
-      const RailLoad& L = contact_.rail_load(w, s);
+      const vehicle::RailLoad& L = train_.car(w / 4).contact(w % 4).wheel[s].on_rail;
       track_.set_load(point_of(w, s), track::PointLoad{L.force[2], L.force[1], L.torsion_moment});
     }
 }
 
 void CoupledTrainTrack::accelerations(double t, const Vec& x, const Vec& v, Vec& a) {
-  push_rails(x.tail(nt_), v.tail(nt_));
-  train_.accelerations(t, x.head(nc_), v.head(nc_), a.head(nc_));
+  rails_from_track(x.tail(nt_), v.tail(nt_));
+  train_.accelerations(t, x.head(nc_), v.head(nc_), a.head(nc_), rails_);
   push_loads();
   track_.accelerations(t, x.tail(nt_), v.tail(nt_), a.tail(nt_));
 }
@@ -76,7 +72,7 @@ CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static) {
   // Each car's limit is computed with the rails held at the static state; the inter-car
   // elements are soft next to the wheel–rail contact (diaphragm 0.5 MN/m, coupler 10 MN/m on a
   // 40 t body: below 3 Hz) and do not enter it.
-  push_rails(x_static.tail(nt_), Vec::Zero(nt_));
+  rails_from_track(x_static.tail(nt_), Vec::Zero(nt_));
   lim.car_dt_limit = std::numeric_limits<double>::infinity();
   std::string car_governed;
   // The harness's formations are identical cars of one parameter set, differing only in the µm of rail deflection
@@ -88,7 +84,7 @@ CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static) {
     vehicle::Car& car = train_.car(c);
     const Vec xc = x_static.segment(train_.offset(c), car.size());
     const Vec vc = Vec::Zero(car.size());
-    const auto l = car.step_limit(0.0, xc, vc);
+    const auto l = car.step_limit(0.0, xc, vc, rails_[c]);
     if (l.growing_dof >= 0 && l.growth > lim.car_growth) {
       lim.car_growth = l.growth;
       lim.car_growth_frequency = l.growth_omega / (2.0 * M_PI);
@@ -132,7 +128,7 @@ void CoupledTrainTrack::contact_on_rail_step_limit(const Vec& x_static, CoupledS
       Eigen::MatrixXd W(12, 12);
       for (int i = 0; i < 4; ++i) {
         const vehicle::WheelsetMotion m = car.wheelset_motion(i, 0.0, xc, vc);
-        wheels[i] = linearise_contact_on_rail(contact_, 0.0, m, s);
+        wheels[i] = linearise_contact_on_rail(contact_, 0.0, m, rails_[c][i], s);
         for (int l = 0; l < 4; ++l)
           W.block<3, 3>(3 * i, 3 * l) = track_.point_inverse_mass(point_of(4 * c + i, s), point_of(4 * c + l, s));
       }

@@ -8,11 +8,13 @@
 // One ProfileWheelsetContact serves all 4N wheelsets (car c's wheelset k has contact index
 // w = 4c + k, as model/system/train.hpp numbers them); wheel (w, side s) is track load point
 // j = 2w + s. Per evaluation:
-//   1. the rail's motion at every wheel's load point (track.rail_motion) → contact.set_rail_motion;
-//   2. the train's accelerations: connection loads, then every car (the car loop may run in
-//      parallel, Train::accelerations), each evaluating its contact on those rails;
-//   3. the contact's load ON each rail (action = −reaction, docs/model.md §14 last item), in track axes
-//      (z down, y right), and its torsion moment about the rail's torsion centre → track.set_load;
+//   1. the rail's motion at every wheel's load point (track.rail_motion), as plain
+//      kinematics data per car (vehicle::CarRails);
+//   2. the train's accelerations on those rails: connection loads, then every car (the car loop
+//      may run in parallel, Train::accelerations), each passing its rails to its contact;
+//   3. the load ON each rail that the contact returned to the car (WheelContact::on_rail:
+//      action = −reaction, docs/model.md §14 last item), in track axes (z down, y right), and its
+//      torsion moment about the rail's torsion centre → track.set_load;
 //   4. the track's accelerations under those loads.
 // The wheels' load points are fixed in the moving window (the train's nominal positions; the
 // sleepers travel backward, docs/model.md §6): the leading wheelset of car 1 sits front_clearance behind
@@ -89,19 +91,21 @@ class CoupledTrainTrack {
 
   // Window coordinate of wheelset w (0-based over the train: car c's wheelset k is 4c + k).
   double load_point(int wheelset) const { return xi_[wheelset]; }
+  // The rails' motion under every wheel from the last evaluation (outputs).
   const kinematics::Motion& rail_at_wheel(int wheelset, int side) const {
-    return rails_[wheelset][side];
+    return rails_[wheelset / 4][wheelset % 4][side];
   }
   Train& train() { return train_; }
   const Train& train() const { return train_; }
   track::TrackModel& track() { return track_; }
 
  private:
-  // Rail motion at every wheel from the track segment, into the contact.
-  void push_rails(const Eigen::Ref<const Vec>& xt, const Eigen::Ref<const Vec>& vt);
-  // Rail loads from the contact into the track.
+  // Rail motion at every wheel from the track segment, into rails_.
+  void rails_from_track(const Eigen::Ref<const Vec>& xt, const Eigen::Ref<const Vec>& vt);
+  // The loads on the rails that the cars' contacts returned in their last evaluation, into the
+  // track.
   void push_loads();
-  // CoupledStepLimit::contact_dt_limit and contact_governed_by, rails pushed at the static state.
+  // CoupledStepLimit::contact_dt_limit and contact_governed_by, rails_ at the static state.
   void contact_on_rail_step_limit(const Vec& x_static, CoupledStepLimit& lim);
   friend class CoupledStaticSolver;  // the static solution's steps (coupled_static.cpp)
 
@@ -110,7 +114,7 @@ class CoupledTrainTrack {
   track::TrackModel& track_;
   Eigen::Index nc_ = 0, nt_ = 0;
   std::vector<double> xi_;
-  std::vector<std::array<kinematics::Motion, 2>> rails_;
+  std::vector<vehicle::CarRails> rails_;  // [car][wheelset in the car][side]
 };
 
 }  // namespace ttdyn::system

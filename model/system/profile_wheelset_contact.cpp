@@ -13,7 +13,6 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
                                                int wheelsets, double static_wheel_load)
     : left_(left), right_(right), line_(line), irr_(irregularity),
       rolling_radius_(left.geometry().mounting().nominal_radius),
-      rails_(static_cast<std::size_t>(wheelsets)), loads_(static_cast<std::size_t>(wheelsets)),
       results_(static_cast<std::size_t>(wheelsets)), clamp_(static_cast<std::size_t>(wheelsets)),
       multi_patch_(static_cast<std::size_t>(wheelsets), 0) {
   if (wheelsets < 1) throw std::invalid_argument("profile contact: at least one wheelset");
@@ -118,11 +117,12 @@ void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, do
 }
 
 void ProfileWheelsetContact::evaluate(double t, const vehicle::WheelsetMotion& m,
+                                      const vehicle::WheelsetRails& rails,
                                       vehicle::WheelsetContactForces& out) {
   const auto w = static_cast<std::size_t>(m.index);
   auto& res = results_.at(w);
   const double frame_roll_rate = m.speed * line_.at(m.s).dcant_ds;
-  evaluate_sides(m, m.pose.z + z0_, frame_roll_rate, res, rails_[w]);
+  evaluate_sides(m, m.pose.z + z0_, frame_roll_rate, res, rails);
   out.force = {0.0, 0.0, 0.0};
   out.moment = {0.0, 0.0, 0.0};
   for (int side = 0; side < 2; ++side) {
@@ -150,7 +150,7 @@ void ProfileWheelsetContact::evaluate(double t, const vehicle::WheelsetMotion& m
       }
       c.patches += static_cast<long>(r.clamped_patches);
     }
-    auto& L = loads_[w][side];
+    vehicle::RailLoad& L = wc.on_rail;
     L.force = r.force_on_rail;
     L.torsion_moment = r.rail_torsion_moment;
     L.x = r.contact_point[0];

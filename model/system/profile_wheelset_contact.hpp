@@ -4,9 +4,10 @@
 // right WheelRailPair evaluated on the rails' current motion at the wheel plus the track
 // irregularity, then summed into the force and moment on the wheelset.
 //
-// Rails: the coupled system writes each wheel's rail motion (set_rail_motion) before the vehicle's
-// equations are evaluated and reads the reaction loads on the rails afterwards (rail_load); on the
-// rigid track the rail motion stays zero.
+// Rails: evaluate() takes the two rails' motion at the wheels as an argument (the coupled system
+// reads it from the track and passes it through the car) and returns the reaction loads on the
+// rails with the wheelset's forces (WheelContact::on_rail); on the rigid track the rails are
+// still. Nothing of the rails is kept between calls.
 //
 // Static offset: the vehicle's zero state has every wheel loaded with P0 (the car's static
 // preloads). The contact's own zero puts the axle centre r0 above the rail crowns, so this adapter
@@ -22,13 +23,6 @@
 #include "model/vehicle/wheelset_contact.hpp"
 
 namespace ttdyn::system {
-
-// Load of one wheel on its rail (track frame), for the track model.
-struct RailLoad {
-  std::array<double, 3> force{};  // N, on the rail
-  double torsion_moment = 0.0;    // N·m about +x at the rail's torsion centre
-  double x = 0.0;                 // contact point's longitudinal offset from the axle, m
-};
 
 // Where the conformal-contact clamp of the Hertz curvatures acted (ContactMaterial::
 // min_curvature_ratio): patch evaluations counted over every evaluate() call since the last reset,
@@ -47,17 +41,16 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
                          const line::Alignment& line, const excitation::Irregularity& irregularity,
                          int wheelsets, double static_wheel_load);
 
-  void evaluate(double t, const vehicle::WheelsetMotion& m,
+  void evaluate(double t, const vehicle::WheelsetMotion& m, const vehicle::WheelsetRails& rails,
                 vehicle::WheelsetContactForces& out) override;
   double vertical_stiffness_bound() const override { return stiffness_bound_; }
 
-  void set_rail_motion(int wheelset, int side, const kinematics::Motion& r) { rails_[wheelset][side] = r; }
-  const kinematics::Motion& rail_motion(int wheelset, int side) const { return rails_[wheelset][side]; }
-  const RailLoad& rail_load(int wheelset, int side) const { return loads_[wheelset][side]; }
+  // Diagnostics, never read by evaluate(): each wheel's full result from the last evaluation of
+  // wheelset w (patches, geometry; for tests and outputs).
   const contact::WheelRailContactResult& result(int wheelset, int side) const {
     return results_[wheelset][side];
   }
-  int wheelsets() const { return static_cast<int>(rails_.size()); }
+  int wheelsets() const { return static_cast<int>(results_.size()); }
   const excitation::Irregularity& irregularity() const { return irr_; }
   // Scales of the vertical and the lateral irregularity seen by the contact (1 = as given, the
   // default): the static solve raises the vertical one from 0 to 1 and holds the lateral one at
@@ -91,8 +84,6 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   double irr_scale_ = 1.0, irr_lateral_scale_ = 1.0;
   double stiffness_bound_ = 0.0;
   std::array<double, 2> nominal_contact_y_{};
-  std::vector<std::array<kinematics::Motion, 2>> rails_;
-  std::vector<std::array<RailLoad, 2>> loads_;
   std::vector<std::array<contact::WheelRailContactResult, 2>> results_;
   std::vector<ConformalClampStats> clamp_;
   std::vector<long> multi_patch_;  // per wheelset, as clamp_

@@ -84,18 +84,22 @@ void Train::update_connections(double t, Eigen::Ref<const Vec> x, Eigen::Ref<con
 }
 
 void Train::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
-                          Eigen::Ref<Vec> a) {
+                          Eigen::Ref<Vec> a, std::span<const vehicle::CarRails> rails) {
+  if (!rails.empty() && rails.size() != cars_.size())
+    throw std::invalid_argument("train: the rails must be given for every car or for none");
   update_connections(t, x, v);
   // The energy ledgers (a few additions per connection, no allocation).
   for (int k = 0; k < connections(); ++k) energy_[k].sample(t, loads_[k]);
   // (3) Each car on its own segment, in parallel (OpenMP, schedule(static)): a car writes only
   // its own state segment, its own body loads and its own contact slots (wheelsets 4k..4k+3 of
-  // a shared ProfileWheelsetContact), so any thread count gives the same bits.
+  // a shared ProfileWheelsetContact) and reads only its own rails, so any thread count gives the
+  // same bits.
   const int n = cars();
 #pragma omp parallel for schedule(static) if (n > 1)
   for (int k = 0; k < n; ++k) {
     const Eigen::Index o = offset_[k], n = cars_[k]->size();
-    cars_[k]->accelerations(t, x.segment(o, n), v.segment(o, n), a.segment(o, n));
+    const vehicle::CarRails& under = rails.empty() ? vehicle::kStillRails : rails[k];
+    cars_[k]->accelerations(t, x.segment(o, n), v.segment(o, n), a.segment(o, n), under);
   }
 }
 

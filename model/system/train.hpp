@@ -15,6 +15,7 @@
 // allocate.
 #include <Eigen/Core>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "model/coupling/connection_energy.hpp"
@@ -63,7 +64,13 @@ class Train {
   const Vec& inertia() const { return inertia_; }
   double car_centre(int k, double t) const { return cars_[k]->body_track_position(0, t); }
 
-  void accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a);
+  // Every car on its rails: rails[k] under car k (one entry per car), or all still when empty.
+  void accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a,
+                     std::span<const vehicle::CarRails> rails);
+  // On still rails: the System concept.
+  void accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a) {
+    accelerations(t, x, v, a, {});
+  }
 
   // Steps (1) and (2) only: connection loads at (t, x, v) into the buffers and the cars'
   // external loads. Used by accelerations() and by the static solver.

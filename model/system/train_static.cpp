@@ -21,7 +21,8 @@ double max_connection_force(const Train& train) {
   return m;
 }
 
-vehicle::StaticProblem train_static_problem(Train& train, double t) {
+vehicle::StaticProblem train_static_problem(Train& train, double t,
+                                            const std::vector<vehicle::CarRails>& rails) {
   vehicle::StaticProblem p;
   const Eigen::Index n = train.size();
   for (int c = 0; c < train.cars(); ++c)
@@ -31,9 +32,10 @@ vehicle::StaticProblem train_static_problem(Train& train, double t) {
   // Scratch shared by the hook's copies (std::function copies its target).
   auto scratch = std::make_shared<std::pair<Eigen::VectorXd, Eigen::VectorXd>>(
       Eigen::VectorXd::Zero(n), Eigen::VectorXd(n));
-  p.residual = [&train, t, scratch](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+  auto under = std::make_shared<const std::vector<vehicle::CarRails>>(rails);
+  p.residual = [&train, t, scratch, under](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     auto& [v, a] = *scratch;
-    train.accelerations(t, x, v, a);
+    train.accelerations(t, x, v, a, *under);
     r = train.inertia().cwiseProduct(a);
   };
   return p;
@@ -50,6 +52,7 @@ Eigen::VectorXd cars_alone(Train& train, const TrainStaticOptions& opt) {
     vehicle::StaticOptions so;
     so.newton = opt.newton;
     so.t = opt.t;
+    if (!opt.rails.empty()) so.rails = opt.rails[c];
     x.segment(train.offset(c), car.size()) = vehicle::solve_static_equilibrium(car, so).x;
   }
   return x;
@@ -58,7 +61,7 @@ Eigen::VectorXd cars_alone(Train& train, const TrainStaticOptions& opt) {
 }  // namespace
 
 TrainStaticResult solve_train_static(Train& train, const TrainStaticOptions& opt) {
-  vehicle::StaticProblem p = train_static_problem(train, opt.t);
+  vehicle::StaticProblem p = train_static_problem(train, opt.t, opt.rails);
   p.start = opt.start.size() == train.size() ? opt.start : cars_alone(train, opt);
   vehicle::NewtonResult nr = vehicle::solve_static(p, opt.newton);
   if (!nr.converged)

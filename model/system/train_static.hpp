@@ -1,6 +1,6 @@
 #pragma once
-// Static equilibrium of the train on the rails as they stand (the rigid track, or a flexible
-// track held at its current deflection): one Newton solve (model/vehicle/static_equilibrium.hpp)
+// Static equilibrium of the train on given rails (the rigid track, or a flexible track held at a
+// deflection): one Newton solve (model/vehicle/static_equilibrium.hpp)
 // over every car at once, with the inter-car connections live in the residual. The Jacobian
 // keeps the coupling: car c's residual depends on cars c − 1 … c + 1 through the connections on
 // their car bodies, and that band is probed exactly (cars three apart are probed together). A
@@ -25,6 +25,8 @@ struct TrainStaticOptions {
   vehicle::NewtonOptions newton{};
   double t = 0.0;            // time at which the cars' track positions are taken
   Eigen::VectorXd start{};   // empty: every car solved alone from zero first
+  // The rails under every car (one entry per car, as Train::accelerations), or empty: still.
+  std::vector<vehicle::CarRails> rails{};
 };
 
 struct TrainStaticResult {
@@ -40,9 +42,11 @@ struct TrainStaticResult {
   std::vector<vehicle::BodyResidual> bodies;  // every body of the train ("car<k> <body>")
 };
 
-// The train's Newton problem on the current rails: unknowns, bodies named "car<k> <body>", the
-// car block structure, and the residual (connections then cars, as Train::accelerations).
-vehicle::StaticProblem train_static_problem(Train& train, double t);
+// The train's Newton problem on the given rails (as TrainStaticOptions::rails; copied into the
+// residual hook): unknowns, bodies named "car<k> <body>", the car block structure, and the
+// residual (connections then cars, as Train::accelerations).
+vehicle::StaticProblem train_static_problem(Train& train, double t,
+                                            const std::vector<vehicle::CarRails>& rails = {});
 
 // Throws vehicle::StaticNotConverged (with the per-body residuals) when the bound is not
 // reached. Leaves the train's connection buffers and the cars' external loads and contact

@@ -180,9 +180,21 @@ double Car::fastest_maxwell_rate() const {
   return r;
 }
 
-Car::StepLimit Car::step_limit(double t, const Vec& x, const Vec& v) {
+namespace {
+// The car on given rails as a System (linearization.hpp).
+struct CarOnRails {
+  Car& car;
+  const CarRails& rails;
+  void accelerations(double t, const Car::Vec& x, const Car::Vec& v, Car::Vec& a) {
+    car.accelerations(t, x, v, a, rails);
+  }
+};
+}  // namespace
+
+Car::StepLimit Car::step_limit(double t, const Vec& x, const Vec& v, const CarRails& rails) {
   Eigen::MatrixXd Jx, Jv;
-  linearize(*this, t, x, v, Jx, Jv);
+  CarOnRails on_rails{*this, rails};
+  linearize(on_rails, t, x, v, Jx, Jv);
   const TimeStepEstimate e = time_step_estimate(Jx, Jv);
   StepLimit s;
   s.dt_limit = e.dt_limit;
@@ -233,11 +245,11 @@ void Car::update_frames(double t) {
 }
 
 void Car::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
-                        Eigen::Ref<Vec> a) {
+                        Eigen::Ref<Vec> a, const CarRails& rails) {
   update_frames(t);
   gather_kinematics(x, v);
   apply_suspension(x, v, a);
-  apply_contact(t, x, v);
+  apply_contact(t, x, v, rails);
   newton_euler(v, a);
 }
 
@@ -302,11 +314,12 @@ void Car::apply_suspension(Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v, Eig
 }
 
 // Wheel–rail contact: the four wheelsets' contact forces and moments.
-void Car::apply_contact(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v) {
+void Car::apply_contact(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
+                        const CarRails& rails) {
   for (int k = 0; k < 4; ++k) {
     const int W = wheelset(k);
     WheelsetContactForces& c = contact_out_[k];
-    contact_.evaluate(t, wheelset_motion(k, t, x, v), c);
+    contact_.evaluate(t, wheelset_motion(k, t, x, v), rails[k], c);
     loads_[W].force += Vec3(c.force[0], c.force[1], c.force[2]);
     loads_[W].moment += Vec3(c.moment[0], c.moment[1], c.moment[2]);
   }

@@ -34,6 +34,11 @@
 
 namespace ttdyn::vehicle {
 
+// The rails under a car's four wheelsets, [k = 0..3 front to rear][kLeft/kRight]: data from the
+// coupled system, which knows the track (model/vehicle/wheelset_contact.hpp, WheelsetRails).
+using CarRails = std::array<WheelsetRails, 4>;
+inline constexpr CarRails kStillRails{};  // a rigid, undeflected track
+
 struct CarRunning {
   double speed = 0.0;           // m/s, constant (paper: M_TB = 0)
   double s0 = 0.0;              // track position of the car centre at t = 0, m
@@ -57,10 +62,16 @@ class Car {
   Car(const VehicleParameters&, line::Alignment&&, WheelsetContact&, CarRunning) = delete;
 
   Eigen::Index size() const { return kBodyDofs + static_cast<Eigen::Index>(maxwell_.size()); }
-  // The seven bodies' equations of motion: [Ling Eq. 1] [Ling Eq. 2] [Ling Eq. 3].
+  // The seven bodies' equations of motion: [Ling Eq. 1] [Ling Eq. 2] [Ling Eq. 3], with the
+  // wheelsets' contact on `rails` (passed to the contact as they are).
   // x, v, a may be segments of a larger (train) state: Eigen::Ref binds to them without copying.
   void accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
-                     Eigen::Ref<Vec> a);
+                     Eigen::Ref<Vec> a, const CarRails& rails);
+  // On still rails (kStillRails): the System concept of model/integrator/zhai_explicit.hpp.
+  void accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
+                     Eigen::Ref<Vec> a) {
+    accelerations(t, x, v, a, kStillRails);
+  }
 
   // Loads from outside the car (couplers, inter-car dampers, wind, …) on a body, in its track
   // frame at its CG, added in the next accelerations() calls until changed. A train assembly sets
@@ -113,6 +124,7 @@ class Car {
     Vec3 value = Vec3::Zero();
   };
   const std::vector<ElementForce>& element_forces() const { return element_out_; }
+  // What the contact returned for wheelset k (0–3), the loads on its rails included.
   const WheelsetContactForces& contact(int k) const { return contact_out_[k]; }
   const BodyLoad& body_load(int body) const { return loads_[body]; }
 
@@ -137,7 +149,7 @@ class Car {
     double growth = 0.0, growth_omega = 0.0;
     Eigen::Index growing_dof = -1;
   };
-  StepLimit step_limit(double t, const Vec& x, const Vec& v);
+  StepLimit step_limit(double t, const Vec& x, const Vec& v, const CarRails& rails = kStillRails);
   // What the contact sees of wheelset k (0–3) at (t, x, v): its motion in its track frame.
   WheelsetMotion wheelset_motion(int k, double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v);
 
@@ -154,7 +166,8 @@ class Car {
   // The steps of accelerations().
   void gather_kinematics(Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v);
   void apply_suspension(Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a);
-  void apply_contact(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v);
+  void apply_contact(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Vec> v,
+                     const CarRails& rails);
   void newton_euler(Eigen::Ref<const Vec> v, Eigen::Ref<Vec> a) const;
 
   VehicleParameters p_;

@@ -37,7 +37,8 @@ LinearConicalContact::LinearConicalContact(const LinearConicalContactParameters&
   k_h_ = p_.hertz_stiffness();
 }
 
-void LinearConicalContact::evaluate(double, const WheelsetMotion& m, WheelsetContactForces& out) {
+void LinearConicalContact::evaluate(double, const WheelsetMotion& m, const WheelsetRails&,
+                                    WheelsetContactForces& out) {
   if (!(m.speed > 0.0))
     throw std::invalid_argument("linear conical contact: speed must be > 0 (creepages are /v)");
   RailIrregularity::Rails rails;

@@ -15,7 +15,9 @@
 //    with creepages (docs/model.md §7.2; frame yaw rate v·κ included, cant rate neglected)
 //      ξx = ẋ/v ∓ λ·y_rel/r0 + r0·β̇/v ∓ b0·(ψ̇/v + κ)   (upper sign right wheel),
 //      ξy = (ẏ_rel − r0·φ̇)/v − ψ,   ξsp = (ψ̇ + v·κ)/v ∓ λ/r0.
-// All forces act at the contact points (knife-edge rails at ±b0 in the track frame).
+// All forces act at the contact points (knife-edge rails at ±b0 in the track frame). The rails are
+// fixed (a rigid track with the geometry of RailIrregularity): the rails' motion passed to
+// evaluate() is not read, and the loads on the rails (WheelContact::on_rail) stay zero.
 #include "model/vehicle/wheelset_contact.hpp"
 
 namespace ttdyn::vehicle {
@@ -49,7 +51,8 @@ class LinearConicalContact final : public WheelsetContact {
  public:
   explicit LinearConicalContact(const LinearConicalContactParameters& p,
                                 const RailIrregularity* rails = nullptr);
-  void evaluate(double t, const WheelsetMotion& m, WheelsetContactForces& out) override;
+  void evaluate(double t, const WheelsetMotion& m, const WheelsetRails& rails,
+                WheelsetContactForces& out) override;
   double vertical_stiffness_bound() const override { return k_h_; }
   const LinearConicalContactParameters& parameters() const { return p_; }
 

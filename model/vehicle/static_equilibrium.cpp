@@ -227,7 +227,7 @@ StaticResult solve_static_equilibrium(Car& car, const StaticOptions& opt) {
   const Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd a(n);
   p.residual = [&](const Eigen::VectorXd& xs, Eigen::VectorXd& out) {
-    car.accelerations(opt.t, xs, v, a);
+    car.accelerations(opt.t, xs, v, a, opt.rails);
     out = car.inertia().cwiseProduct(a);
   };
   NewtonResult nr = solve_static(p, opt.newton);

@@ -108,12 +108,13 @@ class StaticNotConverged : public std::runtime_error {
 void add_car(const Car& car, Eigen::Index offset, const std::string& prefix, int block,
              StaticProblem& problem);
 
-// ---- One car on its own (external loads as set; velocities zero) ----
+// ---- One car on its own (external loads as set; velocities zero; on the given rails) ----
 
 struct StaticOptions {
   NewtonOptions newton{};
   double t = 0.0;                // time at which the car's track positions are taken
   Eigen::VectorXd start{};       // empty: the zero state
+  CarRails rails = kStillRails;  // the rails under the wheelsets
 };
 
 struct StaticResult {

@@ -1,10 +1,13 @@
 #pragma once
-// The vehicle's view of wheel–rail contact: one call per wheelset and evaluation, allocation-free.
-// The vehicle supplies the wheelset's motion relative to the track frame at its own position s
-// (docs/model.md §3 axes: x forward, y right, z down; roll φ about x, yaw ψ about z); the contact model
-// returns the resultant force and moment on the wheelset at its centre of gravity in that frame,
-// plus per-wheel quantities for the output channels. Rail motion and irregularities are the
-// contact model's business (it may hold references to the track and excitation subsystems).
+// The vehicle's view of wheel–rail contact: one call per wheelset and evaluation, allocation-free,
+// a function of its arguments: (t, the wheelset's motion, the two rails' motion) → (the force and
+// moment on the wheelset, the loads on the rails). The vehicle supplies the wheelset's motion
+// relative to the track frame at its own position s (docs/model.md §3 axes: x forward, y right,
+// z down; roll φ about x, yaw ψ about z) and passes the rails' motion through as plain data
+// (it knows no track); the contact model returns the resultant force and moment on the wheelset
+// at its centre of gravity in that frame, per-wheel quantities for the output channels, and the
+// reaction of each wheel on its rail for the track. Irregularities are the contact model's
+// business (it may hold a reference to the excitation).
 //
 // Implementations: LinearConicalContact (linear_conical_contact.hpp, for tests and checks); the
 // profile-based contact (model/contact/) is adapted to this interface.
@@ -30,6 +33,18 @@ struct WheelsetMotion {
   double spin_rate_perturbation = 0.0;  // rad/s
 };
 
+// The rails under one wheelset, [kLeft] and [kRight]: each rail's cross-section at its wheel
+// (y, z, roll and their rates about the torsion centre, model/kinematics/motion.hpp) from the
+// static state of the unloaded track. All zero: still, undeflected rails (a rigid track).
+using WheelsetRails = std::array<kinematics::Motion, 2>;
+
+// Load of one wheel on its rail (track frame), for the track model.
+struct RailLoad {
+  std::array<double, 3> force{};  // N, on the rail
+  double torsion_moment = 0.0;    // N·m about +x at the rail's torsion centre
+  double x = 0.0;                 // contact point's longitudinal offset from the axle, m
+};
+
 struct WheelContact {
   double P = 0.0;        // normal (vertical) wheel–rail force, N, ≥ 0
   double Q = 0.0;        // lateral force of the wheel on the rail, N, > 0 toward the field side
@@ -41,6 +56,9 @@ struct WheelContact {
   double separation = 0.0;   // > 0 when the wheel has lifted off (gap, m); ≤ 0 in contact
   int patches = 0;           // contact patches carrying load (tread, flange: multi-point contact)
   double flange_force = 0.0; // normal force on the flange patch, N (0 without flange contact)
+  // The wheel's reaction on its rail (action = −reaction, docs/model.md §14); zero where the
+  // contact model treats the rails as fixed (LinearConicalContact).
+  RailLoad on_rail;
 };
 
 struct WheelsetContactForces {
@@ -54,7 +72,10 @@ class WheelsetContact {
  public:
   virtual ~WheelsetContact() = default;
   // Must not allocate; called once per wheelset per evaluation of the equations of motion.
-  virtual void evaluate(double t, const WheelsetMotion& m, WheelsetContactForces& out) = 0;
+  // `out` is overwritten and depends on the arguments only (an implementation may count
+  // diagnostics, never read them back).
+  virtual void evaluate(double t, const WheelsetMotion& m, const WheelsetRails& rails,
+                        WheelsetContactForces& out) = 0;
   // Upper bound of the contact's vertical stiffness per wheel (N/m) near the static state, for
   // the time-step stability estimate; 0 if unknown.
   virtual double vertical_stiffness_bound() const = 0;

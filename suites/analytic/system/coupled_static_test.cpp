@@ -103,7 +103,7 @@ TEST(CoupledStatic, RailDeflectionUnderTheWheelsMatchesTheTrackAlone) {
   alone.set_load_points(pts);
   for (int k = 0; k < 4; ++k)
     for (int s = 0; s < 2; ++s) {
-      const auto& L = st.s->wheel_rail->rail_load(k, s);
+      const auto& L = st.s->system->train().car(0).contact(k).wheel[s].on_rail;
       alone.set_load(2 * k + s, {L.force[2], L.force[1], L.torsion_moment});
     }
   Eigen::VectorXd x = Eigen::VectorXd::Zero(alone.dofs());

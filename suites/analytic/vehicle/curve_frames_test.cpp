@@ -26,7 +26,8 @@ class ClampedWheelsets : public WheelsetContact {
   static constexpr double kWheel = 1e9;      // N/m per wheel (order of a Hertz contact)
   static constexpr double kWheelDamp = 2e5;  // N·s/m per wheel
   static constexpr double kHold = 1e8, kHoldDamp = 1e5;  // x, y (N/m, N·s/m); yaw per m²
-  void evaluate(double, const WheelsetMotion& m, WheelsetContactForces& out) override {
+  void evaluate(double, const WheelsetMotion& m, const WheelsetRails&,
+                WheelsetContactForces& out) override {
     // Left wheel at y = −b0: it moves down by z − b0·φ (z down).
     const double zl = m.pose.z - b0_ * m.pose.roll, zr = m.pose.z + b0_ * m.pose.roll;
     const double dzl = m.rate.z - b0_ * m.rate.roll, dzr = m.rate.z + b0_ * m.rate.roll;

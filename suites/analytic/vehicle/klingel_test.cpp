@@ -34,7 +34,7 @@ struct FreeWheelset {
     m.pose = {x[kX], x[kY], x[kZ], x[kRoll], x[kYaw]};
     m.rate = {v[kX], v[kY], v[kZ], v[kRoll], v[kYaw]};
     m.spin_rate_perturbation = v[kPitch];
-    contact.evaluate(t, m, out);
+    contact.evaluate(t, m, WheelsetRails{}, out);
     const double wy = -speed / r0 + v[kPitch];
     a[kX] = out.force[0] / I.mass;
     a[kY] = out.force[1] / I.mass;

@@ -49,7 +49,7 @@ struct HeldWheelset {
     m.pose = {x[kX], x[kY], x[kZ], x[kRoll], x[kYaw]};
     m.rate = {v[kX], v[kY], v[kZ], v[kRoll], v[kYaw]};
     m.spin_rate_perturbation = v[kPitch];
-    contact.evaluate(t, m, out);
+    contact.evaluate(t, m, WheelsetRails{}, out);
     a[kX] = (out.force[0] - k_long * x[kX]) / I.mass;
     a[kY] = out.force[1] / I.mass;
     a[kZ] = (out.force[2] + I.mass * g + axle_load) / I.mass;
@@ -105,7 +105,7 @@ double profile_f11_sum(system::ProfileWheelsetContact& pc, double speed,
   WheelsetMotion m;
   m.speed = speed;
   WheelsetContactForces out;
-  pc.evaluate(0.0, m, out);
+  pc.evaluate(0.0, m, WheelsetRails{}, out);
   double f = 0.0;
   for (int side = 0; side < 2; ++side) {
     const auto& r = pc.result(0, side);
@@ -217,8 +217,8 @@ TEST(LongitudinalCreep, ProfileAndConicalContactsAgreeOnTheCreepForceOfXdot) {
     m.speed = v;
     m.rate.x = xdot;
     WheelsetContactForces fp, fl;
-    pc.evaluate(0.0, m, fp);
-    lc.evaluate(0.0, m, fl);
+    pc.evaluate(0.0, m, WheelsetRails{}, fp);
+    lc.evaluate(0.0, m, WheelsetRails{}, fl);
     const double ref = -2.0 * cp.f11 * xdot / v;  // Kalker: Fx = −f11·ξx per wheel
     std::printf("xdot %+.0e m/s: Fx profile %.2f N, conical %.2f N, −Σf11·ẋ/v %.2f N\n", xdot,
                 fp.force[0], fl.force[0], ref);

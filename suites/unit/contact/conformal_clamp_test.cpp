@@ -78,10 +78,10 @@ TEST(ConformalClamp, RunCountsEveryClampWithTheWorstTime) {
   vehicle::WheelsetMotion m;
   m.speed = 10.0;
   vehicle::WheelsetContactForces f;
-  contact.evaluate(0.5, m, f);
+  contact.evaluate(0.5, m, vehicle::WheelsetRails{}, f);
   // Deeper: the same curvature ratio up to round-off, so either time may be the worst.
   m.pose.z = 1e-5;
-  contact.evaluate(0.75, m, f);
+  contact.evaluate(0.75, m, vehicle::WheelsetRails{}, f);
   const auto c = contact.conformal_clamps();
   EXPECT_EQ(c.patches, 4);  // two wheels, two evaluations
   EXPECT_NEAR(c.min_curvature_ratio, expected_ratio(), 1e-4);

@@ -69,10 +69,15 @@ TEST(IncludeDirection, ModelPartsIncludeOnlyWhatTheLayoutAllows) {
   const fs::path root = TTDYN_SOURCE_DIR;
   std::vector<std::string> wrong;
   std::set<std::string> parts_seen;
+  // A part is seen by its sources, whether or not they include anything (kinematics/ does not).
+  for (const auto& e : fs::recursive_directory_iterator(root / "model")) {
+    const auto ext = e.path().extension();
+    if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp"))
+      parts_seen.insert(model_part(fs::relative(e.path(), root).generic_string()));
+  }
   const auto all = includes_under(root, "model");
   for (const auto& inc : all) {
     const std::string from = model_part(inc.file.generic_string());
-    parts_seen.insert(from);
     const auto rule = kAllowed.find(from);
     if (rule == kAllowed.end()) {
       wrong.push_back(inc.file.generic_string() + ": part '" + from + "' is not in the layout");
