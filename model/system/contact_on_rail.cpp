@@ -12,22 +12,21 @@ namespace ttdyn::system {
 
 namespace {
 
-Eigen::Vector3d load_on_rail(const RailLoad& L) {
+Eigen::Vector3d load_on_rail(const vehicle::RailLoad& L) {
   return Eigen::Vector3d(L.force[1], L.force[2], L.torsion_moment);
 }
 
-// The q or q̇ entry i of a RailAtWheel (0: y, 1: z, 2: roll).
-double& entry(RailAtWheel& r, int i, bool rate) {
-  if (rate) return i == 0 ? r.y_dot : i == 1 ? r.z_dot : r.roll_rate;
-  return i == 0 ? r.y : i == 1 ? r.z : r.roll;
+// The q or q̇ entry i of a rail's motion (0: y, 1: z, 2: roll).
+double& entry(kinematics::Motion& r, int i, bool rate) {
+  if (rate) return i == 0 ? r.rate.y : i == 1 ? r.rate.z : r.rate.roll;
+  return i == 0 ? r.pose.y : i == 1 ? r.pose.z : r.pose.roll;
 }
 
 }  // namespace
 
 ContactOnRail linearise_contact_on_rail(ProfileWheelsetContact& contact, double t,
-                                        const vehicle::WheelsetMotion& m, int side) {
-  const int w = m.index;
-  const RailAtWheel base = contact.rail_motion(w, side);
+                                        const vehicle::WheelsetMotion& m,
+                                        const vehicle::WheelsetRails& rails, int side) {
   vehicle::WheelsetContactForces out;
   ContactOnRail c;
   for (bool rate : {false, true}) {
@@ -35,16 +34,14 @@ ContactOnRail linearise_contact_on_rail(ProfileWheelsetContact& contact, double 
     for (int i = 0; i < 3; ++i) {
       Eigen::Vector3d f[2];
       for (int k = 0; k < 2; ++k) {
-        RailAtWheel r = base;
-        entry(r, i, rate) += k == 0 ? h : -h;
-        contact.set_rail_motion(w, side, r);
-        contact.evaluate(t, m, out);
-        f[k] = load_on_rail(contact.rail_load(w, side));
+        vehicle::WheelsetRails r = rails;
+        entry(r[side], i, rate) += k == 0 ? h : -h;
+        contact.evaluate(t, m, r, out);
+        f[k] = load_on_rail(out.wheel[side].on_rail);
       }
       (rate ? c.damping : c.stiffness).col(i) = -(f[0] - f[1]) / (2.0 * h);
     }
   }
-  contact.set_rail_motion(w, side, base);
   return c;
 }
 

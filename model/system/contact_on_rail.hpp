@@ -15,18 +15,19 @@
 namespace ttdyn::system {
 
 // K = −∂F/∂q, C = −∂F/∂q̇ with F = (F_y, F_z, M_x) the load on the rail (track axes, moment about
-// the torsion centre) and q = (y, z, φ) the rail's motion at the wheel (RailAtWheel).
+// the torsion centre) and q = (y, z, φ) the rail's motion at the wheel (kinematics::Motion).
 struct ContactOnRail {
   Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();  // N/m, N, N·m/rad …
   Eigen::Matrix3d damping = Eigen::Matrix3d::Zero();    // N·s/m …
 };
 
 // By central differences of ProfileWheelsetContact::evaluate in the rail motion of wheel `side`
-// of wheelset m.index, the wheelset at motion m (steps: 1e-8 m or rad in position, 1e-6·v in
-// rate, inside the creep law's linear range). Leaves the contact's rail motion as it found it;
-// the contact's last results are overwritten.
+// of wheelset m.index, the wheelset at motion m on `rails` (steps: 1e-8 m or rad in position,
+// 1e-6·v in rate, inside the creep law's linear range). The contact's diagnostics (last results,
+// counters) see these evaluations.
 ContactOnRail linearise_contact_on_rail(ProfileWheelsetContact& contact, double t,
-                                        const vehicle::WheelsetMotion& m, int side);
+                                        const vehicle::WheelsetMotion& m,
+                                        const vehicle::WheelsetRails& rails, int side);
 
 struct ContactOnRailLimit {
   double dt_limit = 0.0;     // s, kContactGuardMargin × model_limit; +∞ when no rail moves

@@ -47,7 +47,7 @@ struct CoupledStaticOptions {
 };
 
 using WheelArray = std::array<std::array<double, 2>, 4>;                 // [wheelset][L/R]
-using RailArray = std::array<std::array<track::RailMotion, 2>, 4>;       // [wheelset][L/R]
+using RailArray = vehicle::CarRails;                                    // [wheelset][L/R]
 
 struct CoupledStaticResult {
   Eigen::VectorXd x;  // static state of the coupled system (velocities zero)

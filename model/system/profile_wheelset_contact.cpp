@@ -13,7 +13,6 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
                                                int wheelsets, double static_wheel_load)
     : left_(left), right_(right), line_(line), irr_(irregularity),
       rolling_radius_(left.geometry().mounting().nominal_radius),
-      rails_(static_cast<std::size_t>(wheelsets)), loads_(static_cast<std::size_t>(wheelsets)),
       results_(static_cast<std::size_t>(wheelsets)), clamp_(static_cast<std::size_t>(wheelsets)),
       multi_patch_(static_cast<std::size_t>(wheelsets), 0) {
   if (wheelsets < 1) throw std::invalid_argument("profile contact: at least one wheelset");
@@ -24,7 +23,7 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
   // zero converges to round-off.
   vehicle::WheelsetMotion m;
   m.speed = 1.0;
-  const std::array<RailAtWheel, 2> still{};
+  const std::array<kinematics::Motion, 2> still{};
   std::array<contact::WheelRailContactResult, 2> res;
   auto load = [&](double z) {
     evaluate_sides(m, z, 0.0, res, still);
@@ -83,7 +82,7 @@ void ProfileWheelsetContact::reset_conformal_clamps() {
 void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, double z,
                                             double frame_roll_rate,
                                             std::array<contact::WheelRailContactResult, 2>& res,
-                                            const std::array<RailAtWheel, 2>& rails) const {
+                                            const std::array<kinematics::Motion, 2>& rails) const {
   excitation::WheelsetIrregularity irr = irr_.at(m.s);
   if (irr_scale_ != 1.0 || irr_lateral_scale_ != 1.0)  // exactly as given otherwise
     for (auto* r : {&irr.left, &irr.right}) {
@@ -93,17 +92,11 @@ void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, do
       r->d_lateral_ds *= irr_lateral_scale_;
     }
   for (int side = 0; side < 2; ++side) {
-    const auto& r = rails[side];
     const auto& e = side == 0 ? irr.left : irr.right;
     contact::WheelOnRailKinematics k;
-    k.y = m.y;
-    k.z = z;
-    k.roll = m.roll;
-    k.yaw = m.yaw;
-    k.y_dot = m.dy;
-    k.z_dot = m.dz;
-    k.roll_rate = m.droll;
-    k.yaw_rate = m.dyaw;
+    k.wheelset.pose = m.pose;
+    k.wheelset.pose.z = z;
+    k.wheelset.rate = m.rate;
     // Vehicle: ω_y = −v/r0 + perturbation; contact: axle angular velocity −Ω along +y.
     k.rolling_speed = m.speed / rolling_radius_ - m.spin_rate_perturbation;
     // The axle centre's forward speed: the frame's v plus the wheelset's own ẋ in the frame, so
@@ -111,29 +104,25 @@ void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, do
     // spin adds I_y/r² to the longitudinal mass). The contact divides the creepages by this same
     // speed: Kalker's creepages are relative to the rolling speed; the difference from v is
     // second order (ẋ/v times the creepage).
-    k.speed = m.speed + m.dx;
+    k.speed = m.speed + m.rate.x;
     k.frame_yaw_rate = m.speed * m.curvature;
     k.frame_roll_rate = frame_roll_rate;
-    k.rail_y = r.y;
-    k.rail_z = r.z;
-    k.rail_roll = r.roll;
-    k.rail_y_dot = r.y_dot;
-    k.rail_z_dot = r.z_dot;
-    k.rail_roll_rate = r.roll_rate;
-    k.irregularity_y = e.lateral;
-    k.irregularity_z = e.vertical;
-    k.irregularity_y_dot = m.speed * e.d_lateral_ds;
-    k.irregularity_z_dot = m.speed * e.d_vertical_ds;
+    k.rail = rails[side];
+    k.irregularity.pose.y = e.lateral;
+    k.irregularity.pose.z = e.vertical;
+    k.irregularity.rate.y = m.speed * e.d_lateral_ds;
+    k.irregularity.rate.z = m.speed * e.d_vertical_ds;
     (side == 0 ? left_ : right_).evaluate(k, res[side]);
   }
 }
 
 void ProfileWheelsetContact::evaluate(double t, const vehicle::WheelsetMotion& m,
+                                      const vehicle::WheelsetRails& rails,
                                       vehicle::WheelsetContactForces& out) {
   const auto w = static_cast<std::size_t>(m.index);
   auto& res = results_.at(w);
   const double frame_roll_rate = m.speed * line_.at(m.s).dcant_ds;
-  evaluate_sides(m, m.z + z0_, frame_roll_rate, res, rails_[w]);
+  evaluate_sides(m, m.pose.z + z0_, frame_roll_rate, res, rails);
   out.force = {0.0, 0.0, 0.0};
   out.moment = {0.0, 0.0, 0.0};
   for (int side = 0; side < 2; ++side) {
@@ -161,7 +150,7 @@ void ProfileWheelsetContact::evaluate(double t, const vehicle::WheelsetMotion& m
       }
       c.patches += static_cast<long>(r.clamped_patches);
     }
-    auto& L = loads_[w][side];
+    vehicle::RailLoad& L = wc.on_rail;
     L.force = r.force_on_rail;
     L.torsion_moment = r.rail_torsion_moment;
     L.x = r.contact_point[0];
