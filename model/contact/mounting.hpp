@@ -22,7 +22,8 @@ struct Mounting {
   double rail_inclination = 0.0;
   double torsion_centre_depth = 0.09453;
 
-  // Throws std::invalid_argument naming the field.
+  // Checks the rows of mounting_fields() (contact_parameter_fields.hpp) and that the gauge exceeds
+  // the flange-back distance; throws parameters::ParameterError naming the field.
   void validate() const;
 };
 

@@ -24,24 +24,6 @@ Vec3 cross(Vec3 a, Vec3 b) {
 
 }  // namespace
 
-void ContactMaterial::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("contact material: ") + name + " must be positive");
-  };
-  positive(youngs_modulus, "E");
-  positive(shear_modulus, "G_m");
-  positive(friction, "friction");
-  positive(min_creep_speed, "min_creep_speed");
-  positive(min_curvature_ratio, "min_curvature_ratio");
-  if (!(virtual_penetration > 0.0 && virtual_penetration <= 1.0))
-    throw std::invalid_argument("contact material: virtual_penetration must be in (0, 1]");
-  if (!(region_strips >= 8 && region_strips <= 128))
-    throw std::invalid_argument("contact material: region_strips must be in [8, 128]");
-  if (!(poisson_ratio >= 0.25 && poisson_ratio <= 0.5))
-    throw std::invalid_argument("contact material: nu must be within Kalker's table [0.25, 0.5]");
-}
-
 WheelRailPair::WheelRailPair(const Profile& wheel, const Profile& rail, const Mounting& mounting,
                              Side side, const ContactMaterial& material,
                              const GeometrySearchOptions& search)

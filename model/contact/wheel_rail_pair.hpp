@@ -59,7 +59,9 @@ struct ContactMaterial {
   // virtual region approximates Hertz's contact ellipse) and the strips per region.
   double virtual_penetration = 0.55;
   std::size_t region_strips = 48;
-  void validate() const;  // throws std::invalid_argument naming the field
+  // Checks the rows of contact_material_fields() (contact_parameter_fields.hpp) and that G_m is the
+  // shear modulus of E and nu; throws parameters::ParameterError naming the field.
+  void validate() const;
 };
 
 struct WheelOnRailKinematics {

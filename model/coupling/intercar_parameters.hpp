@@ -1,10 +1,7 @@
 #pragma once
 // Parameters of the inter-vehicle connections (docs/model.md §5; paper §2.2, Eqs. (8)–(9)).
-// The shipped set crh380a-intercar is an engineering estimate, not data (see its [meta]).
-#include <cmath>
-#include <stdexcept>
-#include <string>
-
+// The shipped set crh380a-intercar is an engineering estimate, not data (see its [meta]). Every key
+// is declared once in intercar_parameter_fields.hpp.
 namespace ttdyn::coupling {
 
 struct CouplerParameters {
@@ -38,26 +35,9 @@ struct InterCarParameters {
   InterCarDamperParameters damper;
   DiaphragmParameters diaphragm;
 
-  // Throws std::invalid_argument naming the field (consistency checks beyond single ranges).
-  void validate() const {
-    auto require = [](bool ok, const std::string& what) {
-      if (!ok) throw std::invalid_argument("intercar." + what);
-    };
-    require(car_body_length > 0.0 && car_centre_spacing > car_body_length,
-            "geometry.car_centre_spacing must exceed geometry.car_body_length (a gap between bodies)");
-    require(coupler.pivot_inset >= 0.0 && 2.0 * coupler.pivot_inset < car_body_length,
-            "coupler.pivot_inset must be within half a car body");
-    require(coupler.slack >= 0.0, "coupler.slack must be >= 0");
-    require(coupler.stage_change > coupler.slack, "coupler.stage_change must exceed coupler.slack");
-    require(coupler.stiffness_stage1 > 0.0 && coupler.stiffness_stage2 > 0.0,
-            "coupler stiffnesses must be > 0");
-    require(damper.break_velocity > 0.0, "damper.break_velocity must be > 0");
-    require(damper.damping_low >= 0.0 && damper.damping_high >= 0.0, "damper damping must be >= 0");
-    require(damper.stop_clearance >= 0.0 && damper.stop_stiffness >= 0.0,
-            "damper stop clearance and stiffness must be >= 0");
-    require(diaphragm.translational_stiffness >= 0.0 && diaphragm.rotational_stiffness >= 0.0,
-            "diaphragm stiffnesses must be >= 0");
-  }
+  // Checks every row of intercar_parameter_fields() and the consistency of the geometry and the
+  // coupler's stages; throws parameters::ParameterError carrying the key.
+  void validate() const;
 };
 
 }  // namespace ttdyn::coupling

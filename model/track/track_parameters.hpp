@@ -1,7 +1,7 @@
 #pragma once
 // Typed parameters of the three-layer ballast track (docs/model.md §6, paper §2.3). Plain data, SI units;
 // the loader (tools/harness/params/track_params.cpp) fills it from the `track_structure` slot of a
-// case, and validate() throws std::invalid_argument naming the field.
+// case, and validate() checks the rows of track_parameter_fields.hpp, which declares every key.
 //
 // Axes per docs/model.md §3: x forward, y lateral to the right, z downward; rail roll φ about x.
 
@@ -63,7 +63,8 @@ struct TrackParameters {
   SleeperParameters sleeper;
   BallastParameters ballast;
 
-  // Throws std::invalid_argument naming the first offending field ("track.rail.E: ...").
+  // Checks every row of track_parameter_fields() and the cross-field conditions; throws
+  // parameters::ParameterError carrying the key of the first offending field.
   void validate() const;
 };
 

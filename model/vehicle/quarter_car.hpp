@@ -25,19 +25,9 @@ struct QuarterCarParameters {
   double contact_damping = 0.0;      // N·s/m
   double gravity = 9.81;             // m/s²
 
-  void validate() const {
-    auto positive = [](double v, const char* name) {
-      if (!(v > 0.0) || !std::isfinite(v))
-        throw std::invalid_argument(std::string("quarter_car.") + name + " must be > 0");
-    };
-    positive(sprung_mass, "sprung_mass");
-    positive(unsprung_mass, "unsprung_mass");
-    positive(suspension_stiffness, "suspension_stiffness");
-    positive(contact_stiffness, "contact_stiffness");
-    positive(gravity, "gravity");
-    if (suspension_damping < 0.0) throw std::invalid_argument("quarter_car.suspension_damping must be >= 0");
-    if (contact_damping < 0.0) throw std::invalid_argument("quarter_car.contact_damping must be >= 0");
-  }
+  // Checks every row of quarter_car_parameter_fields(); throws parameters::ParameterError with the
+  // key of the first bad field.
+  void validate() const;
 };
 
 class QuarterCar {

@@ -69,7 +69,8 @@ struct VehicleParameters {
   // Static wheel load of the symmetric car, P0 = (Mc + 2Mb + 4Mw)·g/8.
   double static_wheel_load() const { return total_mass() * gravity / 8.0; }
 
-  // Throws std::invalid_argument naming the first bad field.
+  // Checks every row of vehicle_parameter_fields() and the cross-field conditions; throws
+  // parameters::ParameterError carrying the key of the first bad field.
   void validate() const;
 };
 

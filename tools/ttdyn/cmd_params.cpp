@@ -1,4 +1,5 @@
-// ttdyn params CASE [--json] — every resolved parameter of a case with its key path and source.
+// ttdyn params CASE [--json] — every resolved parameter of a case with its key path and source, and
+// for a key of a declared set (model/*/…_parameter_fields.hpp) its unit, description and range.
 #include <iostream>
 #include <memory>
 
@@ -7,6 +8,7 @@
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/json_text.hpp"
+#include "tools/harness/params/key_declarations.hpp"
 #include "tools/ttdyn/case_options.hpp"
 #include "tools/ttdyn/command_registry.hpp"
 
@@ -35,11 +37,11 @@ std::string value_json(const toml::value& v) {
 }
 
 const bool registered = ttdyn::cli::register_command(
-    "params", "List every resolved parameter of a case: key path, value, file:line, source",
+    "params", "List every resolved parameter of a case: key path, value, unit, description, file:line, source",
     [](CLI::App& sub) -> ttdyn::cli::Runner {
       auto opt = std::make_shared<Options>();
       sub.add_option("case", opt->case_path, "case file (TOML)")->required();
-      sub.add_flag("--json", opt->json, "JSON array of {key, value, file, line, source}");
+      sub.add_flag("--json", opt->json, "JSON array of {key, value, file, line, source, unit, description, range}");
       opt->overrides.add_to(sub);
       return [opt]() -> int {
         using ttdyn::harness::json_string;
@@ -49,16 +51,32 @@ const bool registered = ttdyn::cli::register_command(
           std::cout << "[\n";
           std::size_t i = 0;
           for (const auto& [key, e] : entries) {
+            // unit, description and range from the set's table; null for a key no table declares
+            const auto* d = ttdyn::harness::find_key_declaration(key);
+            auto field = [&](const std::string ttdyn::harness::KeyDeclaration::*m) {
+              return d != nullptr ? json_string(d->*m) : std::string("null");
+            };
             std::cout << fmt::format("  {{\"key\": {}, \"value\": {}, \"file\": {}, \"line\": {}, "
-                                     "\"source\": {}}}{}\n",
+                                     "\"source\": {}, \"unit\": {}, \"description\": {}, "
+                                     "\"range\": {}}}{}\n",
                                      json_string(key), value_json(e.value), json_string(e.file),
                                      e.line, json_string(e.provenance),
+                                     field(&ttdyn::harness::KeyDeclaration::unit),
+                                     field(&ttdyn::harness::KeyDeclaration::description),
+                                     field(&ttdyn::harness::KeyDeclaration::range),
                                      ++i < entries.size() ? "," : "");
           }
           std::cout << "]\n";
         } else {
           for (const auto& [key, e] : entries) {
-            std::cout << fmt::format("{} = {}    # {}{}\n", key, value_json(e.value),
+            // A declared key: its unit after the value, its description and range before the place.
+            const auto* d = ttdyn::harness::find_key_declaration(key);
+            const std::string unit = d != nullptr && !d->unit.empty() ? " [" + d->unit + "]" : "";
+            const std::string what =
+                d == nullptr ? ""
+                             : d->description + (d->range.empty() ? "" : " (" + d->range + ")") +
+                                   "; ";
+            std::cout << fmt::format("{} = {}{}    # {}{}{}\n", key, value_json(e.value), unit, what,
                                      ttdyn::harness::where(e.file, e.line, ""),
                                      e.provenance.empty() ? "" : " — " + e.provenance);
           }

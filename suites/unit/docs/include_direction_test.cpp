@@ -20,16 +20,18 @@ namespace fs = std::filesystem;
 
 // part → the parts it may include (besides itself).
 const std::map<std::string, std::set<std::string>> kAllowed = {
+    {"parameters", {}},  // the rows that declare a set's keys, ranges and units
     {"line", {}},
     {"metrics", {}},
     {"integrator", {}},
     {"excitation", {}},
-    {"contact", {}},
-    {"track", {"integrator"}},                         // the modal step's stability limit
-    {"vehicle", {"line", "integrator", "excitation"}},  // frames of the line; the quarter car's input
-    {"coupling", {"line", "vehicle"}},                 // connections join cars on the line
+    {"contact", {"parameters"}},                       // its sets' tables
+    {"track", {"integrator", "parameters"}},           // the modal step's stability limit
+    {"vehicle", {"line", "integrator", "excitation", "parameters"}},  // frames of the line; the
+                                                                       // quarter car's input
+    {"coupling", {"line", "vehicle", "parameters"}},   // connections join cars on the line
     {"system", {"line", "metrics", "integrator", "excitation", "contact", "track", "vehicle",
-                "coupling"}},                          // the assembly of them all
+                "coupling", "parameters"}},            // the assembly of them all
 };
 
 struct Include {

@@ -1,7 +1,7 @@
 #pragma once
 // Loader of the contact parameter set (slot `contact`, reference/data/params/contact-*.toml) into
-// model/contact/contact_parameters.hpp. Every key of the set is read; ranges are checked with
-// file:line messages.
+// model/contact/contact_parameters.hpp. Every row of model/contact/contact_parameter_fields.hpp is
+// read; ranges are checked with file:line messages.
 #include <string>
 
 #include "model/contact/contact_parameters.hpp"
@@ -11,7 +11,8 @@
 namespace ttdyn::harness {
 
 // `mounting.rail_inclination` is the rail's inclination in the track; the profile file may already
-// contain some (`profiles.rail_inclination_in_file`): only the difference is applied to the points.
+// contain some (`profiles.rail_inclination_in_file`): only the difference is applied to the points
+// (ContactParameters::profile_mounting()).
 contact::ContactParameters load_contact_parameters(const ParamTree& tree,
                                                    const std::string& prefix = "contact");
 

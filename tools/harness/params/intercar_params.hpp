@@ -1,5 +1,6 @@
 #pragma once
-// Loads the inter-vehicle connection set (slot `intercar`, docs/model.md §5) from a resolved tree.
+// Loads the inter-vehicle connection set (slot `intercar`, docs/model.md §5) from a resolved tree:
+// the rows of model/coupling/intercar_parameter_fields.hpp.
 #include <string>
 
 #include "model/coupling/intercar_parameters.hpp"

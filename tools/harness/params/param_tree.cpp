@@ -214,14 +214,7 @@ void ParamTree::fail(const std::string& key, const std::string& what) const {
 }
 
 void ParamTree::check_range(const std::string& key, double v, const Range& r) const {
-  if (!std::isfinite(v)) fail(key, "value must be finite");
-  const std::string why = r.why != nullptr ? fmt::format(" ({})", r.why) : std::string();
-  if (r.min && (r.min_exclusive ? !(v > *r.min) : !(v >= *r.min)))
-    fail(key, fmt::format("value {} out of range: expected {} {}{}", v,
-                          r.min_exclusive ? ">" : ">=", *r.min, why));
-  if (r.max && (r.max_exclusive ? !(v < *r.max) : !(v <= *r.max)))
-    fail(key, fmt::format("value {} out of range: expected {} {}{}", v,
-                          r.max_exclusive ? "<" : "<=", *r.max, why));
+  if (const auto why = r.violation(v)) fail(key, *why);
 }
 
 double ParamTree::number(const std::string& key, Range r) const {

@@ -12,6 +12,8 @@
 
 #include <toml.hpp>
 
+#include "model/parameters/valid_range.hpp"
+
 namespace ttdyn::harness {
 
 struct ParamEntry {
@@ -22,30 +24,9 @@ struct ParamEntry {
   mutable bool used = false;
 };
 
-// Closed or open bounds for a numeric parameter, with the reason for them, which the out-of-range
-// message quotes. A magnitude (mass, stiffness, length, time) is positive by its nature; a bounded
-// range is a judgement and must say what it rests on (a standard, the physics, the model's own
-// validity or storage), so `between` requires the reason.
-struct Range {
-  std::optional<double> min, max;
-  bool min_exclusive = false, max_exclusive = false;
-  const char* why = nullptr;
-  static Range positive() { return {0.0, std::nullopt, true, false, nullptr}; }
-  static Range non_negative() { return {0.0, std::nullopt, false, false, nullptr}; }
-  static Range between(double lo, double hi, const char* why) {
-    return {lo, hi, false, false, why};
-  }
-  // A chainage or position along the line [m] (signed: a line may start before 0).
-  static Range along_line() {
-    return between(-1.0e7, 1.0e7, "a position along the line within 10 000 km of its origin");
-  }
-  // A signed irregularity amplitude [m] (+ = a dip, or toward the right).
-  static Range irregularity_amplitude() {
-    return between(-0.1, 0.1,
-                   "a defect beyond 100 mm derails any vehicle; the largest isolated defects of "
-                   "EN 13848-5's limits are about 30 mm");
-  }
-};
+// The valid range of a numeric read: the model's type (model/parameters/valid_range.hpp), so that
+// a row of a model's parameter table and a harness key are checked and reported alike.
+using Range = parameters::ValidRange;
 
 class ParamTree {
  public:

@@ -8,8 +8,9 @@
 
 namespace ttdyn::harness {
 
-// Reads every key under `prefix` (rail.*, fastener.*, sleeper.*, ballast.*) with range checks and
-// runs TrackParameters::validate(); a violation is reported as InputError at the key's file:line.
+// Reads every row of model/track/track_parameter_fields.hpp under `prefix` (rail.*, fastener.*,
+// sleeper.*, ballast.*) with its range and runs TrackParameters::validate(); a violation is reported
+// as InputError at the key's file:line.
 track::TrackParameters load_track_parameters(const ParamTree& tree,
                                              const std::string& prefix = "track_structure");
 

@@ -1,7 +1,7 @@
 #pragma once
-// Loader of the vehicle parameter set (docs/model.md §4.1) from the resolved parameter tree. Keys are
-// read under `prefix` (the case slot, "vehicle"); every key of the set is read, so ParamTree's
-// unknown-key check catches typos.
+// Loader of the vehicle parameter set (docs/model.md §4.1) from the resolved parameter tree. The keys
+// are the rows of model/vehicle/vehicle_parameter_fields.hpp, read under `prefix` (the case slot,
+// "vehicle"); every key of the set is read, so ParamTree's unknown-key check catches typos.
 #include <string>
 
 #include "model/vehicle/vehicle_parameters.hpp"

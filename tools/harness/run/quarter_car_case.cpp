@@ -11,7 +11,9 @@
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/channel_recorder.hpp"
 #include "model/vehicle/quarter_car.hpp"
+#include "model/vehicle/quarter_car_parameter_fields.hpp"
 #include "tools/harness/input_error.hpp"
+#include "tools/harness/params/field_reader.hpp"
 #include "tools/harness/run/case_kinds.hpp"
 #include "tools/harness/run/post_processing.hpp"
 #include "tools/harness/run/progress.hpp"
@@ -19,16 +21,9 @@
 namespace ttdyn::harness {
 namespace {
 
+// The rows of model/vehicle/quarter_car_parameter_fields.hpp under the slot quarter_car.
 vehicle::QuarterCarParameters load_quarter_car(const ParamTree& t) {
-  vehicle::QuarterCarParameters p;
-  p.sprung_mass = t.number("quarter_car.sprung_mass", Range::positive());
-  p.unsprung_mass = t.number("quarter_car.unsprung_mass", Range::positive());
-  p.suspension_stiffness = t.number("quarter_car.suspension_stiffness", Range::positive());
-  p.suspension_damping = t.number("quarter_car.suspension_damping", Range::non_negative());
-  p.contact_stiffness = t.number("quarter_car.contact_stiffness", Range::positive());
-  p.contact_damping = t.number("quarter_car.contact_damping", Range::non_negative());
-  p.gravity = t.number("quarter_car.gravity", Range::positive());
-  return p;
+  return read_validated(t, "quarter_car", vehicle::quarter_car_parameter_fields());
 }
 
 // Least-squares fit y ≈ c0 + a·cos(ωt) + b·sin(ωt) over rows [first, n); returns sqrt(a² + b²).
@@ -66,11 +61,6 @@ QuarterCarSetup read_setup(const LoadedCase& c) {
   if (s.steady_from >= s.duration)
     throw InputError(fmt::format("{}: must be less than run.duration ({} s)",
                                  t.where("metrics.steady_state_from"), s.duration));
-  try {
-    s.params.validate();
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("{}: {}", c.path, e.what()));
-  }
   const vehicle::QuarterCar model(s.params, s.irr, s.speed);
   try {
     integrator::require_stable_time_step(s.dt, model.highest_circular_frequency(),

@@ -34,10 +34,10 @@ void take_values(VehicleConfig& cfg, VehicleSetup& s) {
 // Both sides' wheel–rail pairs and the one contact serving all 4N wheelsets.
 void build_contact(const ContactProfiles& profiles, VehicleSetup& s) {
   s.left = std::make_unique<contact::WheelRailPair>(
-      profiles.wheel, profiles.rail, s.contact.mounting, contact::Side::left,
+      profiles.wheel, profiles.rail, s.contact.profile_mounting(), contact::Side::left,
       s.contact.material, s.contact.search);
   s.right = std::make_unique<contact::WheelRailPair>(
-      profiles.wheel, profiles.rail, s.contact.mounting, contact::Side::right,
+      profiles.wheel, profiles.rail, s.contact.profile_mounting(), contact::Side::right,
       s.contact.material, s.contact.search);
   s.wheel_rail = std::make_unique<system::ProfileWheelsetContact>(
       *s.left, *s.right, s.line, *s.irregularity, 4 * s.cars, s.vehicle.static_wheel_load());

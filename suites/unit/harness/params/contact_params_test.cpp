@@ -24,7 +24,8 @@ TEST(ContactParams, VehicleSet) {
   EXPECT_DOUBLE_EQ(p.mounting.flange_back_distance, 1.353);
   EXPECT_DOUBLE_EQ(p.mounting.nominal_radius, 0.43);
   // 1:40 in the track, 1:40 already in the file: nothing added to the points.
-  EXPECT_DOUBLE_EQ(p.mounting.rail_inclination, 0.0);
+  EXPECT_DOUBLE_EQ(p.mounting.rail_inclination, 0.0249948);
+  EXPECT_EQ(p.profile_mounting().rail_inclination, 0.0);
   EXPECT_DOUBLE_EQ(p.material.friction, 0.3);
   EXPECT_EQ(p.material.normal_model, contact::NormalModel::hertz);
   // The profiles it names exist and load.
