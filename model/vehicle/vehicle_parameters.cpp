@@ -40,9 +40,12 @@ void check_bump_stop_table(const BumpStopParameters& b) {
 void VehicleParameters::validate() const {
   parameters::check_fields(*this, vehicle_parameter_fields(), "vehicle");
   if (half_bogie_distance <= half_wheelbase)
-    fail("geometry.half_bogie_distance", "must exceed geometry.half_wheelbase");
+    fail("geometry.half_bogie_distance",
+         "must exceed geometry.half_wheelbase = " + parameters::shortest_text(half_wheelbase) + " m");
   if (air_spring_upper_height <= air_spring_lower_height)
-    fail("secondary.air_spring.upper_height", "must exceed secondary.air_spring.lower_height");
+    fail("secondary.air_spring.upper_height",
+         "must exceed secondary.air_spring.lower_height = " +
+             parameters::shortest_text(air_spring_lower_height) + " m");
   check_bump_stop_table(bump_stop);
   // Not a key of the set: the model's constant, which a library user may change.
   if (!(gravity > 0.0) || !std::isfinite(gravity)) fail("gravity", "must be a finite value > 0");

@@ -52,6 +52,14 @@ ttdyn_cli_test(validate_missing_file EXIT 2 MATCH "no-such-case.toml: no such ca
 ttdyn_cli_test(params_json EXIT 0
                MATCH "\"key\": \"quarter_car.sprung_mass\", \"value\": 5105, \"file\": \"[^\"]*reference/data/params/quarter-car-h0.toml\""
                COMMAND params ${H0} --json)
+# A key of a declared set (model/vehicle/vehicle_parameter_fields.hpp) with its unit, description and
+# range, in the text and in the JSON.
+ttdyn_cli_test(params_unit EXIT 0
+               MATCH "vehicle.carbody.mass = 40840 \\[kg\\] +# car body mass \\(> 0\\). [^\n]*data/params/crh380a.toml:[0-9]+"
+               COMMAND params suites/cases/V1v-quick.toml)
+ttdyn_cli_test(params_json_unit EXIT 0
+               MATCH "\"key\": \"vehicle.carbody.mass\", [^\n]*\"unit\": \"kg\", \"description\": \"car body mass\", \"range\": \"> 0\""
+               COMMAND params suites/cases/V1v-quick.toml --json)
 ttdyn_cli_test(run_unknown_set_key EXIT 2 MATCH "--set run.nope: unknown key"
                COMMAND run ${H0} --out reports/out/cli-test --set run.nope=1)
 ttdyn_cli_test(hertz_json EXIT 0 MATCH "\"a_m\": 0.00667644"
