@@ -42,15 +42,21 @@ std::vector<ParameterField<Mounting>> mounting_rows() {
   };
 }
 
-const std::vector<std::string> kNormalModels = {"hertz", "zhai-conical", "zhai-worn",
-                                                "kik-piotrowski"};
-
 // The names of NormalModel, in its order (wheel_rail_pair.hpp).
+const std::vector<std::string>& normal_model_names() {
+  static const std::vector<std::string> names = {"hertz", "zhai-conical", "zhai-worn",
+                                                 "kik-piotrowski"};
+  return names;
+}
+
 FieldAccess<ContactMaterial, std::string> normal_model_by_name() {
-  return {[](const ContactMaterial& m) { return kNormalModels.at(static_cast<std::size_t>(m.normal_model)); },
+  return {[](const ContactMaterial& m) {
+            return normal_model_names().at(static_cast<std::size_t>(m.normal_model));
+          },
           [](ContactMaterial& m, std::string name) {
-            for (std::size_t i = 0; i < kNormalModels.size(); ++i)
-              if (kNormalModels[i] == name) m.normal_model = static_cast<NormalModel>(i);
+            const auto& names = normal_model_names();
+            for (std::size_t i = 0; i < names.size(); ++i)
+              if (names[i] == name) m.normal_model = static_cast<NormalModel>(i);
           }};
 }
 
@@ -68,7 +74,7 @@ std::vector<ParameterField<ContactMaterial>> material_rows() {
       F::number("friction", "1", ValidRange::above_up_to(0.0, 2.0,
                 "measured wheel–rail adhesion 0.05–0.6; above 2 no dry metal pair"),
                 "friction coefficient μ", [](auto& m) -> auto& { return m.friction; }),
-      F::choice("normal_model", "normal contact model (docs/model.md §7.2)", kNormalModels,
+      F::choice("normal_model", "normal contact model (docs/model.md §7.2)", normal_model_names(),
                 normal_model_by_name()),
       // Read (and checked) whatever the normal model, so that a case or `--set` can switch to
       // kik-piotrowski with the set's values; the other models do not use them. Piotrowski & Kik

@@ -7,7 +7,7 @@ using parameters::ParameterField;
 using parameters::ValidRange;
 using F = parameters::Fields<InterCarParameters>;
 
-// [Ling Eqs. 8–9].
+// Paper Eqs. (8)–(9).
 std::vector<ParameterField<InterCarParameters>> intercar_rows() {
   const ValidRange positive = ValidRange::positive(), non_negative = ValidRange::non_negative();
   // Heights of the coupler pivot and the dampers [m above the rail top].

@@ -8,7 +8,8 @@ using parameters::ValidRange;
 using F = parameters::Fields<TrackParameters>;
 using Rows = std::vector<ParameterField<TrackParameters>>;
 
-const ValidRange positive = ValidRange::positive(), non_negative = ValidRange::non_negative();
+const ValidRange positive = ValidRange::positive();
+const ValidRange non_negative = ValidRange::non_negative();
 
 Rows rail_rows() {
   // Timoshenko's shear coefficient is the shear area over the area: <= 1 by definition, about 0.4
@@ -91,7 +92,7 @@ Rows sleeper_rows() {
   };
 }
 
-// [Ling Eqs. 19–20]: two blocks per sleeper.
+// Paper Eqs. (19)–(20): two blocks per sleeper.
 Rows ballast_rows() {
   return {
       F::number("ballast.block_mass", "kg", positive, "ballast block's mass M_bs",

@@ -8,7 +8,8 @@ using parameters::ValidRange;
 using F = parameters::Fields<VehicleParameters>;
 using Rows = std::vector<ParameterField<VehicleParameters>>;
 
-const ValidRange positive = ValidRange::positive(), non_negative = ValidRange::non_negative();
+const ValidRange positive = ValidRange::positive();
+const ValidRange non_negative = ValidRange::non_negative();
 
 std::vector<ParameterField<BodyInertia>> inertia_rows() {
   using B = parameters::Fields<BodyInertia>;
@@ -23,7 +24,7 @@ std::vector<ParameterField<BodyInertia>> inertia_rows() {
   };
 }
 
-// The bilinear law of [Ling Eqs. 4, 6, 7]; C2 > 0 keeps it invertible, which the Maxwell element
+// The bilinear law of paper Eqs. (4), (6), (7); C2 > 0 keeps it invertible, which the Maxwell element
 // needs (velocity from force).
 std::vector<ParameterField<BilinearDamperParameters>> damper_rows() {
   using D = parameters::Fields<BilinearDamperParameters>;

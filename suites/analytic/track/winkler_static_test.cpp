@@ -86,11 +86,12 @@ TEST(WinklerStatic, ShearCouplingOffWithinFivePercentBetweenAndOverSleepers) {
 
 TEST(WinklerStatic, EulerRailOnRigidSleepersAgreesWithinOnePercent) {
   // The Winkler beam is Euler–Bernoulli on a continuous, locally reacting foundation. Taking the
-  // model to the same assumptions — rail shear stiffness κGA → ∞ (κ = 1e3) and rigid sleepers
+  // model to the same assumptions — rail shear stiffness κGA → ∞ (G × 1e3: κ is a section's shear
+  // area ratio, at most 1, model/track/track_parameter_fields.cpp) and rigid sleepers
   // (heave and roll only) — leaves only the discreteness of the supports, which docs/model.md §10.4
   // puts at ≈ 1 %: assert 1.5 %, with 2000 modes (converged over a sleeper to 0.3 %).
   TrackParameters euler;
-  euler.rail.kappa_vertical = 1e3;
+  euler.rail.G *= 1e3;
   const double w0 = winkler_w0();
   const double mid = static_deflection(420.0, 2000, false, true, true, euler, 2).z;
   const double over = static_deflection(420.0, 2000, false, false, true, euler, 2).z;
