@@ -21,17 +21,20 @@ namespace fs = std::filesystem;
 // part → the parts it may include (besides itself).
 const std::map<std::string, std::set<std::string>> kAllowed = {
     {"kinematics", {}},
+    {"parameters", {}},  // the rows that declare a set's keys, ranges and units
     {"line", {}},
     {"metrics", {}},
     {"integrator", {}},
     {"excitation", {}},
-    {"contact", {"kinematics"}},  // the wheelset's and the rail's motion
-    {"track", {"kinematics", "integrator"}},  // the rail's motion; the modal step's stability limit
+    // The wheelset's and the rail's motion; its sets' tables.
+    {"contact", {"kinematics", "parameters"}},
+    // The rail's motion; the modal step's stability limit; its sets' tables.
+    {"track", {"kinematics", "integrator", "parameters"}},
     // The wheelsets' and the rails' motion; frames of the line; the quarter car's input.
-    {"vehicle", {"kinematics", "line", "integrator", "excitation"}},
-    {"coupling", {"line", "vehicle"}},  // connections join cars on the line
+    {"vehicle", {"kinematics", "line", "integrator", "excitation", "parameters"}},
+    {"coupling", {"line", "vehicle", "parameters"}},  // connections join cars on the line
     {"system", {"kinematics", "line", "metrics", "integrator", "excitation", "contact", "track",
-                "vehicle", "coupling"}},  // the assembly of them all
+                "vehicle", "coupling", "parameters"}},  // the assembly of them all
 };
 
 struct Include {

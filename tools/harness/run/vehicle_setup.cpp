@@ -11,17 +11,18 @@
 namespace ttdyn::harness {
 namespace {
 
-// The configuration's values the model objects reference or the runner reads.
 // Both sides' wheel–rail pairs and the one contact serving all 4N wheelsets.
 void build_contact(VehicleSetup& s) {
   const VehicleConfig& c = s.config;
   const ContactProfiles& profiles = *c.profiles;
   s.left = std::make_unique<contact::WheelRailPair>(profiles.wheel, profiles.rail,
-                                                    c.contact.mounting, contact::Side::left,
-                                                    c.contact.material, c.contact.search);
+                                                    c.contact.profile_mounting(),
+                                                    contact::Side::left, c.contact.material,
+                                                    c.contact.search);
   s.right = std::make_unique<contact::WheelRailPair>(profiles.wheel, profiles.rail,
-                                                     c.contact.mounting, contact::Side::right,
-                                                     c.contact.material, c.contact.search);
+                                                     c.contact.profile_mounting(),
+                                                     contact::Side::right, c.contact.material,
+                                                     c.contact.search);
   s.wheel_rail = std::make_unique<system::ProfileWheelsetContact>(
       *s.left, *s.right, c.line, *c.irregularity, 4 * c.cars, c.vehicle.static_wheel_load());
 }
