@@ -12,6 +12,12 @@ function(ttdyn_gtest_usage target)
                         GTest::gtest GTest::gtest_main GTest::gmock ttdyn::warnings)
   target_compile_definitions(${target} PRIVATE
       TTDYN_SOURCE_DIR="${TTDYN_SOURCE_ROOT}" TTDYN_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # The test programs' own code (assertions, fixtures, reference loops) is compiled at -O1 in a
+  # release build: it is most of the first build's compile time, and -O3 buys it nothing. The model,
+  # reference and harness libraries the tests call keep the release -O3, so the tests exercise the
+  # same object code that runs the cases. No -ffast-math anywhere: -O1 and -O3 give the same IEEE
+  # results for the test code's own arithmetic.
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
 endfunction()
 
 # The owner of the test programs' precompiled header (cmake/ttdyn_build_speed.cmake): created once.
