@@ -14,8 +14,8 @@ struct ValidRange {
   bool min_exclusive = false, max_exclusive = false;
   const char* why = nullptr;
 
-  static ValidRange positive() { return {0.0, std::nullopt, true, false, nullptr}; }
-  static ValidRange non_negative() { return {0.0, std::nullopt, false, false, nullptr}; }
+  static constexpr ValidRange positive() { return {0.0, std::nullopt, true, false, nullptr}; }
+  static constexpr ValidRange non_negative() { return {0.0, std::nullopt, false, false, nullptr}; }
   static ValidRange between(double lo, double hi, const char* why) {
     return {lo, hi, false, false, why};
   }
@@ -40,6 +40,10 @@ struct ValidRange {
   // The range as text for a listing: "> 0", ">= 0.25 and <= 0.5", "any finite value".
   std::string text() const;
 };
+
+// The two ranges of a magnitude, named once for every parameter table's rows.
+inline constexpr ValidRange kPositive = ValidRange::positive();
+inline constexpr ValidRange kNonNegative = ValidRange::non_negative();
 
 // The shortest text that reads back as `v`, in fixed notation for decimal exponents −4 … 15 and in
 // exponent notation ("1e-07") beyond: the form every message of the project prints a number in.

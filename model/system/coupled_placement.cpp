@@ -6,8 +6,10 @@
 
 namespace ttdyn::system {
 
+using vehicle::kWheelsetsPerCar;
+
 std::vector<double> wheelset_load_points(const Train& train, const CoupledPlacement& placement) {
-  std::vector<double> xi(static_cast<std::size_t>(4 * train.cars()), 0.0);
+  std::vector<double> xi(static_cast<std::size_t>(kWheelsetsPerCar * train.cars()), 0.0);
   // Distance along the train = the wheelset's offset difference within the cars plus the
   // car-centre difference.
   const double lead = train.car(0).bodies()[vehicle::Car::wheelset(0)].s_offset;
@@ -15,8 +17,9 @@ std::vector<double> wheelset_load_points(const Train& train, const CoupledPlacem
   for (int c = 0; c < train.cars(); ++c) {
     const auto& bodies = train.car(c).bodies();
     const double centre_gap = train.car(0).running().s0 - train.car(c).running().s0;
-    for (int k = 0; k < 4; ++k)
-      xi[4 * c + k] = front - ((lead - bodies[vehicle::Car::wheelset(k)].s_offset) + centre_gap);
+    for (int k = 0; k < kWheelsetsPerCar; ++k)
+      xi[kWheelsetsPerCar * c + k] =
+          front - ((lead - bodies[vehicle::Car::wheelset(k)].s_offset) + centre_gap);
   }
   if (placement.window_length <= 0.0) return xi;  // the rigid track has no window
   const double rear_clearance = *std::min_element(xi.begin(), xi.end());

@@ -14,6 +14,8 @@
 
 namespace ttdyn::system {
 
+using vehicle::kWheelsetsPerCar;
+
 class CoupledStaticSolver {
  public:
   CoupledStaticSolver(CoupledTrainTrack& sys, const CoupledStaticOptions& opt)
@@ -31,6 +33,10 @@ class CoupledStaticSolver {
   // Helpers.
   bool irregular_start(int c) const;
   void rails_from_track() { s_.rails_from_track(x_.tail(s_.nt_), Vec::Zero(s_.nt_)); }
+  // The track's current rails with the share seen_ of the irregularity on them: what every
+  // contact evaluation of the static solve is given.
+  vehicle::CarRails seen(const vehicle::CarRails& rails) const;
+  std::vector<vehicle::CarRails> seen_rails() const;
   vehicle::StaticResult car_alone(int c, const Vec& start, double bound);
   void heave_cars_with_rails(const std::vector<vehicle::CarRails>& before);
   std::vector<vehicle::BodyResidual> train_residual();  // on the current rails, at x_
@@ -42,6 +48,9 @@ class CoupledStaticSolver {
   const CoupledStaticOptions& opt_;
   Vec x_;                 // the coupled state [train | track]
   bool irregular_ = false;  // an irregularity lies under some wheel at t = 0
+  // The share of the irregularity the static state is solved with: all of it on a track smooth
+  // under the wheels; otherwise raised by step 2, the lateral part held at 0 (header).
+  vehicle::IrregularityScale seen_{};
   double bound_ = 0.0;    // the bound that applies to the current rails
   std::vector<double> loads_prev_;
   std::string worst_wheel_;
@@ -49,9 +58,22 @@ class CoupledStaticSolver {
   CoupledStaticResult r_;
 };
 
+vehicle::CarRails CoupledStaticSolver::seen(const vehicle::CarRails& rails) const {
+  vehicle::CarRails out = rails;
+  for (vehicle::WheelsetRails& w : out) w.irregularity = seen_;
+  return out;
+}
+
+std::vector<vehicle::CarRails> CoupledStaticSolver::seen_rails() const {
+  std::vector<vehicle::CarRails> out;
+  out.reserve(s_.rails_.size());
+  for (const vehicle::CarRails& r : s_.rails_) out.push_back(seen(r));
+  return out;
+}
+
 bool CoupledStaticSolver::irregular_start(int c) const {
   const vehicle::Car& car = train_.car(c);
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < kWheelsetsPerCar; ++k) {
     const auto e =
         s_.contact_.irregularity().at(car.body_track_position(vehicle::Car::wheelset(k), opt_.t));
     for (const auto* r : {&e.left, &e.right})
@@ -68,7 +90,7 @@ vehicle::StaticResult CoupledStaticSolver::car_alone(int c, const Vec& start, do
   so.newton.relative_bound = bound;
   so.t = opt_.t;
   so.start = start;
-  so.rails = s_.rails_[c];
+  so.rails = seen(s_.rails_[c]);
   try {
     return vehicle::solve_static_equilibrium(car, so);
   } catch (const vehicle::StaticNotConverged& e) {
@@ -80,7 +102,7 @@ vehicle::StaticResult CoupledStaticSolver::car_alone(int c, const Vec& start, do
 
 void CoupledStaticSolver::cars_alone_on_smooth_rails() {
   rails_from_track();  // the track's zero state: undeflected
-  if (irregular_) s_.contact_.set_irregularity_scale(0.0, 0.0);
+  if (irregular_) seen_ = {0.0, 0.0};
   for (int c = 0; c < train_.cars(); ++c)
     x_.segment(train_.offset(c), train_.car(c).size()) =
         car_alone(c, Vec(), opt_.newton.relative_bound).x;
@@ -90,7 +112,7 @@ void CoupledStaticSolver::raise_irregularity() {
   bound_ = std::max(opt_.newton.relative_bound, opt_.deflected_rail_bound);
   const int steps = opt_.irregularity_steps;
   for (int step = 1; step <= steps; ++step) {
-    s_.contact_.set_irregularity_scale(static_cast<double>(step) / steps, 0.0);
+    seen_ = {static_cast<double>(step) / steps, 0.0};
     for (int c = 0; c < train_.cars(); ++c) {
       if (!irregular_start(c)) continue;
       auto seg = x_.segment(train_.offset(c), train_.car(c).size());
@@ -105,7 +127,7 @@ void CoupledStaticSolver::settle_train(const char* step) {
   to.newton.relative_bound = bound_;
   to.t = opt_.t;
   to.start = x_.head(s_.nc_);
-  to.rails = s_.rails_;
+  to.rails = seen_rails();
   try {
     const TrainStaticResult tr = solve_train_static(train_, to);
     x_.head(s_.nc_) = tr.x;
@@ -118,7 +140,7 @@ void CoupledStaticSolver::settle_train(const char* step) {
 }
 
 std::vector<vehicle::BodyResidual> CoupledStaticSolver::train_residual() {
-  const vehicle::StaticProblem p = train_static_problem(train_, opt_.t, s_.rails_);
+  const vehicle::StaticProblem p = train_static_problem(train_, opt_.t, seen_rails());
   Vec r(s_.nc_);
   p.residual(x_.head(s_.nc_), r);
   return vehicle::body_residuals(p, r);
@@ -129,7 +151,7 @@ double CoupledStaticSolver::wheel_load_change() {
   loads_prev_.resize(static_cast<std::size_t>(8 * train_.cars()), 0.0);
   for (int c = 0; c < train_.cars(); ++c) {
     p0 = std::min(p0, train_.car(c).weight() / 8.0);  // the lightest car's mean wheel load
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < kWheelsetsPerCar; ++k)
       for (int side = 0; side < 2; ++side) {
         double& prev = loads_prev_[static_cast<std::size_t>(8 * c + 2 * k + side)];
         const double P = train_.car(c).contact(k).wheel[side].P;
@@ -148,7 +170,7 @@ double CoupledStaticSolver::wheel_load_change() {
 void CoupledStaticSolver::heave_cars_with_rails(const std::vector<vehicle::CarRails>& before) {
   for (int c = 0; c < train_.cars(); ++c) {
     double dz = 0.0;
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < kWheelsetsPerCar; ++k)
       for (int side = 0; side < 2; ++side)
         dz += (s_.rails_[c][k][side].pose.z - before[c][k][side].pose.z) / 8.0;
     for (int b = 0; b < vehicle::Car::kBodies; ++b)
@@ -169,8 +191,9 @@ void CoupledStaticSolver::settle_on_track() {
     r_.last_deflection_change = 0.0;
     for (int w = 0; w < s_.wheelsets(); ++w)
       for (int side = 0; side < 2; ++side) {
-        const auto& a = s_.rails_[w / 4][w % 4][side];
-        const auto& b = before[w / 4][w % 4][side];
+        const int c = CoupledTrainTrack::car_of(w), k = CoupledTrainTrack::in_car(w);
+        const auto& a = s_.rails_[c][k][side];
+        const auto& b = before[c][k][side];
         r_.last_deflection_change =  // roll weighted by a 0.1 m lever
             std::max({r_.last_deflection_change, std::abs(a.pose.z - b.pose.z),
                       std::abs(a.pose.y - b.pose.y), 0.1 * std::abs(a.pose.roll - b.pose.roll)});
@@ -194,15 +217,6 @@ void CoupledStaticSolver::settle_on_track() {
 
 CoupledStaticResult CoupledStaticSolver::solve() {
   for (int c = 0; c < train_.cars(); ++c) irregular_ = irregular_ || irregular_start(c);
-  // Restores the full irregularity on every exit.
-  struct LateralOff {
-    ProfileWheelsetContact& k;
-    bool on;
-    ~LateralOff() {
-      if (on) k.set_irregularity_scale(1.0, 1.0);
-    }
-  };
-  LateralOff restore{s_.contact_, irregular_};
   bound_ = opt_.newton.relative_bound;
   cars_alone_on_smooth_rails();
   if (irregular_) raise_irregularity();
@@ -216,7 +230,7 @@ void CoupledStaticSolver::fill_result() {
   const int ncars = train_.cars();
   rails_from_track();
   // The final evaluation: the contact outputs and the connection buffers belong to x_.
-  const vehicle::StaticProblem p = train_static_problem(train_, opt_.t, s_.rails_);
+  const vehicle::StaticProblem p = train_static_problem(train_, opt_.t, seen_rails());
   Vec r(s_.nc_);
   p.residual(x_.head(s_.nc_), r);
   r_.bodies = vehicle::body_residuals(p, r);
@@ -238,7 +252,7 @@ void CoupledStaticSolver::fill_result() {
   r_.max_connection_force_relative = r_.max_connection_force / lightest;
   for (int c = 0; c < ncars; ++c) {
     r_.wheel_loads.push_back(r_.cars[c].wheel_loads);
-    r_.rails.push_back(s_.rails_[c]);
+    r_.rails.push_back(seen(s_.rails_[c]));
   }
 }
 

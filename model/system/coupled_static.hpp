@@ -68,7 +68,10 @@ struct CoupledStaticResult {
   double max_connection_force = 0.0;
   double max_connection_force_relative = 0.0;
   std::vector<WheelArray> wheel_loads;  // P [car][wheelset][side], N
-  std::vector<RailArray> rails;         // rail motion at each wheel [car][wheelset][side]
+  // The rails the static state is defined on [car][wheelset]: each rail's motion at its wheel
+  // [side], and the share of the irregularity the state was solved with (lateral 0 on a track
+  // irregular under the wheels, header).
+  std::vector<RailArray> rails;
 };
 
 }  // namespace ttdyn::system

@@ -14,6 +14,8 @@
 
 namespace ttdyn::system {
 
+using vehicle::kWheelsetsPerCar;
+
 namespace {
 
 track::Rail rail_of(int side) { return side == vehicle::kLeft ? track::Rail::left : track::Rail::right; }
@@ -41,7 +43,8 @@ void CoupledTrainTrack::rails_from_track(const Eigen::Ref<const Vec>& xt,
                                          const Eigen::Ref<const Vec>& vt) {
   const int n = wheelsets();
   for (int w = 0; w < n; ++w)
-    for (int s = 0; s < 2; ++s) rails_[w / 4][w % 4][s] = track_.rail_motion(point_of(w, s), xt, vt);
+    for (int s = 0; s < 2; ++s)
+      rails_[car_of(w)][in_car(w)][s] = track_.rail_motion(point_of(w, s), xt, vt);
 }
 
 void CoupledTrainTrack::push_loads() {
@@ -50,7 +53,7 @@ void CoupledTrainTrack::push_loads() {
     for (int s = 0; s < 2; ++s) {
       // RailLoad::force is the force ON the rail in track axes (y right, z down), the frame of
       // track::PointLoad; the torsion moment is about +x through the torsion centre, as Mx.
-      const vehicle::RailLoad& L = train_.car(w / 4).contact(w % 4).wheel[s].on_rail;
+      const vehicle::RailLoad& L = train_.car(car_of(w)).contact(in_car(w)).wheel[s].on_rail;
       track_.set_load(point_of(w, s), track::PointLoad{L.force[2], L.force[1], L.torsion_moment});
     }
 }
@@ -124,13 +127,14 @@ void CoupledTrainTrack::contact_on_rail_step_limit(const Vec& x_static, CoupledS
     const auto xc = x_static.segment(train_.offset(c), car.size());
     const auto vc = v0.segment(train_.offset(c), car.size());
     for (int s = 0; s < 2; ++s) {
-      std::vector<ContactOnRail> wheels(4);
-      Eigen::MatrixXd W(12, 12);
-      for (int i = 0; i < 4; ++i) {
+      std::vector<ContactOnRail> wheels(kWheelsetsPerCar);
+      Eigen::MatrixXd W(3 * kWheelsetsPerCar, 3 * kWheelsetsPerCar);
+      for (int i = 0; i < kWheelsetsPerCar; ++i) {
         const vehicle::WheelsetMotion m = car.wheelset_motion(i, 0.0, xc, vc);
         wheels[i] = linearise_contact_on_rail(contact_, 0.0, m, rails_[c][i], s);
-        for (int l = 0; l < 4; ++l)
-          W.block<3, 3>(3 * i, 3 * l) = track_.point_inverse_mass(point_of(4 * c + i, s), point_of(4 * c + l, s));
+        for (int l = 0; l < kWheelsetsPerCar; ++l)
+          W.block<3, 3>(3 * i, 3 * l) = track_.point_inverse_mass(
+              point_of(kWheelsetsPerCar * c + i, s), point_of(kWheelsetsPerCar * c + l, s));
       }
       if (W.isZero(0.0)) continue;  // the rigid track: nothing moves under the contact
       const ContactOnRailLimit l = contact_on_rail_limit(wheels, W);

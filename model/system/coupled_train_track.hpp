@@ -73,7 +73,10 @@ class CoupledTrainTrack {
   Eigen::Index train_size() const { return nc_; }
   Eigen::Index track_size() const { return nt_; }
   int cars() const { return train_.cars(); }
-  int wheelsets() const { return 4 * train_.cars(); }
+  int wheelsets() const { return vehicle::kWheelsetsPerCar * train_.cars(); }
+  // Wheelset w of the train (0-based) is wheelset in_car(w) of car car_of(w).
+  static int car_of(int w) { return w / vehicle::kWheelsetsPerCar; }
+  static int in_car(int w) { return w % vehicle::kWheelsetsPerCar; }
 
   // System concept. No allocation.
   void accelerations(double t, const Vec& x, const Vec& v, Vec& a);
@@ -93,7 +96,7 @@ class CoupledTrainTrack {
   double load_point(int wheelset) const { return xi_[wheelset]; }
   // The rails' motion under every wheel from the last evaluation (outputs).
   const kinematics::Motion& rail_at_wheel(int wheelset, int side) const {
-    return rails_[wheelset / 4][wheelset % 4][side];
+    return rails_[car_of(wheelset)][in_car(wheelset)][side];
   }
   Train& train() { return train_; }
   const Train& train() const { return train_; }

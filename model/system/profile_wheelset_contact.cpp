@@ -23,14 +23,14 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
   // zero converges to round-off.
   vehicle::WheelsetMotion m;
   m.speed = 1.0;
-  const std::array<kinematics::Motion, 2> still{};
+  // On undisturbed rails: the irregularity at this probe's s = 0 must not enter z0.
+  vehicle::WheelsetRails still;
+  still.irregularity = {0.0, 0.0};
   std::array<contact::WheelRailContactResult, 2> res;
   auto load = [&](double z) {
     evaluate_sides(m, z, 0.0, res, still);
     return res[0].P + res[1].P;
   };
-  // On undisturbed rails: the irregularity at this probe's s = 0 must not enter z0.
-  irr_scale_ = irr_lateral_scale_ = 0.0;
   double lo = -5e-3, hi = 5e-3;
   if (!(load(lo) < 2.0 * static_wheel_load && load(hi) > 2.0 * static_wheel_load))
     throw std::invalid_argument(
@@ -52,7 +52,6 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
   const double dz = 1e-7;
   const double k = (load(z0_ + dz) - load(z0_ - dz)) / (2.0 * dz) / 2.0;
   stiffness_bound_ = 2.0 * k;
-  irr_scale_ = irr_lateral_scale_ = 1.0;
 }
 
 ConformalClampStats ProfileWheelsetContact::conformal_clamps() const {
@@ -82,14 +81,15 @@ void ProfileWheelsetContact::reset_conformal_clamps() {
 void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, double z,
                                             double frame_roll_rate,
                                             std::array<contact::WheelRailContactResult, 2>& res,
-                                            const std::array<kinematics::Motion, 2>& rails) const {
+                                            const vehicle::WheelsetRails& rails) const {
   excitation::WheelsetIrregularity irr = irr_.at(m.s);
-  if (irr_scale_ != 1.0 || irr_lateral_scale_ != 1.0)  // exactly as given otherwise
+  const vehicle::IrregularityScale& seen = rails.irregularity;
+  if (seen.vertical != 1.0 || seen.lateral != 1.0)  // exactly as given otherwise
     for (auto* r : {&irr.left, &irr.right}) {
-      r->vertical *= irr_scale_;
-      r->lateral *= irr_lateral_scale_;
-      r->d_vertical_ds *= irr_scale_;
-      r->d_lateral_ds *= irr_lateral_scale_;
+      r->vertical *= seen.vertical;
+      r->lateral *= seen.lateral;
+      r->d_vertical_ds *= seen.vertical;
+      r->d_lateral_ds *= seen.lateral;
     }
   for (int side = 0; side < 2; ++side) {
     const auto& e = side == 0 ? irr.left : irr.right;

@@ -4,10 +4,11 @@
 // right WheelRailPair evaluated on the rails' current motion at the wheel plus the track
 // irregularity, then summed into the force and moment on the wheelset.
 //
-// Rails: evaluate() takes the two rails' motion at the wheels as an argument (the coupled system
-// reads it from the track and passes it through the car) and returns the reaction loads on the
-// rails with the wheelset's forces (WheelContact::on_rail); on the rigid track the rails are
-// still. Nothing of the rails is kept between calls.
+// Rails: evaluate() takes the two rails' motion at the wheels, and the share of the irregularity
+// laid on them, as an argument (the coupled system reads the motion from the track and passes it
+// through the car) and returns the reaction loads on the rails with the wheelset's forces
+// (WheelContact::on_rail); on the rigid track the rails are still. Nothing of the rails is kept
+// between calls.
 //
 // Static offset: the vehicle's zero state has every wheel loaded with P0 (the car's static
 // preloads). The contact's own zero puts the axle centre r0 above the rail crowns, so this adapter
@@ -52,14 +53,6 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   }
   int wheelsets() const { return static_cast<int>(results_.size()); }
   const excitation::Irregularity& irregularity() const { return irr_; }
-  // Scales of the vertical and the lateral irregularity seen by the contact (1 = as given, the
-  // default): the static solve raises the vertical one from 0 to 1 and holds the lateral one at
-  // 0 on a track that is irregular under the wheels at t = 0 (coupled_train_track.hpp).
-  void set_irregularity_scale(double vertical, double lateral) {
-    irr_scale_ = vertical;
-    irr_lateral_scale_ = lateral;
-  }
-  double irregularity_scale() const { return irr_scale_; }
   double static_height_offset() const { return z0_; }
   double static_rolling_radius() const { return rolling_radius_; }
   // Conformal clamps since construction or the last reset, over all wheelsets (kept per wheelset,
@@ -73,7 +66,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
  private:
   void evaluate_sides(const vehicle::WheelsetMotion& m, double z, double roll_rate_frame,
                       std::array<contact::WheelRailContactResult, 2>& res,
-                      const std::array<kinematics::Motion, 2>& rails) const;
+                      const vehicle::WheelsetRails& rails) const;
 
   const contact::WheelRailPair& left_;
   const contact::WheelRailPair& right_;
@@ -81,7 +74,6 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   const excitation::Irregularity& irr_;
   double rolling_radius_;  // static rolling radius of the centred wheelset (free rolling)
   double z0_ = 0.0;
-  double irr_scale_ = 1.0, irr_lateral_scale_ = 1.0;
   double stiffness_bound_ = 0.0;
   std::array<double, 2> nominal_contact_y_{};
   std::vector<std::array<contact::WheelRailContactResult, 2>> results_;

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 namespace ttdyn::system {
+
+using vehicle::kWheelsetsPerCar;
 namespace {
 
 std::string number(double v) {
@@ -69,7 +71,7 @@ bool RunAwayGuard::check_contacts(double t) {
     const vehicle::Car& car = train.car(c);
     const double p0 = car.parameters().static_wheel_load();
     const double f_max = bounds_.force_factor * p0;
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < kWheelsetsPerCar; ++k)
       for (int s = 0; s < 2; ++s) {
         const vehicle::WheelContact& w = car.contact(k).wheel[s];
         const bool big_p = !(w.P <= f_max), big_q = !(std::abs(w.Q) <= f_max);

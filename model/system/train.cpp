@@ -4,6 +4,8 @@
 
 namespace ttdyn::system {
 
+using vehicle::kWheelsetsPerCar;
+
 using vehicle::Car;
 
 Train::Train(const std::vector<vehicle::VehicleParameters>& cars, const line::Alignment& line,
@@ -22,7 +24,7 @@ Train::Train(const std::vector<vehicle::VehicleParameters>& cars, const line::Al
     vehicle::CarRunning r;
     r.speed = run.speed;
     r.s0 = run.s0_front - k * intercar.car_centre_spacing;  // car 1 in front (docs/model.md §3)
-    r.first_wheelset_index = 4 * k;
+    r.first_wheelset_index = kWheelsetsPerCar * k;
     cars_.push_back(std::make_unique<Car>(cars[k], line_, *contacts[k], r));
     offset_.push_back(size_);
     size_ += cars_.back()->size();

@@ -4,12 +4,11 @@ namespace ttdyn::track {
 namespace {
 
 using parameters::ParameterField;
+using parameters::kNonNegative;
+using parameters::kPositive;
 using parameters::ValidRange;
 using F = parameters::Fields<TrackParameters>;
 using Rows = std::vector<ParameterField<TrackParameters>>;
-
-const ValidRange positive = ValidRange::positive();
-const ValidRange non_negative = ValidRange::non_negative();
 
 Rows rail_rows() {
   // Timoshenko's shear coefficient is the shear area over the area: <= 1 by definition, about 0.4
@@ -19,21 +18,22 @@ Rows rail_rows() {
   const ValidRange cant = ValidRange::between(
       0.0, 0.2, "m over the 1.5 m gauge base; EN 13803 limits cant to about 0.18–0.20 m");
   return {
-      F::number("rail.E", "Pa", positive, "rail's Young's modulus",
+      F::number("rail.E", "Pa", kPositive, "rail's Young's modulus",
                 [](auto& p) -> auto& { return p.rail.E; }),
-      F::number("rail.G", "Pa", positive, "rail's shear modulus",
+      F::number("rail.G", "Pa", kPositive, "rail's shear modulus",
                 [](auto& p) -> auto& { return p.rail.G; }),
-      F::number("rail.rho", "kg/m³", positive, "rail's density",
+      F::number("rail.rho", "kg/m³", kPositive, "rail's density",
                 [](auto& p) -> auto& { return p.rail.rho; }),
-      F::number("rail.A", "m²", positive, "rail's cross-section area",
+      F::number("rail.A", "m²", kPositive, "rail's cross-section area",
                 [](auto& p) -> auto& { return p.rail.A; }),
-      F::number("rail.I_vertical", "m⁴", positive, "second moment for vertical bending (I_y)",
+      F::number("rail.I_vertical", "m⁴", kPositive, "second moment for vertical bending (I_y)",
                 [](auto& p) -> auto& { return p.rail.I_vertical; }),
-      F::number("rail.I_lateral", "m⁴", positive, "second moment for lateral bending (I_z)",
+      F::number("rail.I_lateral", "m⁴", kPositive, "second moment for lateral bending (I_z)",
                 [](auto& p) -> auto& { return p.rail.I_lateral; }),
-      F::number("rail.I_polar", "m⁴", positive, "polar moment of area (roll inertia per metre / rho)",
+      F::number("rail.I_polar", "m⁴", kPositive,
+                "polar moment of area (roll inertia per metre / rho)",
                 [](auto& p) -> auto& { return p.rail.I_polar; }),
-      F::number("rail.K_torsion", "m⁴", positive, "St-Venant torsion constant K_r",
+      F::number("rail.K_torsion", "m⁴", kPositive, "St-Venant torsion constant K_r",
                 [](auto& p) -> auto& { return p.rail.K_torsion; }),
       F::number("rail.kappa_vertical", "1", kappa, "shear coefficient, vertical bending",
                 [](auto& p) -> auto& { return p.rail.kappa_vertical; }),
@@ -41,26 +41,26 @@ Rows rail_rows() {
                 [](auto& p) -> auto& { return p.rail.kappa_lateral; }),
       F::number("rail.cant", "1", cant, "rail inclination (tan of the cant angle)",
                 [](auto& p) -> auto& { return p.rail.cant; }),
-      F::number("rail.torsion_centre_to_top", "m", positive, "torsion centre below the rail top",
+      F::number("rail.torsion_centre_to_top", "m", kPositive, "torsion centre below the rail top",
                 [](auto& p) -> auto& { return p.rail.torsion_centre_to_top; }),
   };
 }
 
 Rows fastener_rows() {
   return {
-      F::number("fastener.K_vertical", "N/m", positive,
+      F::number("fastener.K_vertical", "N/m", kPositive,
                 "pad's total vertical stiffness (two springs of K/2)",
                 [](auto& p) -> auto& { return p.fastener.K_vertical; }),
-      F::number("fastener.C_vertical", "N·s/m", non_negative, "pad's total vertical damping",
+      F::number("fastener.C_vertical", "N·s/m", kNonNegative, "pad's total vertical damping",
                 [](auto& p) -> auto& { return p.fastener.C_vertical; }),
-      F::number("fastener.K_lateral", "N/m", positive, "pad's lateral stiffness",
+      F::number("fastener.K_lateral", "N/m", kPositive, "pad's lateral stiffness",
                 [](auto& p) -> auto& { return p.fastener.K_lateral; }),
-      F::number("fastener.C_lateral", "N·s/m", non_negative, "pad's lateral damping",
+      F::number("fastener.C_lateral", "N·s/m", kNonNegative, "pad's lateral damping",
                 [](auto& p) -> auto& { return p.fastener.C_lateral; }),
-      F::number("fastener.pad_half_spacing", "m", positive,
+      F::number("fastener.pad_half_spacing", "m", kPositive,
                 "vertical springs' lateral offset from the rail centre line",
                 [](auto& p) -> auto& { return p.fastener.pad_half_spacing; }),
-      F::number("fastener.lateral_lever", "m", non_negative,
+      F::number("fastener.lateral_lever", "m", kNonNegative,
                 "lateral force's distance below the torsion centre",
                 [](auto& p) -> auto& { return p.fastener.lateral_lever; }),
   };
@@ -68,25 +68,25 @@ Rows fastener_rows() {
 
 Rows sleeper_rows() {
   return {
-      F::number("sleeper.mass", "kg", positive, "sleeper's total mass M_s",
+      F::number("sleeper.mass", "kg", kPositive, "sleeper's total mass M_s",
                 [](auto& p) -> auto& { return p.sleeper.mass; }),
-      F::number("sleeper.length", "m", positive, "sleeper's length l_s",
+      F::number("sleeper.length", "m", kPositive, "sleeper's length l_s",
                 [](auto& p) -> auto& { return p.sleeper.length; }),
-      F::number("sleeper.spacing", "m", positive, "sleeper spacing d",
+      F::number("sleeper.spacing", "m", kPositive, "sleeper spacing d",
                 [](auto& p) -> auto& { return p.sleeper.spacing; }),
-      F::number("sleeper.E", "Pa", positive, "sleeper's Young's modulus E_s",
+      F::number("sleeper.E", "Pa", kPositive, "sleeper's Young's modulus E_s",
                 [](auto& p) -> auto& { return p.sleeper.E; }),
-      F::number("sleeper.I", "m⁴", positive, "sleeper's second moment I_s",
+      F::number("sleeper.I", "m⁴", kPositive, "sleeper's second moment I_s",
                 [](auto& p) -> auto& { return p.sleeper.I; }),
-      F::number("sleeper.mass_per_length", "kg/m", positive,
+      F::number("sleeper.mass_per_length", "kg/m", kPositive,
                 "sleeper's mass per length μ_s (μ_s·l_s = M_s)",
                 [](auto& p) -> auto& { return p.sleeper.mass_per_length; }),
-      F::number("sleeper.rail_seat_offset", "m", positive,
+      F::number("sleeper.rail_seat_offset", "m", kPositive,
                 "rail seats' distance from the sleeper centre",
                 [](auto& p) -> auto& { return p.sleeper.rail_seat_offset; }),
-      F::number("sleeper.K_lateral_ballast", "N/m", positive, "ballast's lateral stiffness K_by",
+      F::number("sleeper.K_lateral_ballast", "N/m", kPositive, "ballast's lateral stiffness K_by",
                 [](auto& p) -> auto& { return p.sleeper.K_lateral_ballast; }),
-      F::number("sleeper.C_lateral_ballast", "N·s/m", non_negative,
+      F::number("sleeper.C_lateral_ballast", "N·s/m", kNonNegative,
                 "ballast's lateral damping C_by",
                 [](auto& p) -> auto& { return p.sleeper.C_lateral_ballast; }),
   };
@@ -95,21 +95,21 @@ Rows sleeper_rows() {
 // Paper Eqs. (19)–(20): two blocks per sleeper.
 Rows ballast_rows() {
   return {
-      F::number("ballast.block_mass", "kg", positive, "ballast block's mass M_bs",
+      F::number("ballast.block_mass", "kg", kPositive, "ballast block's mass M_bs",
                 [](auto& p) -> auto& { return p.ballast.block_mass; }),
-      F::number("ballast.K_sleeper", "N/m", positive, "sleeper–ballast stiffness, per block",
+      F::number("ballast.K_sleeper", "N/m", kPositive, "sleeper–ballast stiffness, per block",
                 [](auto& p) -> auto& { return p.ballast.K_sleeper; }),
-      F::number("ballast.C_sleeper", "N·s/m", non_negative, "sleeper–ballast damping, per block",
+      F::number("ballast.C_sleeper", "N·s/m", kNonNegative, "sleeper–ballast damping, per block",
                 [](auto& p) -> auto& { return p.ballast.C_sleeper; }),
-      F::number("ballast.K_shear", "N/m", non_negative,
+      F::number("ballast.K_shear", "N/m", kNonNegative,
                 "shear coupling to each neighbouring block, stiffness K_w",
                 [](auto& p) -> auto& { return p.ballast.K_shear; }),
-      F::number("ballast.C_shear", "N·s/m", non_negative,
+      F::number("ballast.C_shear", "N·s/m", kNonNegative,
                 "shear coupling to each neighbouring block, damping C_w",
                 [](auto& p) -> auto& { return p.ballast.C_shear; }),
-      F::number("ballast.K_subgrade", "N/m", positive, "subgrade stiffness, per block",
+      F::number("ballast.K_subgrade", "N/m", kPositive, "subgrade stiffness, per block",
                 [](auto& p) -> auto& { return p.ballast.K_subgrade; }),
-      F::number("ballast.C_subgrade", "N·s/m", non_negative, "subgrade damping, per block",
+      F::number("ballast.C_subgrade", "N·s/m", kNonNegative, "subgrade damping, per block",
                 [](auto& p) -> auto& { return p.ballast.C_subgrade; }),
   };
 }

@@ -36,7 +36,8 @@ namespace ttdyn::vehicle {
 
 // The rails under a car's four wheelsets, [k = 0..3 front to rear][kLeft/kRight]: data from the
 // coupled system, which knows the track (model/vehicle/wheelset_contact.hpp, WheelsetRails).
-using CarRails = std::array<WheelsetRails, 4>;
+inline constexpr int kWheelsetsPerCar = 4;  // two bogies of two wheelsets (paper §2.1)
+using CarRails = std::array<WheelsetRails, kWheelsetsPerCar>;
 inline constexpr CarRails kStillRails{};  // a rigid, undeflected track
 
 struct CarRunning {
@@ -193,7 +194,7 @@ class Car {
   std::array<FramePair, kPairs> pairs_{};
   std::array<ChordOffset, kBodies> chord_{};
   double frames_time_ = std::numeric_limits<double>::quiet_NaN();
-  std::array<WheelsetContactForces, 4> contact_out_{};
+  std::array<WheelsetContactForces, kWheelsetsPerCar> contact_out_{};
   std::vector<ElementForce> element_out_;
 };
 

@@ -7,22 +7,23 @@ namespace {
 
 std::vector<parameters::ParameterField<QuarterCarParameters>> quarter_car_rows() {
   using F = parameters::Fields<QuarterCarParameters>;
+  using parameters::kNonNegative;
+  using parameters::kPositive;
   using parameters::ValidRange;
-  const ValidRange positive = ValidRange::positive(), non_negative = ValidRange::non_negative();
   return {
-      F::number("sprung_mass", "kg", positive, "sprung mass m_s (car body per wheel)",
+      F::number("sprung_mass", "kg", kPositive, "sprung mass m_s (car body per wheel)",
                 [](auto& p) -> auto& { return p.sprung_mass; }),
-      F::number("unsprung_mass", "kg", positive, "unsprung mass m_u (half a wheelset)",
+      F::number("unsprung_mass", "kg", kPositive, "unsprung mass m_u (half a wheelset)",
                 [](auto& p) -> auto& { return p.unsprung_mass; }),
-      F::number("suspension_stiffness", "N/m", positive, "suspension stiffness k_s",
+      F::number("suspension_stiffness", "N/m", kPositive, "suspension stiffness k_s",
                 [](auto& p) -> auto& { return p.suspension_stiffness; }),
-      F::number("suspension_damping", "N·s/m", non_negative, "suspension damping c_s",
+      F::number("suspension_damping", "N·s/m", kNonNegative, "suspension damping c_s",
                 [](auto& p) -> auto& { return p.suspension_damping; }),
-      F::number("contact_stiffness", "N/m", positive, "linear contact stiffness k_c",
+      F::number("contact_stiffness", "N/m", kPositive, "linear contact stiffness k_c",
                 [](auto& p) -> auto& { return p.contact_stiffness; }),
-      F::number("contact_damping", "N·s/m", non_negative, "linear contact damping c_c",
+      F::number("contact_damping", "N·s/m", kNonNegative, "linear contact damping c_c",
                 [](auto& p) -> auto& { return p.contact_damping; }),
-      F::number("gravity", "m/s²", positive, "gravitational acceleration (the contact load P)",
+      F::number("gravity", "m/s²", kPositive, "gravitational acceleration (the contact load P)",
                 [](auto& p) -> auto& { return p.gravity; }),
   };
 }

@@ -33,10 +33,26 @@ struct WheelsetMotion {
   double spin_rate_perturbation = 0.0;  // rad/s
 };
 
-// The rails under one wheelset, [kLeft] and [kRight]: each rail's cross-section at its wheel
-// (y, z, roll and their rates about the torsion centre, model/kinematics/motion.hpp) from the
-// static state of the unloaded track. All zero: still, undeflected rails (a rigid track).
-using WheelsetRails = std::array<kinematics::Motion, 2>;
+// How much of the track irregularity (model/excitation/irregularity.hpp) the wheels see: 1 = as
+// given. Only the coupled static solution uses less (model/system/coupled_static.hpp): it raises
+// the vertical part from 0 to 1 and holds the lateral part at 0 while the train settles on an
+// irregular track.
+struct IrregularityScale {
+  double vertical = 1.0;
+  double lateral = 1.0;
+};
+
+// What one wheelset rolls on: each rail's cross-section at its wheel, [kLeft] and [kRight] (y, z,
+// roll and their rates about the torsion centre, model/kinematics/motion.hpp, from the static state
+// of the unloaded track), and the share of the irregularity laid on top of them. Default: still,
+// undeflected rails (a rigid track) with the whole irregularity.
+struct WheelsetRails {
+  std::array<kinematics::Motion, 2> side{};
+  IrregularityScale irregularity{};
+
+  const kinematics::Motion& operator[](int s) const { return side[static_cast<std::size_t>(s)]; }
+  kinematics::Motion& operator[](int s) { return side[static_cast<std::size_t>(s)]; }
+};
 
 // Load of one wheel on its rail (track frame), for the track model.
 struct RailLoad {

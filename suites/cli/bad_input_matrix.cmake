@@ -182,27 +182,30 @@ ttdyn_bad_input_test(golden_truncated_rows GOLDEN H0-quarter-car TRUNCATE "${H0G
 # array of tables in place of the first comment line, whose rest stays a comment.
 set(H0M "${H0G}/manifest.toml|# Golden outputs of one verification case")
 set(WZ "name = \"wheel.az\"")
-ttdyn_bad_input_test(golden_manifest_missing_channel GOLDEN H0-quarter-car
-  PATCH "${H0M}|channel = [{name = \"wheel.ax\", norm = \"rms-rel\", tolerance = 1e-5, reason = \"r\"}] #"
-  MATCH "manifest.toml:1: channel\\[0\\].name: channel 'wheel.ax' is in the manifest but not in"
-  COMMAND ${CHECK})
-ttdyn_bad_input_test(golden_manifest_missing_metric GOLDEN H0-quarter-car
-  PATCH "${H0M}|metric = [{name = \"body.z.peak\", rel = 1e-5, reason = \"r\"}] #"
-  MATCH "manifest.toml:1: metric\\[0\\].name: metric 'body.z.peak' is in the manifest but not in"
-  COMMAND ${CHECK})
-ttdyn_bad_input_test(golden_tolerance_wrong_type GOLDEN H0-quarter-car
-  PATCH "${H0M}|channel = [{${WZ}, norm = \"rms-rel\", tolerance = \"1e-06\", reason = \"r\"}] #"
-  MATCH "manifest.toml:1: channel\\[0\\].tolerance: expected a number" COMMAND ${CHECK})
-ttdyn_bad_input_test(golden_tolerance_not_positive GOLDEN H0-quarter-car
-  PATCH "${H0M}|channel = [{${WZ}, norm = \"rms-rel\", tolerance = 0, reason = \"r\"}] #"
-  MATCH "manifest.toml:1: channel\\[0\\].tolerance: must be > 0" COMMAND ${CHECK})
-ttdyn_bad_input_test(golden_unknown_norm GOLDEN H0-quarter-car
-  PATCH "${H0M}|channel = [{${WZ}, norm = \"rms-relative\", tolerance = 1e-5, reason = \"r\"}] #"
-  MATCH "manifest.toml:1: channel\\[0\\].norm: unknown norm 'rms-relative'" COMMAND ${CHECK})
-ttdyn_bad_input_test(golden_override_without_reason GOLDEN H0-quarter-car
-  PATCH "${H0M}|channel = [{${WZ}, norm = \"rms-rel\", tolerance = 1e-5}] #"
-  MATCH "manifest.toml:1: channel\\[0\\].reason: missing: a listed tolerance overrides the default"
-  COMMAND ${CHECK})
+# golden_override_test(<name> <override> <message>): `ttdyn check` on the H0 manifest with
+# <override> as its first line refuses it with "manifest.toml:1: <message>".
+function(golden_override_test name override message)
+  ttdyn_bad_input_test(${name} GOLDEN H0-quarter-car PATCH "${H0M}|${override} #"
+    MATCH "manifest.toml:1: ${message}" COMMAND ${CHECK})
+endfunction()
+golden_override_test(golden_manifest_missing_channel
+  "channel = [{name = \"wheel.ax\", norm = \"rms-rel\", tolerance = 1e-5, reason = \"r\"}]"
+  "channel\\[0\\].name: channel 'wheel.ax' is in the manifest but not in")
+golden_override_test(golden_manifest_missing_metric
+  "metric = [{name = \"body.z.peak\", rel = 1e-5, reason = \"r\"}]"
+  "metric\\[0\\].name: metric 'body.z.peak' is in the manifest but not in")
+golden_override_test(golden_tolerance_wrong_type
+  "channel = [{${WZ}, norm = \"rms-rel\", tolerance = \"1e-06\", reason = \"r\"}]"
+  "channel\\[0\\].tolerance: expected a number")
+golden_override_test(golden_tolerance_not_positive
+  "channel = [{${WZ}, norm = \"rms-rel\", tolerance = 0, reason = \"r\"}]"
+  "channel\\[0\\].tolerance: must be > 0")
+golden_override_test(golden_unknown_norm
+  "channel = [{${WZ}, norm = \"rms-relative\", tolerance = 1e-5, reason = \"r\"}]"
+  "channel\\[0\\].norm: unknown norm 'rms-relative'")
+golden_override_test(golden_override_without_reason
+  "channel = [{${WZ}, norm = \"rms-rel\", tolerance = 1e-5}]"
+  "channel\\[0\\].reason: missing: a listed tolerance overrides the default")
 ttdyn_bad_input_test(golden_update_refuses_override_without_reason GOLDEN H0-quarter-car
   PATCH "${H0M}|metric = [{name = \"body.z.amplitude\", rel = 1e-5}] #"
   MATCH "manifest.toml:1: metric\\[0\\].reason: missing"

@@ -66,13 +66,17 @@ void check_stiff_train(const std::string& track_model) {
   const double weight = weight_from_parameter_file(kCars);
   EXPECT_REL_NEAR(sum, weight, kWeightSumTolerance) << track_model;
 
-  // Fresh evaluation of the coupled system at the static state, velocities zero, on the rails the
-  // static state is defined on: the vertical irregularity only (the lateral one acts from t = 0).
-  s->wheel_rail->set_irregularity_scale(1.0, 0.0);
-  const Eigen::VectorXd v = Eigen::VectorXd::Zero(sys.size());
-  Eigen::VectorXd a(sys.size());
-  sys.accelerations(0.0, r.x, v, a);
-  const auto& train = sys.train();
+  // Fresh evaluation of the train at the static state, velocities zero, on the rails the static
+  // state is defined on (the result's rails: the track's deflection under the wheels and the
+  // vertical irregularity only; the lateral one acts from t = 0).
+  auto& train = sys.train();
+  const Eigen::Index nc = train.size();
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(nc);
+  Eigen::VectorXd a(nc);
+  ASSERT_EQ(r.rails.size(), static_cast<std::size_t>(kCars));
+  EXPECT_EQ(r.rails[0][0].irregularity.lateral, 0.0) << "the lateral irregularity is left out";
+  EXPECT_EQ(r.rails[0][0].irregularity.vertical, 1.0) << "the vertical irregularity is whole";
+  train.accelerations(0.0, r.x.head(nc), v, a, r.rails);
   double worst = 0.0;
   for (int k = 0; k < kCars; ++k) {
     const Car& car = train.car(k);
