@@ -217,6 +217,10 @@ ttdyn_bad_input_test(golden_manifest_syntax GOLDEN H0-quarter-car
 # --- command-line values ------------------------------------------------------------------------
 ttdyn_bad_input_test(cli_negative_distance MATCH "--distance: must be a finite number > 0, got '-100'"
   COMMAND bench ${TAN} --distance -100)
+# The contact command's mounting options are in mm, the mounting's ranges in m: the option is named.
+ttdyn_bad_input_test(cli_contact_nominal_radius_out_of_range
+  MATCH "--nominal-radius: value 0.1 out of range: expected >= 0.2 .*the option is in mm"
+  COMMAND contact --wheel ${GOOD_WHEEL} --rail ${GOOD_RAIL} --y -1:1:1 --nominal-radius 100)
 ttdyn_bad_input_test(cli_zero_time_step MATCH "--dt: must be a finite number > 0, got '0'"
   COMMAND receptance --dt 0)
 ttdyn_bad_input_test(cli_cars_zero MATCH "--cars.*0"

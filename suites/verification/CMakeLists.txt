@@ -15,6 +15,8 @@ target_compile_definitions(verification_cases PRIVATE BOOST_TEST_DYN_LINK
 
 file(GLOB case_files CONFIGURE_DEPENDS "${TTDYN_SOURCE_ROOT}/suites/cases/*.toml")
 foreach(case_file ${case_files})
+  # The tests below are read from the file's tags, variants and sweep: an edit re-configures.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${case_file}")
   get_filename_component(case_id "${case_file}" NAME_WE)
   file(STRINGS "${case_file}" tag_line REGEX "^tags[ \t]*=")
   set(labels "")

@@ -6,6 +6,7 @@
 // centre line, left negative); contact angles are positive when the normal leans toward the track
 // centre (both sides); z is the axle centre's vertical displacement (down) from nominal_radius above
 // the rail crown plane. The defaults are the Manchester benchmark set-up.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <iterator>
@@ -16,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "model/contact/rigid_wheelset.hpp"
+#include "model/parameters/parameter_error.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/profiles/profile_reader.hpp"
 #include "tools/ttdyn/command_registry.hpp"
@@ -59,6 +61,16 @@ Range parse_range(const std::string& text) {
   return r;
 }
 
+// The mounting's table checks its keys in metres (docs/model.md §7.1); the user typed the options in
+// millimetres (the inclination in rad): the message names the option.
+[[noreturn]] void refuse_option(const ttdyn::parameters::ParameterError& e) {
+  std::string option = e.key();
+  std::replace(option.begin(), option.end(), '_', '-');
+  const bool in_mm = e.key() != "rail_inclination";
+  throw ttdyn::harness::InputError(fmt::format("--{}: {}{}", option, e.detail(),
+                                               in_mm ? " (in m; the option is in mm)" : ""));
+}
+
 int run(const Options& o) {
   using namespace ttdyn;
   const Range range = parse_range(o.y_range);
@@ -71,6 +83,11 @@ int run(const Options& o) {
   m.rail_inclination = o.rail_inclination;
   const contact::Profile wheel = harness::load_profile(o.wheel);
   const contact::Profile rail = harness::load_profile(o.rail);
+  try {
+    m.validate();
+  } catch (const parameters::ParameterError& e) {
+    refuse_option(e);
+  }
   const contact::WheelRailGeometry left(wheel, rail, m, contact::Side::left);
   const contact::WheelRailGeometry right(wheel, rail, m, contact::Side::right);
   const contact::RigidWheelset ws(left, right);
