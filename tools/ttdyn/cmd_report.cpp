@@ -14,6 +14,8 @@
 #include "tools/harness/report/track_figures.hpp"
 #include "tools/harness/report/v1_convergence.hpp"
 #include "tools/harness/report/v3_ride_comfort.hpp"
+#include "tools/harness/report/v4_curve_safety.hpp"
+#include "tools/harness/report/v5_small_curve.hpp"
 #include "tools/harness/report/v1_track_comparison.hpp"
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/golden/check_case.hpp"
@@ -60,6 +62,10 @@ ttdyn::harness::report::Report model_sections(const std::string& out_dir, const 
   r.append(rep::v1_convergence_section({root}));
   throw_if_interrupted(stop);
   r.append(rep::v3_ride_comfort_section(out_dir, {root}));
+  throw_if_interrupted(stop);
+  r.append(rep::v4_curve_safety_section(out_dir, {root}));
+  throw_if_interrupted(stop);
+  r.append(rep::v5_small_curve_section(out_dir, {root}));
   throw_if_interrupted(stop);
   r.append(rep::track_receptance_section(out_dir));
   throw_if_interrupted(stop);

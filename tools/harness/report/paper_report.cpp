@@ -13,6 +13,8 @@
 #include "tools/harness/report/v1_convergence.hpp"
 #include "tools/harness/report/v1_track_comparison.hpp"
 #include "tools/harness/report/v3_ride_comfort.hpp"
+#include "tools/harness/report/v4_curve_safety.hpp"
+#include "tools/harness/report/v5_small_curve.hpp"
 #include "tools/harness/run/run_case.hpp"
 #include "tools/harness/study/case_processes.hpp"
 
@@ -20,7 +22,7 @@ namespace ttdyn::harness::report {
 namespace fs = std::filesystem;
 namespace {
 
-enum class PaperSection { none, v1, v3 };
+enum class PaperSection { none, v1, v3, v4, v5 };
 
 struct Part {
   std::string title;                // "Figs. 9–10: V1, …"
@@ -39,9 +41,8 @@ std::vector<Part> parts(bool quick) {
        "paper's resolution, and the full V2 (with the wheel forces recorded at 5 kHz) has no case "
        "yet"},
       {"Fig. 13: V3, ride comfort against speed", {"V3-" + tier}, PaperSection::v3, ""},
-      {"Fig. 14: V4, safety on the 9000 m curve", {}, PaperSection::none,
-       "not reproduced yet: V4 has no case file"},
-      {"Fig. 15: V5, the 600 m curve", {}, PaperSection::none, "not reproduced yet: V5 has no case file"},
+      {"Fig. 14: V4, safety on the 9000 m curve", {"V4-" + tier}, PaperSection::v4, ""},
+      {"Fig. 15: V5, the 600 m curve", {"V5-" + tier}, PaperSection::v5, ""},
   };
 }
 
@@ -115,6 +116,10 @@ PaperResult build_paper(const PaperOptions& o) {
       if (!o.quick) rep.append(v1_convergence_section(source));
     } else if (part.section == PaperSection::v3) {
       rep.append(v3_ride_comfort_section(paper_dir, source));
+    } else if (part.section == PaperSection::v4) {
+      rep.append(v4_curve_safety_section(paper_dir, source));
+    } else if (part.section == PaperSection::v5) {
+      rep.append(v5_small_curve_section(paper_dir, source));
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.part_wall_s.emplace_back(part.title, wall);

@@ -4,12 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 
-#include <fmt/format.h>
-
 #include "suites/support/scratch_folder.hpp"
+#include "suites/unit/harness/report/sweep_points_fixture.hpp"
 #include "tools/harness/report/v3_ride_comfort.hpp"
 
 namespace v3_ride_comfort_test {
@@ -20,25 +18,15 @@ using ttdyn::harness::report::v3_ride_comfort_section;
 // Lateral and vertical indices per model key (0 = VTM, 1/4/8 = TTM cars) at 300 and 400 km/h.
 using Indices = std::map<int, std::pair<double, double>>;
 
-void write_point(const fs::path& root, const std::string& point, const Indices& m, int cars) {
-  const fs::path dir = root / ("V3-quick@" + point);
-  fs::create_directories(dir);
-  std::string head, values;
-  for (int k = 1; k <= cars; ++k) {
-    const auto it = m.find(cars == 1 ? 0 : k);
-    const auto [lat, vert] = it == m.end() ? std::pair{2.0, 2.0} : it->second;
-    head += fmt::format("{}car{}.sperling_lateral[-],car{}.sperling_vertical[-]", k > 1 ? "," : "", k, k);
-    values += fmt::format("{}{:.10e},{:.10e}", k > 1 ? "," : "", lat, vert);
-  }
-  std::ofstream(dir / "metrics.csv") << head << "\n" << values << "\n";
-}
-
 ttdyn::harness::report::Report section_with(const Indices& v300, const Indices& v400) {
-  const fs::path root = ttdyn::test::empty_scratch_folder("golden");
-  write_point(root, "v300-c1", v300, 1);
-  write_point(root, "v400-c1", v400, 1);
-  write_point(root, "v300-c8", v300, 8);
-  write_point(root, "v400-c8", v400, 8);
+  auto metrics = [](const Indices& m) {
+    ttdyn::test::ModelMetrics out;
+    for (const auto& [key, w] : m)
+      out[key] = {{"sperling_lateral", w.first}, {"sperling_vertical", w.second}};
+    return out;
+  };
+  const fs::path root =
+      ttdyn::test::write_two_speed_sweep("V3-quick", 300, metrics(v300), 400, metrics(v400), 2.0);
   return v3_ride_comfort_section(ttdyn::test::empty_scratch_folder("out").string(),
                                  {root.string()});
 }
