@@ -18,6 +18,12 @@ function(ttdyn_gtest_usage target)
   # same object code that runs the cases. No -ffast-math anywhere: -O1 and -O3 give the same IEEE
   # results for the test code's own arithmetic.
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # GCC 12 at -O1 misreads the inlined std::string operator+(string&&, const char*) of
+  # `std::string(TTDYN_SOURCE_DIR) + "/…"` as a read past a 32-byte object (-Warray-bounds, in
+  # libstdc++'s char_traits) wherever the test code builds a path that way; -O3 does not. The test
+  # programs' memory accesses are checked by the ASan + UBSan tier instead.
+  target_compile_options(${target} PRIVATE
+      $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU>>:-Wno-array-bounds>)
 endfunction()
 
 # The owner of the test programs' precompiled header (cmake/ttdyn_build_speed.cmake): created once.

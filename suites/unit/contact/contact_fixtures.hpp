@@ -8,12 +8,7 @@
 namespace ttdyn::contact::fixtures {
 
 inline std::string profile_path(const std::string& file) {
-  // Appended piece by piece: GCC 12 at -O1 warns falsely (-Warray-bounds) on the inlined
-  // std::string(literal) + literal.
-  std::string path = TTDYN_SOURCE_DIR;
-  path += "/reference/data/profiles/";
-  path += file;
-  return path;
+  return std::string(TTDYN_SOURCE_DIR) + "/reference/data/profiles/" + file;
 }
 
 inline const Profile& s1002() {

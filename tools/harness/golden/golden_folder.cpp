@@ -42,7 +42,7 @@ void work_out_checks(GoldenFolder& g) {
   for (const auto& m : g.metrics.channels) {
     const MetricOverride* listed = g.manifest.metric_override(m.name);
     g.metric_checks.push_back(listed ? listed->tolerance
-                                     : default_metric_tolerance(m.name, first_value(m)));
+                                     : default_metric_tolerance(m.name, m.unit, first_value(m)));
   }
 }
 
@@ -82,12 +82,14 @@ double round_off_floor(const std::string& unit) {
   return 0.0;
 }
 
-MetricTolerance default_metric_tolerance(const std::string& name, double golden_value) {
+MetricTolerance default_metric_tolerance(const std::string& name, const std::string& unit,
+                                         double golden_value) {
   const std::string suffix = "residual";
   if (name.size() >= suffix.size() &&
       name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
     return MetricTolerance{name, std::max(default_residual_abs, 10.0 * std::abs(golden_value)), 0.0};
-  return MetricTolerance{name, default_metric_abs, default_metric_rel};
+  const double floor = unit == "-" ? default_index_abs : round_off_floor(unit);
+  return MetricTolerance{name, std::max(default_metric_abs, floor), default_metric_rel};
 }
 
 std::string golden_dir(const std::string& golden_root, const std::string& case_id) {
@@ -265,7 +267,7 @@ void keep_overrides(const GoldenManifest& previous, const system::ChannelTable& 
   }
   for (const auto& c : metrics.channels) {
     const MetricOverride* kept = previous.metric_override(c.name);
-    if (kept && !same_tolerance(kept->tolerance, default_metric_tolerance(c.name, first_value(c))))
+    if (kept && !same_tolerance(kept->tolerance, default_metric_tolerance(c.name, c.unit, first_value(c))))
       into.metrics.push_back(*kept);
   }
 }

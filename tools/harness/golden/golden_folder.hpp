@@ -25,7 +25,11 @@
 //     orders above 1e-6, so the gate catches it. Cases with chaotic or strongly nonlinear response
 //     (flange contact, long random-track runs) may need a looser tolerance or a correlation /
 //     band-db norm: an override in the manifest, with its reason, which the update keeps.
-//   * scalar metrics: abs 1e-12 + rel 1e-6 × |golden|, for the same reasons — except a solver's
+//   * scalar metrics: abs 1e-12 + rel 1e-6 × |golden|, for the same reasons, the abs term raised
+//     to the unit's round-off floor above, and for a dimensionless index (unit "-": Q/P, ΔP/P̄, a
+//     Sperling W) to 1e-9 — an index that is zero by symmetry (ΔP/P̄ on the symmetric V1v, 5e-11)
+//     holds only round-off, which a change of the contact's last digits moves by O(1) of itself;
+//     1e-9 is 1e-9 of the 0.8 limit of Q/P and ΔP/P̄, far below any physical change — except a solver's
 //     leftover residual (a metric named "…residual"): abs max(1e-6, 10 × |golden|), rel 0. It is a
 //     convergence diagnostic whose bound the analytic tests assert (≤ 1e-6 of a weight), not a
 //     result, and it moves with round-off by O(1) of itself.
@@ -45,13 +49,15 @@ inline constexpr double default_abscissa_fraction = 1e-6;  // of the sample inte
 inline constexpr double default_metric_abs = 1e-12;
 inline constexpr double default_metric_rel = 1e-6;
 inline constexpr double default_residual_abs = 1e-6;
+inline constexpr double default_index_abs = 1e-9;  // a dimensionless metric's round-off floor
 
 // The round-off floor of a channel unit (0 for units without one): see the defaults above.
 double round_off_floor(const std::string& unit);
 // Default tolerance of channel `index` of `series` (index 0: the abscissa), from its values.
 ChannelTolerance default_channel_tolerance(const system::ChannelTable& series, std::size_t index);
-// Default tolerance of a metric without one (see above).
-MetricTolerance default_metric_tolerance(const std::string& name, double golden_value);
+// Default tolerance of a metric without one (see above); `unit` as in its metrics.csv header.
+MetricTolerance default_metric_tolerance(const std::string& name, const std::string& unit,
+                                         double golden_value);
 
 struct GoldenFolder {
   std::string dir;

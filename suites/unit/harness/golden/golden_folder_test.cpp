@@ -148,11 +148,17 @@ TEST(Manifest, RoundOffChannelsAndSolverResidualsGetAbsoluteDefaults) {
   EXPECT_EQ(default_channel_tolerance(r.series, 5).norm, Norm::max_abs);
   EXPECT_EQ(default_channel_tolerance(r.series, 5).tolerance, 1e-5);
   // An ordinary metric; a residual: the bound, at least; 10 × a larger residual.
-  EXPECT_EQ(default_metric_tolerance("wheel.P.max", 7.1e4).abs, default_metric_abs);
-  EXPECT_EQ(default_metric_tolerance("wheel.P.max", 7.1e4).rel, default_metric_rel);
-  EXPECT_EQ(default_metric_tolerance("static.car_relative_residual", 4.6e-8).abs, 1e-6);
-  EXPECT_EQ(default_metric_tolerance("static.car_relative_residual", 4.6e-8).rel, 0.0);
-  EXPECT_DOUBLE_EQ(default_metric_tolerance("static.track_relative_residual", 3e-6).abs, 3e-5);
+  EXPECT_EQ(default_metric_tolerance("pinned_pinned_frequency", "Hz", 1.1e3).abs, default_metric_abs);
+  EXPECT_EQ(default_metric_tolerance("pinned_pinned_frequency", "Hz", 1.1e3).rel, default_metric_rel);
+  EXPECT_EQ(default_metric_tolerance("body.z.amplitude", "m", 2e-3).abs, 1e-9);
+  // A metric with a unit gets its round-off floor as the absolute term (the force's 1e-3 N).
+  EXPECT_EQ(default_metric_tolerance("wheel.P.max", "N", 7.1e4).abs, 1e-3);
+  EXPECT_EQ(default_metric_tolerance("wheel.P.max", "N", 7.1e4).rel, default_metric_rel);
+  // A dimensionless index: ΔP/P̄ of a symmetric case is round-off (5e-11) and moves by O(1).
+  EXPECT_EQ(default_metric_tolerance("car1.dP_over_P_max", "-", 5.1e-11).abs, default_index_abs);
+  EXPECT_EQ(default_metric_tolerance("static.car_relative_residual", "1", 4.6e-8).abs, 1e-6);
+  EXPECT_EQ(default_metric_tolerance("static.car_relative_residual", "1", 4.6e-8).rel, 0.0);
+  EXPECT_DOUBLE_EQ(default_metric_tolerance("static.track_relative_residual", "1", 3e-6).abs, 3e-5);
   EXPECT_EQ(round_off_floor("-"), 0.0);  // no floor for dimensionless channels
 }
 
@@ -219,8 +225,8 @@ TEST(GoldenFolder, UpdateWritesAFolderThatComparesEqualAndKeepsOverrides) {
   edited.channels.push_back(channel_override("wheel.z", Norm::rms_rel, default_rms_rel, "same"));
   edited.channels.push_back(channel_override("wheel.y", Norm::max_abs, 1e-6, "gone next run"));
   edited.metrics.push_back(metric_override("body.z.amplitude", 1e-12, 1e-3, "amplitude"));
-  edited.metrics.push_back(
-      metric_override("wheel.P.max", default_metric_abs, default_metric_rel, "same"));
+  const MetricTolerance p_default = default_metric_tolerance("wheel.P.max", "N", 0.0);
+  edited.metrics.push_back(metric_override("wheel.P.max", p_default.abs, p_default.rel, "same"));
   write_file_atomically(dir + "/manifest.toml", manifest_text(edited));
 
   RunOutput next = run;
