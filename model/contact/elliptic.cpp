@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace ttdyn::contact {
 
@@ -46,6 +47,30 @@ double carlson_rd(double x, double y, double z) {
   const double tail = 1.0 - 3.0 * e2 / 14.0 + e3 / 6.0 + 9.0 * e2 * e2 / 88.0 - 3.0 * e4 / 22.0 -
                       9.0 * e2 * e3 / 52.0 + 3.0 * e5 / 26.0;
   return 3.0 * sum + factor * tail / (a * std::sqrt(a));
+}
+
+}  // namespace ttdyn::contact
+
+namespace ttdyn::contact {
+
+CompleteElliptic complete_elliptic(double k, double one_minus_k) {
+  // a₀ = 1, b₀ = k, c₀² = m = 1 − k²; K = π/(2·a_N) and K − E = K·Σ 2ⁿ⁻¹·c_n², every term
+  // positive. With c_{n+1} = c_n²/(4a_{n+1}) (a_n² − b_n² = 4a_{n+1}c_{n+1}) no difference of
+  // nearly equal numbers is formed; the sum is kept divided by m.
+  const double m = one_minus_k * (1.0 + k);
+  if (!(m > 0.0)) return {0.5 * std::numbers::pi, 0.25 * std::numbers::pi};  // the circle
+  double a = 0.5 * (1.0 + k), b = std::sqrt(k), c = 0.5 * one_minus_k;  // a₁, b₁, c₁
+  double power = 1.0, sum = 0.5 + c * c / m;                            // n = 0 and 1
+  for (int i = 0; i < 40 && c > 1e-17 * a; ++i) {
+    const double next = 0.5 * (a + b);
+    c = c * c / (4.0 * next);
+    b = std::sqrt(a * b);
+    a = next;
+    power *= 2.0;
+    sum += power * c * c / m;
+  }
+  const double K = 0.5 * std::numbers::pi / a;
+  return {K, K * sum};
 }
 
 }  // namespace ttdyn::contact

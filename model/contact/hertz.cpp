@@ -1,6 +1,8 @@
 #include "model/contact/hertz.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -17,45 +19,111 @@ double contact_modulus(double youngs_modulus, double poisson_ratio) {
   return youngs_modulus / (2.0 * (1.0 - poisson_ratio * poisson_ratio));
 }
 
+namespace {
+
+// ln F(k) − t for F(k) = (3·R_F − R_D)/(k²·R_D) = (K − Q)/(k²·Q), Q = (K − E)/m = R_D/3, at
+// x = ln k, with the integrals it used (the semi-axes and G need them at the root).
+struct EllipseEquation {
+  double value;
+  CompleteElliptic integrals;
+};
+EllipseEquation ellipse_equation(double x, double t) {
+  const CompleteElliptic e = complete_elliptic(std::exp(x), -std::expm1(x));
+  const double k2 = std::exp(2.0 * x);
+  return {std::log((e.K - e.K_minus_E_by_m) / (k2 * e.K_minus_E_by_m)) - t, e};
+}
+
+// Its root x = ln k for t = ln(B'/A') by Illinois regula falsi on ln k in [ln 1e-8, 0] from the
+// classical k ≈ (B'/A')^(−2/3); F decreases in k from ∞ (k → 0) to 1 (k = 1).
+EllipseEquation ellipse_root_bracketed(double t, double& x) {
+  double lo = std::log(1e-8), hi = 0.0;
+  EllipseEquation at_lo = ellipse_equation(lo, t), at_hi = ellipse_equation(hi, t);
+  double flo = at_lo.value, fhi = at_hi.value;
+  if (!(flo > 0.0)) throw std::invalid_argument("hertz: curvature ratio beyond 1e12");
+  x = std::clamp(-2.0 / 3.0 * t, lo, hi);
+  EllipseEquation at_x = ellipse_equation(x, t);
+  int side = 0;
+  for (int it = 0; it < 100 && std::abs(at_x.value) > 1e-15 && hi - lo > 1e-15; ++it) {
+    if (at_x.value > 0.0) {
+      lo = x;
+      flo = at_x.value;
+      if (side == 1) fhi *= 0.5;
+      side = 1;
+    } else {
+      hi = x;
+      fhi = at_x.value;
+      if (side == -1) flo *= 0.5;
+      side = -1;
+    }
+    x = (lo * fhi - hi * flo) / (fhi - flo);
+    at_x = ellipse_equation(x, t);
+  }
+  return at_x;
+}
+
+// The root tabulated once over t = ln(B'/A') ∈ [0, kTableEnd] (ratios to e⁸ ≈ 3000: the conformal
+// clamp's 100 and a flange's ≈ 30 lie well inside) with dx/dt, for a cubic Hermite start that
+// the equation then corrects. A constant table: no state passes between evaluations.
+constexpr std::size_t kTableNodes = 161;
+constexpr double kTableEnd = 8.0, kTableStep = kTableEnd / (kTableNodes - 1);
+struct RootNode {
+  double x, slope;  // ln k and d(ln k)/dt
+};
+const std::array<RootNode, kTableNodes>& root_table() {
+  static const std::array<RootNode, kTableNodes> table = [] {
+    std::array<RootNode, kTableNodes> nodes{};
+    for (std::size_t i = 0; i < kTableNodes; ++i) {
+      const double t = kTableStep * static_cast<double>(i);
+      double x = 0.0;
+      if (i > 0) ellipse_root_bracketed(t, x);
+      // dx/dt = 1/(d ln F/dx), by a difference of the equation (one-sided at the circle, x = 0).
+      constexpr double dx = 1e-6;
+      const double hi = std::min(x + dx, 0.0), lo = hi - 2.0 * dx;
+      nodes[i] = {x, (hi - lo) / (ellipse_equation(hi, t).value - ellipse_equation(lo, t).value)};
+    }
+    return nodes;
+  }();
+  return table;
+}
+
+// The root for t: the table's cubic Hermite start (error ~1e-9) corrected by Newton steps with the
+// table's slope (each step shrinks the error by that slope's relative error, ~1e-6), until the
+// equation holds to the bracketed solve's 1e-15; outside the table or if that fails, the bracketed
+// solve. Either way the root is the same to round-off (~1e-15 in ln k).
+EllipseEquation ellipse_root(double t, double& x) {
+  if (!(t < kTableEnd)) return ellipse_root_bracketed(t, x);
+  const std::array<RootNode, kTableNodes>& table = root_table();
+  const double u = t / kTableStep;
+  const auto i = std::min(static_cast<std::size_t>(u), kTableNodes - 2);
+  const double f = u - static_cast<double>(i), g = 1.0 - f;
+  const RootNode& n0 = table[i];
+  const RootNode& n1 = table[i + 1];
+  x = (g * g * (1.0 + 2.0 * f)) * n0.x + (f * f * (3.0 - 2.0 * f)) * n1.x +
+      kTableStep * (g * g * f * n0.slope - f * f * g * n1.slope);
+  const double slope = g * n0.slope + f * n1.slope;
+  EllipseEquation at_x = ellipse_equation(x, t);
+  for (int it = 0; it < 6; ++it) {
+    if (std::abs(at_x.value) <= 1e-15) return at_x;
+    const double next = std::min(x - slope * at_x.value, 0.0);
+    if (std::abs(next - x) <= 1e-15) return at_x;
+    x = next;
+    at_x = ellipse_equation(x, t);
+  }
+  return ellipse_root_bracketed(t, x);
+}
+
+}  // namespace
+
 HertzShape hertz_shape(double A, double B, double e_star) {
   if (!(A > 0.0) || !(B > 0.0) || !std::isfinite(A) || !std::isfinite(B))
     throw std::invalid_argument("hertz: relative curvatures A and B must be positive and finite");
   if (!(e_star > 0.0)) throw std::invalid_argument("hertz: E* must be positive");
   const double a_small = std::min(A, B), ratio = std::max(A, B) / a_small;
-  // ln F(k) − ln ratio, F(k) = (3 R_F − R_D)/(k² R_D), decreasing in k from ∞ (k → 0) to 1 (k = 1).
-  auto f = [&](double ln_k) {
-    const double k2 = std::exp(2.0 * ln_k);
-    const double rf = carlson_rf(0.0, k2, 1.0), rd = carlson_rd(0.0, k2, 1.0);
-    return std::log((3.0 * rf - rd) / (k2 * rd)) - std::log(ratio);
-  };
-  double k = 1.0;
-  if (ratio > 1.0 + 1e-14) {
-    // Illinois regula falsi on ln k in [ln 1e-8, 0]; the start is the classical k ≈ ratio^(−2/3).
-    double lo = std::log(1e-8), hi = 0.0;
-    double flo = f(lo), fhi = f(hi);
-    if (!(flo > 0.0)) throw std::invalid_argument("hertz: curvature ratio beyond 1e12");
-    double x = std::clamp(-2.0 / 3.0 * std::log(ratio), lo, hi);
-    double fx = f(x);
-    int side = 0;
-    for (int it = 0; it < 100 && std::abs(fx) > 1e-15 && hi - lo > 1e-15; ++it) {
-      if (fx > 0.0) {
-        lo = x;
-        flo = fx;
-        if (side == 1) fhi *= 0.5;
-        side = 1;
-      } else {
-        hi = x;
-        fhi = fx;
-        if (side == -1) flo *= 0.5;
-        side = -1;
-      }
-      x = (lo * fhi - hi * flo) / (fhi - flo);
-      fx = f(x);
-    }
-    k = std::exp(x);
-  }
-  const double k2 = k * k;
-  const double rf = carlson_rf(0.0, k2, 1.0), rd = carlson_rd(0.0, k2, 1.0);
+  double x = 0.0;  // ln k
+  CompleteElliptic e = complete_elliptic(1.0, 0.0);
+  if (ratio > 1.0 + 1e-14) e = ellipse_root(std::log(ratio), x).integrals;
+  const double k = std::exp(x);
+  const double rf = e.K, rd = 3.0 * e.K_minus_E_by_m;
   const double major = std::cbrt(rd / (2.0 * std::numbers::pi * e_star * a_small));  // at N = 1
   const double minor = k * major;
   HertzShape s;

@@ -1,5 +1,6 @@
-// docs/model.md §10.3: the model's Hertz routine (Carlson integrals, model/contact/hertz.hpp) against the
-// closed form with std::comp_ellint (reference/analytic/hertz_elliptic.hpp).
+// docs/model.md §10.3: the model's Hertz routine (AGM integrals, a tabulated start and Newton steps,
+// model/contact/hertz.cpp) against the closed form with std::comp_ellint and bisection
+// (reference/analytic/hertz_elliptic.hpp).
 #include <cmath>
 #include <limits>
 
@@ -55,6 +56,36 @@ TEST(Hertz, EllipticalCasesAgreeWithTheClosedForm) {
       EXPECT_LT(rel(h.max_pressure, ref.max_pressure), 1e-6) << A << " " << B;
     }
   }
+}
+
+// The ellipse solve across the whole range of curvature ratios, between and on the nodes of its
+// start table (t = ln ratio every 0.05 up to 8) and beyond it (ratio > e⁸ ≈ 2981, the bracketed
+// solve): semi-axes and approach against the closed form. Tolerance: the reference bisects e to
+// 1e-15 but forms b = a·√(1 − e²) with 1 − e² = k² ≈ ratio^(−4/3), whose round-off grows with the
+// ratio (seen: 1.3e-12 up to the table's end, 6.4e-12 at ratio 1.2e4); 1e-11 covers that and is far
+// below the contact replay's 1e-9.
+constexpr double kSweepTol = 1e-11;
+TEST(Hertz, RatioSweepAgreesWithTheClosedForm) {
+  const double e_star = contact::contact_modulus(E, nu);
+  for (int i = 0; i <= 120; ++i) {
+    const double ratio = std::exp(0.0013 + 9.5 * i / 120.0);  // 1.0013 … 13000
+    const double A = 0.5 / 0.43, B = A * ratio, N = 6e4;
+    const auto h = contact::hertz_contact(contact::hertz_shape(A, B, e_star), N);
+    const auto ref = reference::hertz_elliptic(A, B, N, e_star);
+    EXPECT_REL_NEAR(h.a, ref.major, kSweepTol) << "B/A = " << ratio;
+    EXPECT_REL_NEAR(h.b, ref.minor, kSweepTol) << "B/A = " << ratio;
+    EXPECT_REL_NEAR(h.approach, ref.approach, kSweepTol) << "B/A = " << ratio;
+  }
+}
+
+// Where the table ends the bracketed solve takes over: the same root on both sides, G continuous
+// to round-off (a relative step of 2e-12 in the ratio moves G by ~1e-12).
+constexpr double kTableSeamTol = 1e-11;
+TEST(Hertz, TableEndIsSeamless) {
+  const double e_star = contact::contact_modulus(E, nu), end = std::exp(8.0);
+  const double below = contact::hertz_shape(1.0, end * (1.0 - 1e-12), e_star).G;
+  const double above = contact::hertz_shape(1.0, end * (1.0 + 1e-12), e_star).G;
+  EXPECT_REL_NEAR(below, above, kTableSeamTol);
 }
 
 TEST(Hertz, ContactConstantAndUnilateralSpring) {
