@@ -212,8 +212,8 @@ TEST(ContactReplay, ReproducesTheRecordedForces) {
   }
   const std::vector<Row> rows = read_rows();
   ASSERT_EQ(rows.size(), 4 * recorded_poses().size()) << data_path();
-  double worst = 0.0;
-  std::string worst_report;
+  std::array<double, 2> worst{};  // per normal model
+  std::array<std::string, 2> worst_report;
   std::size_t in_contact = 0, two_patches = 0;
   for (const Row& row : rows) {
     const Result a = evaluate(row.pose, row.model, row.side);
@@ -232,25 +232,29 @@ TEST(ContactReplay, ReproducesTheRecordedForces) {
     constexpr std::array<const char*, 5> names{"N", "F_x", "F_y", "F_z", "M_z"};
     for (std::size_t i = 0; i < checks.size(); ++i) {
       const double err = scaled_error(checks[i][0], checks[i][1], checks[i][2]);
-      if (!(err <= worst)) {
-        worst = err;
+      if (!(err <= worst[row.model])) {
+        worst[row.model] = err;
         std::ostringstream s;
         s.precision(17);
         s << names[i] << " at mounting " << row.pose.mounting << ", rail " << row.pose.rail_variant
           << ", y = " << row.pose.y << ", z = " << row.pose.z << ", roll = " << row.pose.roll
           << ", yaw = " << row.pose.yaw << ", model " << row.model << ", side " << row.side
           << ": now " << checks[i][0] << ", recorded " << checks[i][1];
-        worst_report = s.str();
+        worst_report[row.model] = s.str();
       }
     }
   }
   // The poses reach what they are meant to: most wheels in contact, some with two patches.
   EXPECT_GT(in_contact, rows.size() / 2);
   EXPECT_GT(two_patches, 0u);
-  EXPECT_LE(worst, kReplayRelTol) << "worst: " << worst_report;
-  std::printf("contact replay: %zu evaluations (%zu in contact, %zu with two or more patches), "
-              "worst scaled error %.3g (%s)\n",
-              rows.size(), in_contact, two_patches, worst, worst_report.c_str());
+  constexpr std::array<const char*, 2> models{"Hertz", "Kik–Piotrowski"};
+  for (std::size_t m = 0; m < 2; ++m) {
+    EXPECT_LE(worst[m], kReplayRelTol) << models[m] << ", worst: " << worst_report[m];
+    std::printf("contact replay, %s: worst scaled error %.3g (%s)\n", models[m], worst[m],
+                worst_report[m].c_str());
+  }
+  std::printf("contact replay: %zu evaluations (%zu in contact, %zu with two or more patches)\n",
+              rows.size(), in_contact, two_patches);
 }
 
 }  // namespace contact_replay_test
