@@ -174,7 +174,7 @@ double WheelRailGeometry::rail_z_linear(double y, std::size_t& hint) const {
   return s[i].z + (y - s[i].y) * rail_slope_[i];
 }
 
-ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints) const {
+ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints, Detail detail) const {
   const auto& s = rail_samples_.samples;
   // Bracketing samples by y — the last sample with s[i].y <= y (0 if none), at most size − 2, as an
   // upper_bound would give — walked from the previous call's bracket; then the spline root
@@ -187,7 +187,12 @@ ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints) const {
   double lo = s[i].s, hi = s[i + 1].s;
   const double dy = s[i + 1].y - s[i].y;
   double x = dy > 0.0 ? lo + (hi - lo) * std::clamp((y - s[i].y) / dy, 0.0, 1.0) : 0.5 * (lo + hi);
-  ProfileSample e = rail_.at(x, hints.rail_knot);
+  // The Newton steps use y and t_y only, which both details give identically.
+  auto at = [&](double arc) {
+    return detail == Detail::curvature ? rail_.at(arc, hints.rail_knot)
+                                       : rail_.tangent_at(arc, hints.rail_knot);
+  };
+  ProfileSample e = at(x);
   for (int k = 0; k < 30; ++k) {
     const double f = e.y - y;
     if (std::abs(f) < 1e-14) break;
@@ -197,29 +202,30 @@ ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints) const {
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (hi - lo < 1e-15) break;
     x = next;
-    e = rail_.at(x, hints.rail_knot);
+    e = at(x);
   }
   return e;
 }
 
 WheelRailGeometry::TracedPoint WheelRailGeometry::traced_point(const PoseCache& c, double s,
-                                                               Hints& hints) const {
+                                                               Hints& hints, Detail detail) const {
   TracedPoint p;
-  p.wheel = wheel_.at(s, hints.wheel);
+  p.wheel = detail == Detail::curvature ? wheel_.at(s, hints.wheel)
+                                        : wheel_.tangent_at(s, hints.wheel);
   p.trace = trace(c, p.wheel.y, p.wheel.z, p.wheel.ty, p.wheel.tz);
   const auto& rs = rail_samples_.samples;
   if (!p.trace.ok || p.trace.rail_y < rs.front().y || p.trace.rail_y > rs.back().y) {
     p.separation = inf;
     return p;
   }
-  p.rail = rail_at_y(p.trace.rail_y, hints);
+  p.rail = rail_at_y(p.trace.rail_y, hints, detail);
   p.separation = p.rail.z - p.trace.rail_z;
   return p;
 }
 
 double WheelRailGeometry::refined_separation(const PoseCache& c, double s, double& rail_s,
                                              Hints& hints) const {
-  const TracedPoint p = traced_point(c, s, hints);
+  const TracedPoint p = traced_point(c, s, hints, Detail::tangent);
   if (std::isfinite(p.separation)) rail_s = p.rail.s;
   return p.separation;
 }
@@ -304,7 +310,7 @@ bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
   const double h = (region[1] - region[0]) / static_cast<double>(strips.size());
   for (std::size_t i = 0; i < strips.size(); ++i) {
     const double s = region[0] + (static_cast<double>(i) + 0.5) * h;
-    const TracedPoint p = traced_point(c, s, hints);
+    const TracedPoint p = traced_point(c, s, hints, Detail::curvature);
     if (std::isfinite(p.separation)) {
       strips[i] = describe(c, s, p.separation, p.wheel, p.trace, p.rail);
     } else {
@@ -504,7 +510,7 @@ ContactPoint WheelRailGeometry::describe(const PoseCache& c, double wheel_s, dou
                                          Hints& hints) const {
   const ProfileSample w = wheel_.at(wheel_s, hints.wheel);
   const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
-  const ProfileSample r = rail_at_y(t.rail_y, hints);
+  const ProfileSample r = rail_at_y(t.rail_y, hints, Detail::curvature);
   return describe(c, wheel_s, separation, w, t, r);
 }
 

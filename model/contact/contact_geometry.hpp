@@ -167,7 +167,10 @@ class WheelRailGeometry {
   PoseCache make_cache(const LocalPose& pose) const;
   Eval trace(const PoseCache& c, double y_p, double z_p, double ty, double tz) const;
   double rail_z_linear(double y, std::size_t& hint) const;
-  ProfileSample rail_at_y(double y, Hints& hints) const;
+  // How much of the profiles' geometry a point carries: the search minimises Δz on points and
+  // tangents alone; describe() needs the curvatures too (Profile::tangent_at, Profile::at).
+  enum class Detail { tangent, curvature };
+  ProfileSample rail_at_y(double y, Hints& hints, Detail detail) const;
   // The wheel's trace-line point at arc length s, its trace and the rail point under it; separation
   // is +inf when the point is not over the rail profile (then `rail` is not set).
   struct TracedPoint {
@@ -175,7 +178,7 @@ class WheelRailGeometry {
     Eval trace;
     double separation = 0.0;
   };
-  TracedPoint traced_point(const PoseCache& c, double s, Hints& hints) const;
+  TracedPoint traced_point(const PoseCache& c, double s, Hints& hints, Detail detail) const;
   double refined_separation(const PoseCache& c, double s, double& rail_s, Hints& hints) const;
   double coarse_separation(const PoseCache& c, std::size_t i, std::size_t& hint) const;
   ContactPoint describe(const PoseCache& c, double wheel_s, double separation, Hints& hints) const;

@@ -89,33 +89,46 @@ std::size_t Profile::segment_of(double s, std::size_t hint) const {
 
 ProfileSample Profile::at(double s) const {
   s = std::clamp(s, s_.front(), s_.back());
-  return evaluate(s, segment_of(s));
+  return evaluate(s, segment_of(s), true);
 }
 
 ProfileSample Profile::at(double s, std::size_t& hint) const {
   s = std::clamp(s, s_.front(), s_.back());
   hint = segment_of(s, hint);
-  return evaluate(s, hint);
+  return evaluate(s, hint, true);
 }
 
-ProfileSample Profile::evaluate(double s, std::size_t i) const {
+ProfileSample Profile::tangent_at(double s, std::size_t& hint) const {
+  s = std::clamp(s, s_.front(), s_.back());
+  hint = segment_of(s, hint);
+  return evaluate(s, hint, false);
+}
+
+ProfileSample Profile::evaluate(double s, std::size_t i, bool with_curvature) const {
   const double h = s_[i + 1] - s_[i];
   const double a = (s_[i + 1] - s) / h, b = (s - s_[i]) / h;
   // Cubic spline on [s_i, s_i+1] in the standard (a, b) form; first and second derivatives by s.
-  auto eval = [&](double f0, double f1, double m0, double m1, double& f, double& df, double& d2f) {
-    f = a * f0 + b * f1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
-    df = (f1 - f0) / h + (-(3.0 * a * a - 1.0) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
-    d2f = a * m0 + b * m1;
+  auto value = [&](double f0, double f1, double m0, double m1) {
+    return a * f0 + b * f1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
   };
+  auto slope = [&](double f0, double f1, double m0, double m1) {
+    return (f1 - f0) / h + (-(3.0 * a * a - 1.0) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
+  };
+  const ProfilePoint& p0 = points_[i];
+  const ProfilePoint& p1 = points_[i + 1];
   ProfileSample out;
   out.s = s;
-  double dy, dz, d2y, d2z;
-  eval(points_[i].y, points_[i + 1].y, y2_[i], y2_[i + 1], out.y, dy, d2y);
-  eval(points_[i].z, points_[i + 1].z, z2_[i], z2_[i + 1], out.z, dz, d2z);
+  out.y = value(p0.y, p1.y, y2_[i], y2_[i + 1]);
+  out.z = value(p0.z, p1.z, z2_[i], z2_[i + 1]);
+  const double dy = slope(p0.y, p1.y, y2_[i], y2_[i + 1]);
+  const double dz = slope(p0.z, p1.z, z2_[i], z2_[i + 1]);
   const double speed = std::sqrt(dy * dy + dz * dz);
   out.ty = dy / speed;
   out.tz = dz / speed;
-  out.curvature = (dy * d2z - dz * d2y) / (speed * speed * speed);
+  if (with_curvature) {
+    const double d2y = a * y2_[i] + b * y2_[i + 1], d2z = a * z2_[i] + b * z2_[i + 1];
+    out.curvature = (dy * d2z - dz * d2y) / (speed * speed * speed);
+  }
   return out;
 }
 

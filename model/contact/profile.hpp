@@ -49,6 +49,9 @@ class Profile {
   // and leaving the segment used in `hint`: identical results, O(1) for a search that moves in
   // small steps (the contact refinement).
   ProfileSample at(double s, std::size_t& hint) const;
+  // The same point without its curvature (left 0): identical s, y, z, ty, tz, without the second
+  // derivatives and their division, for the contact search's inner loops.
+  ProfileSample tangent_at(double s, std::size_t& hint) const;
   // Index i of the knot segment [s_i, s_{i+1}] containing s.
   std::size_t segment_of(double s) const;
   std::size_t segment_of(double s, std::size_t hint) const;
@@ -58,7 +61,7 @@ class Profile {
   double z_min() const { return z_min_; }  // the highest point (z down)
 
  private:
-  ProfileSample evaluate(double s, std::size_t segment) const;
+  ProfileSample evaluate(double s, std::size_t segment, bool with_curvature) const;
 
   std::string name_;
   std::vector<ProfilePoint> points_;
