@@ -42,7 +42,9 @@ struct HertzShape {
   double k = 1.0;   // minor/major axis ratio
 };
 
-// Throws std::invalid_argument unless A > 0, B > 0, E* > 0.
+// k from B'/A' on ln k with the AGM integrals (elliptic.hpp), from a constant table's start and
+// Newton steps to |residual| ≤ 1e-15 (docs/model.md §7.2). Throws std::invalid_argument unless A > 0,
+// B > 0, E* > 0.
 HertzShape hertz_shape(double A, double B, double e_star);
 
 struct HertzContact {

@@ -64,6 +64,11 @@ Profile::Profile(std::vector<ProfilePoint> points, std::string name)
   }
   y2_ = natural_spline(s_, y);
   z2_ = natural_spline(s_, z);
+  chord_slope_.resize(points_.size() - 1);
+  for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
+    const double h = s_[i + 1] - s_[i];
+    chord_slope_[i] = {(points_[i + 1].y - points_[i].y) / h, (points_[i + 1].z - points_[i].z) / h};
+  }
   y_min_ = *std::min_element(y.begin(), y.end());
   y_max_ = *std::max_element(y.begin(), y.end());
   z_min_ = *std::min_element(z.begin(), z.end());
@@ -111,8 +116,8 @@ ProfileSample Profile::evaluate(double s, std::size_t i, bool with_curvature) co
   auto value = [&](double f0, double f1, double m0, double m1) {
     return a * f0 + b * f1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
   };
-  auto slope = [&](double f0, double f1, double m0, double m1) {
-    return (f1 - f0) / h + (-(3.0 * a * a - 1.0) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
+  auto slope = [&](double chord, double m0, double m1) {
+    return chord + (-(3.0 * a * a - 1.0) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
   };
   const ProfilePoint& p0 = points_[i];
   const ProfilePoint& p1 = points_[i + 1];
@@ -120,8 +125,8 @@ ProfileSample Profile::evaluate(double s, std::size_t i, bool with_curvature) co
   out.s = s;
   out.y = value(p0.y, p1.y, y2_[i], y2_[i + 1]);
   out.z = value(p0.z, p1.z, z2_[i], z2_[i + 1]);
-  const double dy = slope(p0.y, p1.y, y2_[i], y2_[i + 1]);
-  const double dz = slope(p0.z, p1.z, z2_[i], z2_[i + 1]);
+  const double dy = slope(chord_slope_[i].y, y2_[i], y2_[i + 1]);
+  const double dz = slope(chord_slope_[i].z, z2_[i], z2_[i + 1]);
   const double speed = std::sqrt(dy * dy + dz * dz);
   out.ty = dy / speed;
   out.tz = dz / speed;

@@ -67,6 +67,7 @@ class Profile {
   std::vector<ProfilePoint> points_;
   std::vector<double> s_;        // knot arc lengths
   std::vector<double> y2_, z2_;  // spline second derivatives at the knots
+  std::vector<ProfilePoint> chord_slope_;  // (Δy, Δz)/Δs of each knot segment
   double y_min_ = 0, y_max_ = 0, z_min_ = 0;
 };
 
