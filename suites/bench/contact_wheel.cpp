@@ -57,6 +57,8 @@ void evaluate_wheel(benchmark::State& state, double y, bool kik_piotrowski = fal
 
 void BM_WheelContact_Tread(benchmark::State& state) { evaluate_wheel(state, 1.0e-3); }
 void BM_WheelContact_Flange(benchmark::State& state) { evaluate_wheel(state, 10.5e-3); }
+// Tread and flange root together: two Hertz patches (two minima refined).
+void BM_WheelContact_TwoPoint(benchmark::State& state) { evaluate_wheel(state, 8.5e-3); }
 // Kik–Piotrowski (docs/model.md §7.2): on the tread, in the conformal root region (two minima, blended)
 // and in flange contact.
 void BM_WheelContactKikPiotrowski_Tread(benchmark::State& state) { evaluate_wheel(state, 1.0e-3, true); }
@@ -64,6 +66,7 @@ void BM_WheelContactKikPiotrowski_Root(benchmark::State& state) { evaluate_wheel
 void BM_WheelContactKikPiotrowski_Flange(benchmark::State& state) { evaluate_wheel(state, 10.5e-3, true); }
 BENCHMARK(BM_WheelContact_Tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WheelContact_Flange)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WheelContact_TwoPoint)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WheelContactKikPiotrowski_Tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WheelContactKikPiotrowski_Root)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WheelContactKikPiotrowski_Flange)->Unit(benchmark::kMicrosecond);
