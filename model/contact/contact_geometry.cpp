@@ -85,17 +85,6 @@ WheelRailGeometry::WheelRailGeometry(const Profile& wheel, const Profile& rail,
     coarse_max_radius_ = std::max(coarse_max_radius_, coarse_wheel_[i].radius);
     if (i > 0 && coarse_wheel_[i].axle_y < coarse_wheel_[i - 1].axle_y) coarse_axle_y_rises_ = false;
   }
-  // Buckets of half the rail sample spacing in y, each holding the last sample at or below its
-  // start: rail_z_linear's segment in a step or two.
-  rail_bucket_scale_ = 2.0 / options.rail_sample_spacing;
-  const auto n_buckets =
-      static_cast<std::size_t>((rs.back().y - rs.front().y) * rail_bucket_scale_) + 1;
-  rail_bucket_.assign(n_buckets, 0);
-  for (std::size_t b = 0, i = 0; b < n_buckets; ++b) {
-    const double start = rs.front().y + static_cast<double>(b) / rail_bucket_scale_;
-    while (i + 2 < rs.size() && rs[i + 1].y <= start) ++i;
-    rail_bucket_[b] = i;
-  }
   rail_slope_.assign(rs.size(), 0.0);
   for (std::size_t i = 0; i + 1 < rs.size(); ++i) {
     const double dy = rs[i + 1].y - rs[i].y;
@@ -179,17 +168,13 @@ WheelRailGeometry::Eval WheelRailGeometry::trace(const PoseCache& c, double y_p,
   return e;
 }
 
-double WheelRailGeometry::rail_z_linear(double y) const {
+double WheelRailGeometry::rail_z_linear(double y, std::size_t& hint) const {
   const auto& s = rail_samples_.samples;
   if (y < s.front().y || y > s.back().y) return inf;
-  // The segment with s[i].y <= y <= s[i + 1].y, from the bucket of y (constructor): a step or two
-  // instead of a walk from the previous call's segment, the same segment (but for a y that equals
-  // a sample's exactly, where either neighbour gives Δz to round-off).
-  const auto bucket = std::min(static_cast<std::size_t>((y - s.front().y) * rail_bucket_scale_),
-                               rail_bucket_.size() - 1);
-  std::size_t i = rail_bucket_[bucket];
+  std::size_t i = std::min(hint, s.size() - 2);
   while (i + 2 < s.size() && y > s[i + 1].y) ++i;
   while (i > 0 && y < s[i].y) --i;
+  hint = i;
   if (!(s[i + 1].y > s[i].y)) return std::min(s[i].z, s[i + 1].z);
   return s[i].z + (y - s[i].y) * rail_slope_[i];
 }
@@ -305,11 +290,12 @@ bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
     // The coarse pass's samples first (a few ns each, rail linear between its 0.2 mm samples):
     // the last sample strictly inside the bounds that still penetrates.
     double s_in = s0;
+    std::size_t hint = 0;
     const double k0 = direction > 0.0 ? std::floor(s0 / step) + 1.0 : std::ceil(s0 / step) - 1.0;
     for (double k = k0; k >= 0.0 && k < static_cast<double>(n_samples); k += direction) {
       const double s = k * step;
       if (!(s > lo && s < hi)) break;
-      if (!(coarse_separation(c, static_cast<std::size_t>(k)) < 0.0)) break;
+      if (!(coarse_separation(c, static_cast<std::size_t>(k), hint) < 0.0)) break;
       s_in = s;
     }
     // On the splines: s_in must penetrate there too (coarse and refined Δz differ by ~10 nm),
@@ -379,7 +365,8 @@ double WheelRailGeometry::region_edge(const PoseCache& c, double s_in, double f_
   return 0.5 * (a + b);
 }
 
-double WheelRailGeometry::coarse_separation(const PoseCache& c, std::size_t i) const {
+double WheelRailGeometry::coarse_separation(const PoseCache& c, std::size_t i,
+                                            std::size_t& hint) const {
   // trace() on the prepared constants (PoseCache): the same point up to round-off.
   // A point's rail-frame y differs from ry0 + ryy·p_y by at most (|ryx| + |ryz|)·radius
   // (|sin θ|, |cos θ| ≤ 1): points surely beyond the rail's lateral extent are not over the rail
@@ -397,7 +384,7 @@ double WheelRailGeometry::coarse_separation(const PoseCache& c, std::size_t i) c
   const double px = w.radius * (u * c.a - v * c.b), pz = w.radius * (v * c.a + u * c.b);
   const double rail_y = c.ry0 + c.ryx * px + c.ryy * w.axle_y + c.ryz * pz;
   const double rail_z = c.rz0 + c.rzx * px + c.rzy * w.axle_y + c.rzz * pz;
-  return rail_z_linear(rail_y) - rail_z;
+  return rail_z_linear(rail_y, hint) - rail_z;
 }
 
 void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& out) const {
@@ -458,10 +445,11 @@ std::size_t WheelRailGeometry::coarse_minima(const PoseCache& c, CoarseMinima& b
     for (std::size_t k = n_best - 1; k > 0 && best[k].value < best[k - 1].value; --k)
       std::swap(best[k], best[k - 1]);
   };
+  std::size_t hint = 0;
   double prev2 = inf, prev1 = inf;
   const auto [first, end] = coarse_range(c);
   for (std::size_t i = first; i <= end; ++i) {
-    const double cur = i < end ? coarse_separation(c, i) : inf;
+    const double cur = i < end ? coarse_separation(c, i, hint) : inf;
     if (i >= 1 && std::isfinite(prev1) && prev1 < prev2 && prev1 <= cur) offer(prev1, i - 1);
     prev2 = prev1;
     prev1 = cur;
@@ -597,6 +585,7 @@ void WheelRailGeometry::share_merged_penetration(const PoseCache& c, ContactGeom
                                          out.candidates[order[j - 1]].wheel_s; --j)
       std::swap(order[j], order[j - 1]);
   const double h = wheel_.length() / static_cast<double>(wheel_samples_.samples.size() - 1);
+  std::size_t hint = 0;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     ContactPoint& a = out.candidates[order[k]];
     ContactPoint& b = out.candidates[order[k + 1]];
@@ -605,7 +594,7 @@ void WheelRailGeometry::share_merged_penetration(const PoseCache& c, ContactGeom
     for (std::size_t i = first; col < 0.0 && i < wheel_samples_.samples.size() &&
                                 wheel_samples_.samples[i].s < b.wheel_s;
          ++i)
-      col = std::max(col, coarse_separation(c, i));
+      col = std::max(col, coarse_separation(c, i, hint));
     if (!(col < 0.0)) continue;
     const double shared = -col;
     const double ea = std::max(-a.separation - shared, 0.0);

@@ -31,9 +31,8 @@
 // it only brackets the minima, which the refinement then finds on the splines with the exact trace
 // and cached spline segments, so the result does not depend on the coarse arithmetic beyond round-off.
 // It visits only the samples that can lie over the rail in the pose (bisection on the axle
-// coordinate where that rises along the arc) and takes the rail segment under each from a bucket
-// table in y; the refinement evaluates points and tangents only (Profile::tangent_at), describe()
-// the curvatures too.
+// coordinate where that rises along the arc); the refinement evaluates points and tangents only
+// (Profile::tangent_at), describe() the curvatures too.
 // Nothing allocates; the cost of one wheel's contact is measured by suites/bench/contact_wheel.cpp.
 #include <array>
 #include <cstddef>
@@ -170,7 +169,7 @@ class WheelRailGeometry {
   };
   PoseCache make_cache(const LocalPose& pose) const;
   Eval trace(const PoseCache& c, double y_p, double z_p, double ty, double tz) const;
-  double rail_z_linear(double y) const;
+  double rail_z_linear(double y, std::size_t& hint) const;
   // How much of the profiles' geometry a point carries: the search minimises Δz on points and
   // tangents alone; describe() needs the curvatures too (Profile::tangent_at, Profile::at).
   enum class Detail { tangent, curvature };
@@ -184,7 +183,7 @@ class WheelRailGeometry {
   };
   TracedPoint traced_point(const PoseCache& c, double s, Hints& hints, Detail detail) const;
   double refined_separation(const PoseCache& c, double s, double& rail_s, Hints& hints) const;
-  double coarse_separation(const PoseCache& c, std::size_t i) const;
+  double coarse_separation(const PoseCache& c, std::size_t i, std::size_t& hint) const;
   ContactPoint describe(const PoseCache& c, double wheel_s, double separation, Hints& hints) const;
   // describe() from the wheel point, its trace and the rail point already evaluated.
   ContactPoint describe(const PoseCache& c, double wheel_s, double separation,
@@ -216,8 +215,6 @@ class WheelRailGeometry {
   bool coarse_axle_y_rises_ = false;  // coarse_wheel_[i].axle_y non-decreasing in i
   double coarse_max_radius_ = 0.0;    // largest coarse_wheel_[i].radius [m]
   std::vector<double> rail_slope_;  // dz/dy of rail sample segment i (0 where dy = 0)
-  std::vector<std::size_t> rail_bucket_;  // last rail sample at or below each bucket's start y
-  double rail_bucket_scale_ = 0.0;        // buckets per metre of rail y
   double rail_origin_y_ = 0.0, wheel_origin_y_ = 0.0, torsion_centre_z_ = 0.0;
 };
 
