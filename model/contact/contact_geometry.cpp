@@ -80,6 +80,11 @@ WheelRailGeometry::WheelRailGeometry(const Profile& wheel, const Profile& rail,
   for (const ProfileSample& w : wheel_samples_.samples)
     coarse_wheel_.push_back({wheel_origin_y_ + w.y, mounting_.nominal_radius + w.z, std::abs(w.ty),
                              w.ty != 0.0 ? w.tz / w.ty : 0.0});
+  coarse_axle_y_rises_ = true;
+  for (std::size_t i = 0; i < coarse_wheel_.size(); ++i) {
+    coarse_max_radius_ = std::max(coarse_max_radius_, coarse_wheel_[i].radius);
+    if (i > 0 && coarse_wheel_[i].axle_y < coarse_wheel_[i - 1].axle_y) coarse_axle_y_rises_ = false;
+  }
   rail_slope_.assign(rs.size(), 0.0);
   for (std::size_t i = 0; i + 1 < rs.size(); ++i) {
     const double dy = rs[i + 1].y - rs[i].y;
@@ -174,7 +179,7 @@ double WheelRailGeometry::rail_z_linear(double y, std::size_t& hint) const {
   return s[i].z + (y - s[i].y) * rail_slope_[i];
 }
 
-ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints) const {
+ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints, Detail detail) const {
   const auto& s = rail_samples_.samples;
   // Bracketing samples by y — the last sample with s[i].y <= y (0 if none), at most size − 2, as an
   // upper_bound would give — walked from the previous call's bracket; then the spline root
@@ -187,7 +192,12 @@ ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints) const {
   double lo = s[i].s, hi = s[i + 1].s;
   const double dy = s[i + 1].y - s[i].y;
   double x = dy > 0.0 ? lo + (hi - lo) * std::clamp((y - s[i].y) / dy, 0.0, 1.0) : 0.5 * (lo + hi);
-  ProfileSample e = rail_.at(x, hints.rail_knot);
+  // The Newton steps use y and t_y only, which both details give identically.
+  auto at = [&](double arc) {
+    return detail == Detail::curvature ? rail_.at(arc, hints.rail_knot)
+                                       : rail_.tangent_at(arc, hints.rail_knot);
+  };
+  ProfileSample e = at(x);
   for (int k = 0; k < 30; ++k) {
     const double f = e.y - y;
     if (std::abs(f) < 1e-14) break;
@@ -197,29 +207,30 @@ ProfileSample WheelRailGeometry::rail_at_y(double y, Hints& hints) const {
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (hi - lo < 1e-15) break;
     x = next;
-    e = rail_.at(x, hints.rail_knot);
+    e = at(x);
   }
   return e;
 }
 
 WheelRailGeometry::TracedPoint WheelRailGeometry::traced_point(const PoseCache& c, double s,
-                                                               Hints& hints) const {
+                                                               Hints& hints, Detail detail) const {
   TracedPoint p;
-  p.wheel = wheel_.at(s, hints.wheel);
+  p.wheel = detail == Detail::curvature ? wheel_.at(s, hints.wheel)
+                                        : wheel_.tangent_at(s, hints.wheel);
   p.trace = trace(c, p.wheel.y, p.wheel.z, p.wheel.ty, p.wheel.tz);
   const auto& rs = rail_samples_.samples;
   if (!p.trace.ok || p.trace.rail_y < rs.front().y || p.trace.rail_y > rs.back().y) {
     p.separation = inf;
     return p;
   }
-  p.rail = rail_at_y(p.trace.rail_y, hints);
+  p.rail = rail_at_y(p.trace.rail_y, hints, detail);
   p.separation = p.rail.z - p.trace.rail_z;
   return p;
 }
 
 double WheelRailGeometry::refined_separation(const PoseCache& c, double s, double& rail_s,
                                              Hints& hints) const {
-  const TracedPoint p = traced_point(c, s, hints);
+  const TracedPoint p = traced_point(c, s, hints, Detail::tangent);
   if (std::isfinite(p.separation)) rail_s = p.rail.s;
   return p.separation;
 }
@@ -304,7 +315,7 @@ bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
   const double h = (region[1] - region[0]) / static_cast<double>(strips.size());
   for (std::size_t i = 0; i < strips.size(); ++i) {
     const double s = region[0] + (static_cast<double>(i) + 0.5) * h;
-    const TracedPoint p = traced_point(c, s, hints);
+    const TracedPoint p = traced_point(c, s, hints, Detail::curvature);
     if (std::isfinite(p.separation)) {
       strips[i] = describe(c, s, p.separation, p.wheel, p.trace, p.rail);
     } else {
@@ -419,10 +430,9 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
   share_merged_penetration(c, out);
 }
 
-// Coarse pass: stream the separations over the wheel samples and keep the deepest local minima,
-// deepest first (no buffer needed).
+// Coarse pass: stream the separations over the wheel samples that can lie over the rail and keep
+// the deepest local minima, deepest first (no buffer needed).
 std::size_t WheelRailGeometry::coarse_minima(const PoseCache& c, CoarseMinima& best) const {
-  const std::size_t n_samples = wheel_samples_.samples.size();
   std::size_t n_best = 0;
   auto offer = [&](double value, std::size_t index) {
     if (n_best < best.size()) {
@@ -437,13 +447,32 @@ std::size_t WheelRailGeometry::coarse_minima(const PoseCache& c, CoarseMinima& b
   };
   std::size_t hint = 0;
   double prev2 = inf, prev1 = inf;
-  for (std::size_t i = 0; i <= n_samples; ++i) {
-    const double cur = i < n_samples ? coarse_separation(c, i, hint) : inf;
+  const auto [first, end] = coarse_range(c);
+  for (std::size_t i = first; i <= end; ++i) {
+    const double cur = i < end ? coarse_separation(c, i, hint) : inf;
     if (i >= 1 && std::isfinite(prev1) && prev1 < prev2 && prev1 <= cur) offer(prev1, i - 1);
     prev2 = prev1;
     prev1 = cur;
   }
   return n_best;
+}
+
+std::array<std::size_t, 2> WheelRailGeometry::coarse_range(const PoseCache& c) const {
+  const std::size_t n = coarse_wheel_.size();
+  if (!coarse_axle_y_rises_ || !(c.ryy > 0.0)) return {0, n};
+  // coarse_separation's over-rail test, centre_y ± reach against the rail's lateral extent, with
+  // the largest radius: ry0 + ryy·axle_y must lie within [lo − reach, hi + reach]. The bounds are
+  // widened by 1e-6 m (far above their rounding) and by a sample each way; the samples inside
+  // still take the exact test, so the minima found are the same as over all samples.
+  const double reach = (std::abs(c.ryx) + std::abs(c.ryz)) * coarse_max_radius_ + 1e-6;
+  const double y_lo = (rail_samples_.samples.front().y - reach - c.ry0) / c.ryy;
+  const double y_hi = (rail_samples_.samples.back().y + reach - c.ry0) / c.ryy;
+  auto below = [](const CoarseSample& w, double y) { return w.axle_y < y; };
+  const auto lo = static_cast<std::size_t>(
+      std::lower_bound(coarse_wheel_.begin(), coarse_wheel_.end(), y_lo, below) - coarse_wheel_.begin());
+  const auto hi = static_cast<std::size_t>(
+      std::lower_bound(coarse_wheel_.begin(), coarse_wheel_.end(), y_hi, below) - coarse_wheel_.begin());
+  return {lo > 0 ? lo - 1 : 0, std::min(hi + 1, n)};
 }
 
 double WheelRailGeometry::separation_at(const PoseCache& c, double s, Hints& hints) const {
@@ -504,7 +533,7 @@ ContactPoint WheelRailGeometry::describe(const PoseCache& c, double wheel_s, dou
                                          Hints& hints) const {
   const ProfileSample w = wheel_.at(wheel_s, hints.wheel);
   const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
-  const ProfileSample r = rail_at_y(t.rail_y, hints);
+  const ProfileSample r = rail_at_y(t.rail_y, hints, Detail::curvature);
   return describe(c, wheel_s, separation, w, t, r);
 }
 

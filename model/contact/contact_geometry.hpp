@@ -30,6 +30,9 @@
 // with one square root, the pose folded into one affine map to the rail frame, rail segment slopes);
 // it only brackets the minima, which the refinement then finds on the splines with the exact trace
 // and cached spline segments, so the result does not depend on the coarse arithmetic beyond round-off.
+// It visits only the samples that can lie over the rail in the pose (bisection on the axle
+// coordinate where that rises along the arc); the refinement evaluates points and tangents only
+// (Profile::tangent_at), describe() the curvatures too.
 // Nothing allocates; the cost of one wheel's contact is measured by suites/bench/contact_wheel.cpp.
 #include <array>
 #include <cstddef>
@@ -167,7 +170,10 @@ class WheelRailGeometry {
   PoseCache make_cache(const LocalPose& pose) const;
   Eval trace(const PoseCache& c, double y_p, double z_p, double ty, double tz) const;
   double rail_z_linear(double y, std::size_t& hint) const;
-  ProfileSample rail_at_y(double y, Hints& hints) const;
+  // How much of the profiles' geometry a point carries: the search minimises Δz on points and
+  // tangents alone; describe() needs the curvatures too (Profile::tangent_at, Profile::at).
+  enum class Detail { tangent, curvature };
+  ProfileSample rail_at_y(double y, Hints& hints, Detail detail) const;
   // The wheel's trace-line point at arc length s, its trace and the rail point under it; separation
   // is +inf when the point is not over the rail profile (then `rail` is not set).
   struct TracedPoint {
@@ -175,7 +181,7 @@ class WheelRailGeometry {
     Eval trace;
     double separation = 0.0;
   };
-  TracedPoint traced_point(const PoseCache& c, double s, Hints& hints) const;
+  TracedPoint traced_point(const PoseCache& c, double s, Hints& hints, Detail detail) const;
   double refined_separation(const PoseCache& c, double s, double& rail_s, Hints& hints) const;
   double coarse_separation(const PoseCache& c, std::size_t i, std::size_t& hint) const;
   ContactPoint describe(const PoseCache& c, double wheel_s, double separation, Hints& hints) const;
@@ -194,6 +200,9 @@ class WheelRailGeometry {
   };
   using CoarseMinima = std::array<CoarseMinimum, ContactGeometry::max_candidates>;
   std::size_t coarse_minima(const PoseCache& c, CoarseMinima& best) const;
+  // The wheel samples [first, end) that can lie over the rail in this pose (all of them unless the
+  // wheel's axle coordinate rises along the arc); coarse_separation is +inf outside.
+  std::array<std::size_t, 2> coarse_range(const PoseCache& c) const;
   double separation_at(const PoseCache& c, double s, Hints& hints) const;
   void bracket_minimum(const PoseCache& c, double& s0, double& f0, double& h, Hints& hints) const;
   void polish_minimum(const PoseCache& c, double& s0, double& f0, double h, Hints& hints) const;
@@ -203,6 +212,8 @@ class WheelRailGeometry {
   Side side_;
   SampledProfile wheel_samples_, rail_samples_;
   std::vector<CoarseSample> coarse_wheel_;
+  bool coarse_axle_y_rises_ = false;  // coarse_wheel_[i].axle_y non-decreasing in i
+  double coarse_max_radius_ = 0.0;    // largest coarse_wheel_[i].radius [m]
   std::vector<double> rail_slope_;  // dz/dy of rail sample segment i (0 where dy = 0)
   double rail_origin_y_ = 0.0, wheel_origin_y_ = 0.0, torsion_centre_z_ = 0.0;
 };
