@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <stdexcept>
 
+#include "model/integrator/exact_linear_modes.hpp"
+
 namespace ttdyn::integrator {
 
 struct ZhaiParameters {
@@ -51,13 +53,24 @@ class ZhaiExplicit {
     const double psi = steps_ == 0 ? 0.0 : p_.psi;
     const double phi = steps_ == 0 ? 0.0 : p_.phi;
     const double dt2 = dt_ * dt_;
+    if (exact_) exact_->propagate(x_, v_, a_, steps_ == 0);
     // X and V updates use A_n and A_{n-1}; evaluate in place without temporaries.
     x_.noalias() += dt_ * v_ + ((0.5 + psi) * dt2) * a_ - (psi * dt2) * a_prev_;
     v_.noalias() += ((1.0 + phi) * dt_) * a_ - (phi * dt_) * a_prev_;
+    if (exact_) exact_->scatter(x_, v_);
     a_prev_.swap(a_);
     t_ += dt_;
     ++steps_;
     sys.accelerations(t_, x_, v_, a_);
+  }
+
+  // The modal-exact scheme (docs/model.md §8): these coordinates are propagated exactly under
+  // their loads of the step instead of by the update above. nullptr (the default): Zhai's method
+  // for every coordinate. `modes` must outlive the integrator and share its Δt.
+  void set_exact_modes(ExactLinearModes* modes) {
+    if (modes && modes->dt() != dt_)
+      throw std::invalid_argument("integrator: the exact modes' dt differs from the step's");
+    exact_ = modes;
   }
 
   double time() const { return t_; }
@@ -77,6 +90,7 @@ class ZhaiExplicit {
   Vec x_, v_, a_, a_prev_;
   double t_ = 0.0;
   long steps_ = 0;
+  ExactLinearModes* exact_ = nullptr;
 };
 
 }  // namespace ttdyn::integrator

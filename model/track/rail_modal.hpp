@@ -10,15 +10,13 @@
 // The section rotation carries no external load; the point forces act on q_k only.
 #include <Eigen/Core>
 
+#include "model/integrator/symmetric_2x2.hpp"
+
 namespace ttdyn::track {
 
-// Eigenvalues (ω², ascending) of the symmetric 2×2 [[a, −c], [−c, b]], computed without the
-// cancellation that a naive quadratic formula suffers for the bending branch when b ≫ a: the
-// determinant uses an fma-compensated a·b − c², the small root is det / large root.
-struct TwoByTwoEigen {
-  double low, high;
-};
-TwoByTwoEigen symmetric_2x2_eigenvalues(double a, double b, double c);
+// Eigenvalues (ω², ascending) of a mode's 2×2 stiffness (model/integrator/symmetric_2x2.hpp).
+using integrator::TwoByTwoEigen;
+using integrator::symmetric_2x2_eigenvalues;
 
 class TimoshenkoModalFamily {
  public:
