@@ -70,8 +70,9 @@ void CoupledTrainTrack::after_step(double t0, double t1, Vec& x, Vec& v) {
   train_.apply_frame_velocity_jumps(t0, t1, v.head(nc_));
 }
 
-CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static) {
+CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static, StepScheme scheme) {
   CoupledStepLimit lim;
+  lim.scheme = scheme;
   // Each car's limit is computed with the rails held at the static state; the inter-car
   // elements are soft next to the wheel–rail contact (diaphragm 0.5 MN/m, coupler 10 MN/m on a
   // 40 t body: below 3 Hz) and do not enter it.
@@ -98,22 +99,44 @@ CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static) {
       car_governed = cars() == 1 ? l.governed_by : "car" + std::to_string(c + 1) + " " + l.governed_by;
     }
   }
-  const double w = track_.highest_omega();
-  lim.track_dt_limit =
-      w > 0.0 ? integrator::stability_limit_omega_dt(track_.highest_mode_damping_ratio()) / w
-              : std::numeric_limits<double>::infinity();
+  const track::TrackModel::ModeBound mode =
+      scheme == StepScheme::zhai
+          ? track::TrackModel::ModeBound{track_.highest_omega(), track_.highest_mode_damping_ratio(),
+                                         track_.highest_mode_name()}
+          : track_.highest_explicit_mode_with_exact_rails();
+  lim.track_dt_limit = mode.omega > 0.0
+                           ? integrator::stability_limit_omega_dt(mode.zeta) / mode.omega
+                           : std::numeric_limits<double>::infinity();
   contact_on_rail_step_limit(x_static, lim);
+  if (scheme == StepScheme::modal_exact) exact_modes_under_contact_limit(lim);
   if (!(lim.car_dt_limit > std::min(lim.track_dt_limit, lim.contact_dt_limit))) {
     lim.dt_limit = lim.car_dt_limit;
     lim.governed_by = "car: " + car_governed;
   } else if (lim.track_dt_limit <= lim.contact_dt_limit) {
     lim.dt_limit = lim.track_dt_limit;
-    lim.governed_by = "track: " + track_.highest_mode_name();
+    lim.governed_by = "track: " + mode.name;
   } else {
     lim.dt_limit = lim.contact_dt_limit;
     lim.governed_by = "contact on the rail: " + lim.contact_governed_by;
   }
   return lim;
+}
+
+void CoupledTrainTrack::exact_modes_under_contact_limit(CoupledStepLimit& lim) const {
+  // The wheel loads are taken from the step and held (extrapolated) over it; on an exact mode
+  // with ω·Δt > π their effect reverses, and the creep damping then feeds that mode (measured on
+  // V1v-quick: max |Q| of ws1 606 N at ω·Δt = 3.07 of the lateral shear branch (629 N with Zhai),
+  // a creep chatter of 1.0 kN at 3.23 and 3.0 kN at 3.48).
+  const track::TrackModel::ModeBound m = track_.highest_exact_loaded_mode();
+  if (!(m.omega > 0.0)) return;
+  const double model = M_PI / m.omega, guard = kContactGuardMargin * model;
+  if (guard >= lim.contact_dt_limit) return;
+  lim.contact_dt_limit = guard;
+  lim.contact_model_limit = model;
+  char tail[128];
+  std::snprintf(tail, sizeof tail, ": the wheels' loads, held over the step, must keep ω·Δt < π "
+                "(%.4g s, guard %.2g× it)", model, kContactGuardMargin);
+  lim.contact_governed_by = m.name + tail;
 }
 
 void CoupledTrainTrack::contact_on_rail_step_limit(const Vec& x_static, CoupledStepLimit& lim) {
@@ -169,7 +192,11 @@ std::string describe_step_limit_violation(const CoupledStepLimit& lim) {
                 g(lim.car_growth) + " 1/s (f = " + g(lim.car_growth_frequency) + " Hz), mostly " +
                 lim.car_growing;
   if (lim.dt_limit > 0.0 && std::isfinite(lim.dt_limit))
-    return "is beyond the stability limit of the explicit Zhai method (" + lim.governed_by +
+    return std::string(lim.scheme == StepScheme::zhai
+                           ? "is beyond the stability limit of the explicit Zhai method ("
+                           : "is beyond the stability limit of the modal-exact scheme (rail modes "
+                             "exact, the rest by Zhai's method; ") +
+           lim.governed_by +
            "); use dt <= " + g(lim.dt_limit) + " s (car " + g(lim.car_dt_limit) + " s, track " +
            g(lim.track_dt_limit) + " s, contact on the rail " + g(lim.contact_dt_limit) + " s)" +
            (unstable.empty() ? "" : "; note: " + unstable);

@@ -31,12 +31,14 @@
 #include "model/system/coupled_placement.hpp"
 #include "model/system/coupled_static.hpp"
 #include "model/system/profile_wheelset_contact.hpp"
+#include "model/system/step_scheme.hpp"
 #include "model/system/train.hpp"
 #include "model/track/track_model.hpp"
 
 namespace ttdyn::system {
 
 struct CoupledStepLimit {
+  StepScheme scheme = StepScheme::zhai;
   double dt_limit = 0.0;         // the smaller of the two limits
   double car_dt_limit = 0.0;     // the cars' (rails fixed), smallest Car::step_limit
   double track_dt_limit = 0.0;   // the track's highest mode (∞ for the rigid track)
@@ -89,8 +91,13 @@ class CoupledTrainTrack {
   CoupledStaticResult static_equilibrium(const CoupledStaticOptions& opt = {});
 
   // Largest stable Δt: min of the cars' (at the static state, rails held), the track's highest
-  // mode, and the contact acting on the rail point under each wheel.
-  CoupledStepLimit step_limit(const Vec& x_static);
+  // mode (modal_exact: of what stays explicit), and the contact acting on the rail point under
+  // each wheel.
+  CoupledStepLimit step_limit(const Vec& x_static, StepScheme scheme = StepScheme::zhai);
+  // The coordinates the modal-exact scheme propagates exactly (the track's rail modes).
+  void add_exact_modes(integrator::ExactLinearModes& modes) const {
+    track_.add_exact_modes(modes, nc_);
+  }
 
   // Window coordinate of wheelset w (0-based over the train: car c's wheelset k is 4c + k).
   double load_point(int wheelset) const { return xi_[wheelset]; }
@@ -110,6 +117,8 @@ class CoupledTrainTrack {
   void push_loads();
   // CoupledStepLimit::contact_dt_limit and contact_governed_by, rails_ at the static state.
   void contact_on_rail_step_limit(const Vec& x_static, CoupledStepLimit& lim);
+  // The modal-exact scheme: the contact's loads on the highest exactly propagated rail mode.
+  void exact_modes_under_contact_limit(CoupledStepLimit& lim) const;
   friend class CoupledStaticSolver;  // the static solution's steps (coupled_static.cpp)
 
   Train& train_;

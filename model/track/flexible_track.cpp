@@ -368,7 +368,9 @@ struct Candidate {
 
 // Safe estimates of the highest mode of each part with its supports added (the pads act on a
 // rail mode with K/(ρA·d) on average; ×2 covers the aliased modes k ≈ N, 2N, …).
-static std::vector<Candidate> frequency_candidates(const FlexibleTrack& t) {
+// exact_rails (the modal-exact scheme): the rail modes' own stiffness is propagated exactly, so
+// what bounds Δt on them is the pads' stiffness and damping, taken explicitly from the step.
+static std::vector<Candidate> frequency_candidates(const FlexibleTrack& t, bool exact_rails = false) {
   const auto& p = t.parameters();
   const double d = p.sleeper.spacing;
   const double rhoA = p.rail.rho * p.rail.A, rhoI0 = p.rail.rho * p.rail.I_polar;
@@ -382,16 +384,31 @@ static std::vector<Candidate> frequency_candidates(const FlexibleTrack& t) {
     n << "rail " << what << " shear branch, k = " << k;
     c.push_back({ev.high, 2.0 * Cpad / (rhoA * d) / (2.0 * w), n.str()});
   };
-  bending(t.lateral_bending(), p.fastener.K_lateral, p.fastener.C_lateral, "lateral");
-  bending(t.vertical_bending(), p.fastener.K_vertical, p.fastener.C_vertical, "vertical");
-  {
-    const double e2 = p.fastener.pad_half_spacing * p.fastener.pad_half_spacing;
-    const double h2 = p.fastener.lateral_lever * p.fastener.lateral_lever;
+  auto pads = [&](double Kpad, double Cpad, const char* what) {
+    const double w2 = 2.0 * Kpad / (rhoA * d);
+    std::ostringstream n;
+    n << "rail pads on the " << what << " rail modes";
+    c.push_back({w2, 2.0 * Cpad / (rhoA * d) / (2.0 * std::sqrt(w2)), n.str()});
+  };
+  const double e2 = p.fastener.pad_half_spacing * p.fastener.pad_half_spacing;
+  const double h2 = p.fastener.lateral_lever * p.fastener.lateral_lever;
+  const double kt = 2.0 * (p.fastener.K_vertical * e2 + p.fastener.K_lateral * h2) / (rhoI0 * d);
+  const double ct = 2.0 * (p.fastener.C_vertical * e2 + p.fastener.C_lateral * h2) / (rhoI0 * d);
+  auto pads_torsion = [&](double w2, double cz) {
+    std::ostringstream n;
+    n << "rail pads on the torsion rail modes";
+    c.push_back({w2, cz / (2.0 * std::sqrt(w2)), n.str()});
+  };
+  if (exact_rails) {
+    pads(p.fastener.K_lateral, p.fastener.C_lateral, "lateral");
+    pads(p.fastener.K_vertical, p.fastener.C_vertical, "vertical");
+    pads_torsion(kt, ct);
+  } else {
+    bending(t.lateral_bending(), p.fastener.K_lateral, p.fastener.C_lateral, "lateral");
+    bending(t.vertical_bending(), p.fastener.K_vertical, p.fastener.C_vertical, "vertical");
     const int k = t.torsion().modes();
-    const double w2 = t.torsion().stiffness(k) +
-                      2.0 * (p.fastener.K_vertical * e2 + p.fastener.K_lateral * h2) / (rhoI0 * d);
-    const double cz = 2.0 * (p.fastener.C_vertical * e2 + p.fastener.C_lateral * h2) / (rhoI0 * d);
-    c.push_back({w2, cz / (2.0 * std::sqrt(w2)), "rail torsion, k = " + std::to_string(k)});
+    const double w2 = t.torsion().stiffness(k) + kt;
+    c.push_back({w2, ct / (2.0 * std::sqrt(w2)), "rail torsion, k = " + std::to_string(k)});
   }
   {
     const auto& sm = t.sleeper_modes();
@@ -426,6 +443,42 @@ double FlexibleTrack::highest_omega() const {
 std::string FlexibleTrack::highest_mode_name() const { return top(frequency_candidates(*this)).name; }
 double FlexibleTrack::highest_mode_damping_ratio() const {
   return opt_.supported ? top(frequency_candidates(*this)).zeta : 0.0;
+}
+
+}  // namespace ttdyn::track
+
+namespace ttdyn::track {
+
+void FlexibleTrack::add_exact_modes(integrator::ExactLinearModes& modes, Eigen::Index offset) const {
+  for (Rail r : {Rail::left, Rail::right}) {
+    for (int k = 1; k <= my_; ++k)
+      modes.add_pair(offset + lateral_q(r) + k - 1, offset + lateral_w(r) + k - 1, lat_.a(k),
+                     lat_.b(k), lat_.c(k));
+    for (int k = 1; k <= mz_; ++k)
+      modes.add_pair(offset + vertical_q(r) + k - 1, offset + vertical_w(r) + k - 1, ver_.a(k),
+                     ver_.b(k), ver_.c(k));
+    for (int k = 1; k <= mt_; ++k) modes.add_scalar(offset + torsion_q(r) + k - 1, tor_.stiffness(k));
+  }
+}
+
+TrackModel::ModeBound FlexibleTrack::highest_explicit_mode_with_exact_rails() const {
+  if (!opt_.supported) return {0.0, 0.0, "none (rails alone, stepped exactly)"};
+  const Candidate& c = top(frequency_candidates(*this, true));
+  return {std::sqrt(c.omega2), c.zeta, c.name};
+}
+
+TrackModel::ModeBound FlexibleTrack::highest_exact_loaded_mode() const {
+  ModeBound top;
+  auto consider = [&](double omega, const char* what, int k) {
+    if (omega <= top.omega) return;
+    std::ostringstream n;
+    n << "rail " << what << ", k = " << k << " (" << omega / (2.0 * M_PI) << " Hz)";
+    top = {omega, 0.0, n.str()};
+  };
+  consider(lat_.omega_shear(my_), "lateral shear branch", my_);
+  consider(ver_.omega_shear(mz_), "vertical shear branch", mz_);
+  consider(tor_.omega(mt_), "torsion", mt_);
+  return top;
 }
 
 }  // namespace ttdyn::track

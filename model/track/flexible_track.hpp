@@ -75,6 +75,13 @@ class FlexibleTrack final : public TrackModel {
   double highest_omega() const override;
   std::string highest_mode_name() const override;
   double highest_mode_damping_ratio() const override;
+  // Every rail mode: the bending/shear pairs and the torsion modes of both rails (unit masses).
+  void add_exact_modes(integrator::ExactLinearModes& modes, Eigen::Index offset) const override;
+  // With the rail modes exact: the pads' explicit stiffness on the rail modes, the sleepers, the
+  // ballast blocks.
+  ModeBound highest_explicit_mode_with_exact_rails() const override;
+  // The highest rail shear branch or torsion mode (every rail mode carries wheel loads).
+  ModeBound highest_exact_loaded_mode() const override;
 
   StaticSolveReport static_equilibrium(double t, VecRef x) override;
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "model/integrator/exact_linear_modes.hpp"
 #include "model/kinematics/motion.hpp"
 
 namespace ttdyn::track {
@@ -76,6 +77,24 @@ class TrackModel {
   virtual double highest_mode_damping_ratio() const = 0;
   // Throws std::invalid_argument when dt is beyond the explicit method's stability limit.
   void check_time_step(double dt) const;
+
+  // The modal-exact scheme (docs/model.md §8): the coordinates this track lets the integrator
+  // propagate exactly (its segment starts at `offset` in the system state), and the highest
+  // frequency of what then stays explicit, as above. Default: none, so the explicit bound is the
+  // one above.
+  virtual void add_exact_modes(integrator::ExactLinearModes& /*modes*/, Eigen::Index /*offset*/) const {}
+  struct ModeBound {
+    double omega = 0.0, zeta = 0.0;
+    std::string name;
+  };
+  virtual ModeBound highest_explicit_mode_with_exact_rails() const {
+    return {highest_omega(), highest_mode_damping_ratio(), highest_mode_name()};
+  }
+  // The highest of the exactly propagated modes that a wheel load excites (omega 0: none). A load
+  // taken explicitly from the step reverses its effect on a mode with ω·Δt > π (the exact
+  // response to a held load's impulse is sin(ω·Δt)/ω), so a damping load such as the contact's
+  // creep then feeds it: the guard keeps that mode below ω·Δt = π.
+  virtual ModeBound highest_exact_loaded_mode() const { return {}; }
 
   // Static displacement under the current loads at time t (window geometry of t), velocities 0.
   virtual StaticSolveReport static_equilibrium(double t, VecRef x) = 0;

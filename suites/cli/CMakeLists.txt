@@ -39,6 +39,17 @@ ttdyn_cli_test(validate_duplicate_key EXIT 2 MATCH "duplicate-key.toml.*duration
                COMMAND validate ${BAD}/duplicate-key.toml)
 ttdyn_cli_test(validate_unstable_dt EXIT 2 MATCH "run.dt: .*stability limit.*use dt <="
                COMMAND validate ${BAD}/unstable-dt.toml)
+# The modal-exact scheme's time-step guard (docs/model.md §8): the Δt of its accuracy gate is
+# accepted; a larger one is refused naming what bounds it (the wheels' loads on the highest lateral
+# shear branch); an unknown scheme is refused naming the key.
+set(MODAL_EXACT suites/cli/modal-exact/V1v-modal-exact.toml)
+ttdyn_cli_test(modal_exact_accepts_its_dt EXIT 0 MATCH "V1v-modal-exact.toml: ok"
+               COMMAND validate ${MODAL_EXACT})
+ttdyn_cli_test(modal_exact_refuses_a_larger_dt EXIT 2
+               MATCH "run.dt: dt = 5e-05 s is beyond the stability limit of the modal-exact scheme.*rail lateral shear branch, k = 250.*use dt <= 3.411e-05 s"
+               COMMAND run ${MODAL_EXACT} --set run.dt=5e-5 --out /dev/null/never-written)
+ttdyn_cli_test(modal_exact_unknown_scheme EXIT 2 MATCH "run.scheme: 'rk4' is not one of: zhai \\| modal-exact"
+               COMMAND run ${MODAL_EXACT} --set run.scheme=rk4 --out /dev/null/never-written)
 ttdyn_cli_test(validate_missing_set EXIT 2 MATCH "parameter_sets.quarter_car.*no-such-set.*not found"
                COMMAND validate ${BAD}/missing-parameter-set.toml)
 ttdyn_cli_test(validate_bad_variant EXIT 2 MATCH "bad-variant.toml:[0-9]+: variants.typo.set: variant 'typo': --set run.speed_kmhh: unknown key"

@@ -171,10 +171,10 @@ std::string run_toml_text(const RunInfo& i) {
   return fmt::format("# Provenance of this run (written by ttdyn run)\n"
                      "[run]\ncase_id = \"{}\"\ncase_path = {}\ncase_hash = \"{}\"\n"
                      "params_hash = \"{}\"\ngit_revision = \"{}\"\ncompiler = \"{}\"\n"
-                     "build_type = \"{}\"\ndt = {:.10e}\nsteps = {}\nsimulated_s = {:.10e}\n"
+                     "build_type = \"{}\"\ndt = {:.10e}\nscheme = \"{}\"\nsteps = {}\nsimulated_s = {:.10e}\n"
                      "wall_s = {:.6f}\ncomplete = {}\n{}{}",
                      i.case_id, json_string(i.case_path), i.case_hash, i.params_hash,
-                     i.git_revision, i.compiler, i.build_type, i.dt, i.steps, i.simulated_s,
+                     i.git_revision, i.compiler, i.build_type, i.dt, i.scheme, i.steps, i.simulated_s,
                      i.wall_s, i.complete,
                      i.complete ? std::string()
                                 // JSON's string escapes are TOML basic-string escapes

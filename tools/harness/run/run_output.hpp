@@ -4,7 +4,7 @@
 //                anti-aliasing filter (model/system/channel_recorder.hpp)
 //   metrics.csv  scalar results: one header row of name[unit] fields, one row of values
 //   run.toml     provenance: case hash, resolved-parameter hash, git revision, compiler, build type,
-//                dt, steps, wall time, whether the run completed (complete = false with the
+//                dt, scheme, steps, wall time, whether the run completed (complete = false with the
 //                reason when it was stopped by the run-away guard or by SIGINT/SIGTERM:
 //                stopped = "SIGINT at t = 1.23 s"), and a [diagnostics] table of
 //                what the model had to do that a reader should know (e.g. how often the
@@ -24,6 +24,7 @@ struct RunInfo {
   std::string case_id, case_path, case_hash, params_hash;
   std::string git_revision, compiler, build_type;
   double dt = 0.0;
+  std::string scheme = "zhai";  // run.scheme (docs/model.md §8)
   long steps = 0;
   long planned_steps = 0;  // the steps the case asks for (steps is fewer when stopped early)
   double simulated_s = 0.0;

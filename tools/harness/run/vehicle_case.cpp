@@ -47,7 +47,7 @@ system::CoupledStaticResult solve_static(VehicleSetup& s, const LoadedCase& c) {
 namespace {
 
 system::CoupledStepLimit check_step(VehicleSetup& s, const LoadedCase& c, const Eigen::VectorXd& xs) {
-  const auto lim = s.system->step_limit(xs);
+  const auto lim = s.system->step_limit(xs, s.config.scheme);
   if (s.config.dt <= lim.dt_limit) return lim;  // a NaN limit refuses too
   const std::string msg = fmt::format("{}: dt = {} s {}", c.tree.where("run.dt"), s.config.dt,
                                       system::describe_step_limit_violation(lim));
@@ -171,6 +171,11 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
   RowSink sink{channels, rec, full_rate, std::vector<double>(rec.channels())};
 
   integrator::ZhaiExplicit integ(sys.size(), cfg.dt);
+  integrator::ExactLinearModes exact(cfg.dt);
+  if (cfg.scheme == system::StepScheme::modal_exact) {
+    sys.add_exact_modes(exact);
+    integ.set_exact_modes(&exact);
+  }
   s->wheel_rail->reset_conformal_clamps();  // count the run's evaluations, not the static solve's
   integ.initialize(sys, 0.0, st.x, Eigen::VectorXd::Zero(sys.size()));
   sink.first(integ, steps);
@@ -187,6 +192,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
   out.full_rate_safety = full_rate.safety_maxima();
   out.info.decimation = rec.describe(cfg.dt);
   out.info.dt = cfg.dt;
+  out.info.scheme = cfg.scheme == system::StepScheme::zhai ? "zhai" : "modal-exact";
   out.info.steps = done;
   out.info.planned_steps = steps;
   out.info.simulated_s = integ.time();

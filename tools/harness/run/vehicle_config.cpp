@@ -81,6 +81,9 @@ void read_run_and_output(const ParamTree& t, VehicleConfig& cfg) {
   cfg.distance = t.number("run.distance", Range::positive());
   cfg.dt = t.number("run.dt", Range::positive());
   cfg.dt_guard_refuses = t.text_or("run.dt_guard", "refuse", {"refuse", "warn"}) == "refuse";
+  cfg.scheme = t.text_or("run.scheme", "zhai", {"zhai", "modal-exact"}) == "zhai"
+                   ? system::StepScheme::zhai
+                   : system::StepScheme::modal_exact;
   cfg.runaway.force_factor = t.number_or("run.runaway_force_factor",
                                          system::RunAwayBounds::kDefaultForceFactor,
                                          Range{1.0, std::nullopt, true, false,

@@ -11,6 +11,7 @@
 #include "model/excitation/irregularity.hpp"
 #include "model/system/coupled_placement.hpp"
 #include "model/system/runaway_guard.hpp"
+#include "model/system/step_scheme.hpp"
 #include "model/line/alignment.hpp"
 #include "model/track/equivalent_track.hpp"
 #include "model/track/track_parameters.hpp"
@@ -43,6 +44,9 @@ struct VehicleConfig {
   // run anyway (to measure where a case really runs away); run.runaway_force_factor and
   // run.runaway_penetration: the run-away guard's bounds (model/system/runaway_guard.hpp).
   bool dt_guard_refuses = true;
+  // run.scheme: "zhai" (default, the paper's explicit method) or "modal-exact" (the rail modes
+  // propagated exactly; docs/model.md §8).
+  system::StepScheme scheme = system::StepScheme::zhai;
   system::RunAwayBounds runaway;
   int cars = 1;                           // formation.cars
   coupling::InterCarParameters intercar;  // from the `intercar` slot (needed for cars > 1)
