@@ -216,6 +216,10 @@ Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run)
     if (!golden.metrics.has(c.name))
       out.notes.push_back(fmt::format("{}: new metric {} is not in the golden folder: not "
                                       "compared", id, c.name));
+  if (golden.manifest.info.scheme != run.info.scheme)
+    out.notes.push_back(fmt::format("{}: the golden folder was made with run.scheme = \"{}\", this "
+                                    "run uses \"{}\" (docs/model.md §8)",
+                                    id, golden.manifest.info.scheme, run.info.scheme));
   if (golden.manifest.info.case_hash != run.info.case_hash)
     out.notes.push_back(fmt::format("{}: the case file changed since the golden run (hash {} → {})",
                                     id, golden.manifest.info.case_hash, run.info.case_hash));
@@ -242,6 +246,7 @@ GoldenManifest make_manifest(const RunOutput& run, const GoldenManifest* previou
   i.build_type = r.build_type;
   i.date = utc_now();
   i.dt = r.dt;
+  i.scheme = r.scheme;
   i.series_rows = static_cast<long>(run.series.rows());
   i.series_filter = r.decimation;
   if (run.series.rows() >= 2) {

@@ -134,6 +134,8 @@ GoldenInfo golden_info(const std::string& file, const toml::value& g) {
   i.build_type = text(file, g, "golden.", "build_type", false);
   i.date = text(file, g, "golden.", "date", false);
   i.dt = non_negative(file, g, "golden.", "dt", true, 0.0);
+  if (const std::string scheme = text(file, g, "golden.", "scheme", false); !scheme.empty())
+    i.scheme = scheme;
   i.series_rows = static_cast<long>(non_negative(file, g, "golden.", "series_rows", false, 0.0));
   i.series_rate = non_negative(file, g, "golden.", "series_rate", false, 0.0);
   i.series_decimation =
@@ -237,8 +239,8 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
   if (!g || !g->is_table()) throw InputError(file + ": golden: missing [golden] table");
   only_keys(file, *g, "golden.",
             {"case", "case_path", "case_hash", "params_hash", "git_revision", "compiler",
-             "build_type", "date", "dt", "series_rows", "series_rate", "series_decimation",
-             "series_filter"});
+             "build_type", "date", "dt", "scheme", "series_rows", "series_rate",
+             "series_decimation", "series_filter"});
 
   GoldenManifest m;
   m.file = file;
@@ -278,6 +280,7 @@ std::string manifest_text(const GoldenManifest& m) {
   s += fmt::format("build_type = {}\n", quoted(i.build_type));
   s += fmt::format("date = {}\n", quoted(i.date));
   s += fmt::format("dt = {}  # solver step [s]\n", real(i.dt));
+  s += fmt::format("scheme = {}  # run.scheme (docs/model.md §8)\n", quoted(i.scheme));
   s += fmt::format("series_rows = {}\n", i.series_rows);
   s += fmt::format("series_rate = {}  # rows per unit of the abscissa\n", real(i.series_rate));
   s += fmt::format("series_decimation = {}  # solver steps per row\n", i.series_decimation);

@@ -14,6 +14,7 @@
 //   build_type = "Release"
 //   date = "2026-12-13T10:21:22Z"
 //   dt = 1.0e-4                  # solver step [s]
+//   scheme = "zhai"              # run.scheme that made it (docs/model.md §8); absent: "zhai"
 //   series_rows = 2001
 //   series_rate = 1000.0         # rows per unit of the abscissa [1/s]
 //   series_decimation = 10       # solver steps per row
@@ -44,6 +45,9 @@ struct GoldenInfo {
   std::string case_id, case_path, case_hash, params_hash, git_revision, compiler, build_type;
   std::string date;  // ISO 8601, UTC
   double dt = 0.0;
+  // The integration scheme the golden run used (run.scheme, docs/model.md §8): a folder keeps the
+  // scheme it was made with. Manifests written before the key existed were all made with "zhai".
+  std::string scheme = "zhai";
   long series_rows = 0;
   double series_rate = 0.0;
   long series_decimation = 0;

@@ -114,6 +114,19 @@ TEST(Manifest, RoundTripIsExact) {
   EXPECT_EQ(back.metrics[1].reason, "why not");
 }
 
+TEST(Manifest, RecordsTheSchemeItWasMadeWithAndOlderFoldersReadAsZhai) {
+  RunOutput run = synthetic_run();
+  run.info.scheme = "modal-exact";
+  const GoldenManifest m = make_manifest(run, nullptr);
+  EXPECT_EQ(parse_manifest(manifest_text(m), "scheme.toml").info.scheme, "modal-exact");
+  // A manifest from before the key: every golden folder then was made with Zhai's method.
+  std::string older = manifest_text(m);
+  const auto at = older.find("scheme = ");
+  ASSERT_NE(at, std::string::npos);
+  older.erase(at, older.find('\n', at) + 1 - at);
+  EXPECT_EQ(parse_manifest(older, "older.toml").info.scheme, "zhai");
+}
+
 TEST(Manifest, DefaultsFollowTheDocumentedRule) {
   const ttdyn::system::ChannelTable& series = synthetic_run().series;
   const ChannelTolerance t = default_channel_tolerance(series, 0);
