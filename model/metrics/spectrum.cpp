@@ -1,5 +1,6 @@
 #include "model/metrics/spectrum.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -113,6 +114,26 @@ double band_power(const Spectrum& psd, double f_lo, double f_hi) {
   for (std::size_t k = 0; k < psd.f.size(); ++k)
     if (psd.f[k] >= f_lo && psd.f[k] <= f_hi) sum += psd.value[k];
   return sum * df;
+}
+
+BandLevel band_level(const Spectrum& psd, double f_lo, double f_hi) {
+  BandLevel b;
+  if (psd.f.size() >= 2) {
+    const double df = psd.f[1] - psd.f[0];
+    const double slack = 1e-6 * df;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < psd.f.size(); ++k)
+      if (psd.f[k] >= f_lo - slack && psd.f[k] <= f_hi + slack) {
+        sum += psd.value[k];
+        b.peak = b.lines == 0 ? psd.value[k] : std::max(b.peak, psd.value[k]);
+        ++b.lines;
+      }
+    if (b.lines > 0) b.mean = sum / static_cast<double>(b.lines);
+  }
+  if (b.lines == 0)
+    throw std::invalid_argument("band [" + std::to_string(f_lo) + ", " + std::to_string(f_hi) +
+                                "]: holds no line of the spectrum");
+  return b;
 }
 
 }  // namespace ttdyn::metrics

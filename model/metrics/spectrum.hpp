@@ -49,4 +49,16 @@ std::size_t segment_samples_for(double segment_length, double spacing, std::size
 // the uniform line grid — exactly Parseval's sum, not an approximation of an integral).
 double band_power(const Spectrum& psd, double f_lo, double f_hi);
 
+// A PSD's level over a band as the report's spectral metrics state it (docs/model.md §9, V2): the
+// mean and the largest line value over the lines k·Δf in [f_lo, f_hi]. A line within 1e-6·Δf of an
+// edge counts as on it, so a band edge written as a multiple of Δf (1 Hz at Δf = 0.25 Hz) keeps
+// its line when Δf comes from a sample spacing rounded in a CSV. Unit: that of psd.value.
+struct BandLevel {
+  double mean = 0.0, peak = 0.0;
+  std::size_t lines = 0;
+};
+// Throws std::invalid_argument when the band holds no line (f_hi < f_lo, or narrower than Δf
+// between two lines, or outside the spectrum).
+BandLevel band_level(const Spectrum& psd, double f_lo, double f_hi);
+
 }  // namespace ttdyn::metrics

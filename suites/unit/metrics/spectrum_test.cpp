@@ -129,6 +129,23 @@ TEST(WelchPsd, SinusoidPowerAtItsFrequency) {
                   kHalfBinPower);
 }
 
+// A band's mean and peak line values: a sinusoid on a line puts all its power a²/2 in that line
+// and its two neighbours (Σ = (a²/2)/Δf), its peak (a²/2)/(1.5 Δf) on its own line; a band of 5
+// lines around it has the mean (a²/2)/(5 Δf). A spacing rounded as a CSV rounds it (1 part in 1e12
+// here) leaves the edge lines in.
+TEST(BandLevel, MeanAndPeakOfTheLinesInTheBand) {
+  const double a = 1.3, L_dt = 0.005 * (1.0 + 1e-12);
+  const std::size_t L = 800;
+  const auto S = welch_psd(sinusoid(a, 10.0, 0.005, 20 * L), L_dt, {L, 0.5});
+  const double df = S.f[1], p = ref::sinusoid_power(a);
+  const auto b = band_level(S, 9.5, 10.5);
+  EXPECT_EQ(b.lines, 5u);
+  EXPECT_NEAR(b.mean, p / (5.0 * df), 1e-9);
+  EXPECT_NEAR(b.peak, p / (ref::hann_enbw_lines * df), 1e-9);
+  EXPECT_EQ(band_level(S, 10.0, 10.0).lines, 1u);
+  EXPECT_THROW(band_level(S, 10.05, 10.2), std::invalid_argument);
+}
+
 TEST(WelchPsd, RejectsBadParameters) {
   const std::vector<double> x(100, 1.0);
   EXPECT_THROW(welch_psd(x, 0.01, {4, 0.5}), std::invalid_argument);

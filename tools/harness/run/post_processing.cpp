@@ -1,10 +1,12 @@
 #include "tools/harness/run/post_processing.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "model/metrics/spectrum.hpp"
 #include "model/metrics/sperling.hpp"
 #include "model/metrics/wheel_rail_safety.hpp"
 #include "tools/harness/input_error.hpp"
@@ -150,6 +152,43 @@ void add_sperling(const ParamTree& tree, const SperlingRequest& r, const system:
   for (const auto& [car, w] : cars) add_metric(metrics, car + suffix, "-", w);
 }
 
+std::vector<std::string> matching_channels(const ParamTree& tree, const std::string& key,
+                                           const std::string& pattern,
+                                           const system::ChannelTable& series) {
+  std::vector<std::string> matches;
+  for (std::size_t i = 1; i < series.channels.size(); ++i)
+    if (glob_match(pattern, series.channels[i].name)) matches.push_back(series.channels[i].name);
+  if (matches.empty())
+    throw InputError(fmt::format("{}: no output channel {} '{}'", tree.where(key),
+                                 pattern.find('*') == std::string::npos ? "named" : "matches",
+                                 pattern));
+  return matches;
+}
+
+// Band levels of one [[metrics.psd]] request, one mean and one peak per matching channel.
+void add_psd(const ParamTree& tree, const PsdRequest& r, const system::ChannelTable& series,
+             system::ChannelTable& metrics) {
+  const auto& t = series.channels.at(0).values;
+  for (const auto& name : matching_channels(tree, r.key + ".channel", r.channel, series)) {
+    const auto& x = series[name].values;
+    std::vector<double> tail;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= r.from) tail.push_back(x[i]);
+    metrics::BandLevel b;
+    try {
+      if (t.size() < 2) throw std::invalid_argument("record too short");
+      const double dt = t[1] - t[0];
+      const std::size_t L = metrics::segment_samples_for(r.segment_s, dt, tail.size());
+      b = metrics::band_level(metrics::welch_psd(tail, dt, {L, r.overlap}), r.f_lo, r.f_hi);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fmt::format("{}: {}: {}", tree.where(r.key + ".channel"), name, e.what()));
+    }
+    const std::string stem = name + "." + r.metric_stem();
+    add_metric(metrics, stem + "_mean", "dB", 10.0 * std::log10(b.mean));
+    add_metric(metrics, stem + "_peak", "dB", 10.0 * std::log10(b.peak));
+  }
+}
+
 const std::vector<double>& channel_of(const ParamTree& tree, const std::string& key,
                                       const system::ChannelTable& series, const std::string& name) {
   if (!series.has(name))
@@ -193,8 +232,33 @@ std::vector<metrics::SafetyMaxima> FullRateMetrics::safety_maxima() const {
   return out;
 }
 
+std::string PsdRequest::metric_stem() const { return fmt::format("psd_{:g}-{:g}Hz", f_lo, f_hi); }
+
+std::vector<PsdRequest> psd_requests(const ParamTree& t) {
+  std::vector<PsdRequest> out;
+  const std::size_t n = t.count_elements("metrics.psd");
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string k = fmt::format("metrics.psd.{}", i);
+    PsdRequest r;
+    r.key = k;
+    r.channel = t.text(k + ".channel");
+    const auto band = t.numbers(k + ".band", Range::non_negative());
+    if (band.size() != 2 || !(band[1] > band[0]))
+      throw InputError(fmt::format("{}: expected [lo, hi] with hi > lo (Hz)", t.where(k + ".band")));
+    r.f_lo = band[0];
+    r.f_hi = band[1];
+    r.from = t.number_or(k + ".from", 0.0, Range::non_negative());
+    r.segment_s = t.number_or(k + ".segment_s", 4.0, Range::positive());
+    r.overlap = t.number_or(k + ".overlap", 0.5, Range::between(0.0, 0.95,
+        "a Welch overlap: 0 (none) up to 95 % of a segment"));
+    out.push_back(r);
+  }
+  return out;
+}
+
 void validate_post_processing(const ParamTree& tree) {
   (void)sperling_requests(tree);
+  (void)psd_requests(tree);
   (void)safety_requests(tree);
 }
 
@@ -202,6 +266,7 @@ void post_process(const ParamTree& tree, const system::ChannelTable& series,
                   const std::vector<metrics::SafetyMaxima>& full_rate_safety,
                   system::ChannelTable& metrics) {
   for (const auto& r : sperling_requests(tree)) add_sperling(tree, r, series, metrics);
+  for (const auto& r : psd_requests(tree)) add_psd(tree, r, series, metrics);
   const auto safety = resolved_safety(tree, series);
   if (full_rate_safety.size() != safety.size())
     throw std::logic_error("post_process: one full-rate maximum per safety request expected");

@@ -24,9 +24,21 @@
 // Metrics: "<prefix>.Q_over_P_max", "<prefix>.dP_over_P_max" (filtered when cutoff_hz > 0) and
 // "<prefix>.Q_over_P_max_unfiltered", "<prefix>.dP_over_P_max_unfiltered" (unit "-").
 //
+//   [[metrics.psd]]                 # spectral band levels (docs/model.md §9, V2)
+//   channel = "car*.ws1.L.P"        # a channel of series.csv, or a pattern
+//   band = [1.0, 100.0]             # Hz: the lines k·Δf in [lo, hi]
+//   from = 0.0                      # optional: the record starts at this time [s] (the run-in)
+//   segment_s = 4.0                 # optional: Welch segment (Δf = 1/segment_s), periodic Hann
+//   overlap = 0.5                   # optional: fraction of a segment shared by the next
+//
+// Metrics, per matching channel (unit "dB"): "<channel>.psd_<lo>-<hi>Hz_mean" and "…_peak", the
+// mean and the largest Welch PSD line in the band, 10·log10 of the value re 1 unit²/Hz
+// (model/metrics/spectrum.hpp band_level).
+//
 // Where each comes from (docs/model.md §17): the Sperling index and the filtered maxima from the
 // anti-aliased series (their filters pass nothing near its band edge); the unfiltered maxima from
 // every solver step (FullRateMetrics), since the series' anti-aliasing lowers the peaks of impacts.
+#include <string>
 #include <vector>
 
 #include "model/metrics/wheel_rail_safety.hpp"
@@ -34,6 +46,15 @@
 #include "tools/harness/params/param_tree.hpp"
 
 namespace ttdyn::harness {
+
+// One [[metrics.psd]] request, read and checked (for the report's spectra, which use the same Welch
+// settings as the metrics).
+struct PsdRequest {
+  std::string key, channel;  // key "metrics.psd.<i>"; channel: a name or a pattern (channel_glob.hpp)
+  double f_lo = 0.0, f_hi = 0.0, from = 0.0, segment_s = 4.0, overlap = 0.5;
+  std::string metric_stem() const;  // "psd_<lo>-<hi>Hz"
+};
+std::vector<PsdRequest> psd_requests(const ParamTree& tree);
 
 // Reads and checks the post-processing keys (for `validate`), without channels.
 void validate_post_processing(const ParamTree& tree);
