@@ -12,6 +12,7 @@
 #include "tools/harness/report/html_report.hpp"
 #include "tools/harness/report/v1_convergence.hpp"
 #include "tools/harness/report/v1_track_comparison.hpp"
+#include "tools/harness/report/v2_spectra.hpp"
 #include "tools/harness/report/v3_ride_comfort.hpp"
 #include "tools/harness/run/run_case.hpp"
 #include "tools/harness/study/case_processes.hpp"
@@ -20,7 +21,7 @@ namespace ttdyn::harness::report {
 namespace fs = std::filesystem;
 namespace {
 
-enum class PaperSection { none, v1, v3 };
+enum class PaperSection { none, v1, v2, v3 };
 
 struct Part {
   std::string title;                // "Figs. 9–10: V1, …"
@@ -34,10 +35,7 @@ std::vector<Part> parts(bool quick) {
   return {
       {"Figs. 9–10: V1, flexible against equivalent track", {"V1v-" + tier, "V1l-" + tier},
        PaperSection::v1, ""},
-      {"Figs. 11–12: V2, car-body and wheel–rail force spectra", {}, PaperSection::none,
-       "not reproduced yet: V2-quick's 1.5 s per car after the run-in give no spectrum of the "
-       "paper's resolution, and the full V2 (with the wheel forces recorded at 5 kHz) has no case "
-       "yet"},
+      {"Figs. 11–12: V2, car-body and wheel–rail force spectra", {"V2-" + tier}, PaperSection::v2, ""},
       {"Fig. 13: V3, ride comfort against speed", {"V3-" + tier}, PaperSection::v3, ""},
       {"Fig. 14: V4, safety on the 9000 m curve", {}, PaperSection::none,
        "not reproduced yet: V4 has no case file"},
@@ -113,6 +111,8 @@ PaperResult build_paper(const PaperOptions& o) {
     if (part.section == PaperSection::v1) {
       rep.append(v1_track_comparison_section(paper_dir, source));
       if (!o.quick) rep.append(v1_convergence_section(source));
+    } else if (part.section == PaperSection::v2) {
+      rep.append(v2_spectra_section(paper_dir, source));
     } else if (part.section == PaperSection::v3) {
       rep.append(v3_ride_comfort_section(paper_dir, source));
     }
