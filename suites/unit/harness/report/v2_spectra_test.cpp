@@ -1,7 +1,7 @@
 // The V2 claims of the report (tools/harness/report/v2_spectra.hpp) judge what they say: on folders
 // written here with band levels ordered as the paper describes Figs. 11–12 every claim holds, and
-// with the VTM below the train and the cars' order reversed the comparative claims fail. The
-// figures are the Welch PSDs of the folders' series: a tone of known power per car shows as its line.
+// with the VTM below the train and the cars' order reversed the comparative claims fail. The four
+// figures are drawn from the folders' series (a tone per channel) with one line per model.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,8 +45,8 @@ void write_metrics(const fs::path& dir, const std::vector<std::pair<int, Levels>
   std::ofstream(dir / "metrics.csv") << head << "\n" << values << "\n";
 }
 
-// 2.57 s at 5 kHz as V2-quick records it: each channel a 2 Hz tone of amplitude `a` (car body) or
-// a 50 Hz one (wheel forces), so each figure has one line per model.
+// 2.6 s at 1 kHz (V2-quick's length; its 1 s Welch segments after 1.03 s need ≥ 2.03 s): a 2 Hz
+// tone on the car body and a 50 Hz one on the wheel forces, so each figure has one line per model.
 void write_series(const fs::path& dir, const std::vector<int>& cars) {
   std::ofstream out(dir / "series.csv");
   out << "t[s]";
@@ -55,8 +55,8 @@ void write_series(const fs::path& dir, const std::vector<int>& cars) {
                        "car{0}.ws1.L.Q[N]",
                        c);
   out << "\n";
-  const double dt = 2e-4;
-  for (int i = 0; i <= 12850; ++i) {
+  const double dt = 1e-3;
+  for (int i = 0; i <= 2600; ++i) {
     const double t = i * dt;
     out << fmt::format("{:.10e}", t);
     for (int c : cars) {
