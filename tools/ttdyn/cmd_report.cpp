@@ -13,6 +13,7 @@
 #include "tools/harness/report/sensitivity_section.hpp"
 #include "tools/harness/report/track_figures.hpp"
 #include "tools/harness/report/v1_convergence.hpp"
+#include "tools/harness/report/v2_spectra.hpp"
 #include "tools/harness/report/v3_ride_comfort.hpp"
 #include "tools/harness/report/v4_curve_safety.hpp"
 #include "tools/harness/report/v5_small_curve.hpp"
@@ -60,6 +61,8 @@ ttdyn::harness::report::Report model_sections(const std::string& out_dir, const 
   r.append(rep::v1_track_comparison_section(out_dir, {root}));
   throw_if_interrupted(stop);
   r.append(rep::v1_convergence_section({root}));
+  throw_if_interrupted(stop);
+  r.append(rep::v2_spectra_section(out_dir, {root}));
   throw_if_interrupted(stop);
   r.append(rep::v3_ride_comfort_section(out_dir, {root}));
   throw_if_interrupted(stop);
