@@ -19,11 +19,12 @@ function(ttdyn_gtest_usage target)
   # results for the test code's own arithmetic.
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
   # GCC 12 at -O1 misreads the inlined std::string operator+(string&&, const char*) of
-  # `std::string(TTDYN_SOURCE_DIR) + "/…"` as a read past a 32-byte object (-Warray-bounds, in
-  # libstdc++'s char_traits) wherever the test code builds a path that way; -O3 does not. The test
-  # programs' memory accesses are checked by the ASan + UBSan tier instead.
+  # `std::string(TTDYN_SOURCE_DIR) + "/…"` as an access past the 16-byte small-string buffer
+  # (-Warray-bounds and -Wstringop-overflow, inside libstdc++'s char_traits) wherever the test code
+  # builds a path that way; at -O3 it does not. The test programs' memory accesses are checked by
+  # the ASan + UBSan tier instead.
   target_compile_options(${target} PRIVATE
-      $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU>>:-Wno-array-bounds>)
+      "$<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU>>:-Wno-array-bounds;-Wno-stringop-overflow>")
 endfunction()
 
 # The owner of the test programs' precompiled header (cmake/ttdyn_build_speed.cmake): created once.
