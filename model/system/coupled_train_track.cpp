@@ -124,9 +124,8 @@ CoupledStepLimit CoupledTrainTrack::step_limit(const Vec& x_static, StepScheme s
 
 void CoupledTrainTrack::exact_modes_under_contact_limit(CoupledStepLimit& lim) const {
   // The wheel loads are taken from the step and held (extrapolated) over it; on an exact mode
-  // with ω·Δt > π their effect reverses, and the creep damping then feeds that mode (measured on
-  // V1v-quick: max |Q| of ws1 606 N at ω·Δt = 3.07 of the lateral shear branch (629 N with Zhai),
-  // a creep chatter of 1.0 kN at 3.23 and 3.0 kN at 3.48).
+  // with ω·Δt > π their effect reverses, and the creep damping then feeds that mode (the onset of
+  // this creep chatter, measured on V1v-quick, is in docs/model.md §8).
   const track::TrackModel::ModeBound m = track_.highest_exact_loaded_mode();
   if (!(m.omega > 0.0)) return;
   const double model = M_PI / m.omega, guard = kContactGuardMargin * model;
