@@ -463,7 +463,8 @@ void FlexibleTrack::add_exact_modes(integrator::ExactLinearModes& modes, Eigen::
 
 TrackModel::ModeBound FlexibleTrack::highest_explicit_mode_with_exact_rails() const {
   if (!opt_.supported) return {0.0, 0.0, "none (rails alone, stepped exactly)"};
-  const Candidate& c = top(frequency_candidates(*this, true));
+  // A copy: top() returns a reference into the temporary list, which dies with this statement.
+  const Candidate c = top(frequency_candidates(*this, true));
   return {std::sqrt(c.omega2), c.zeta, c.name};
 }
 
