@@ -9,14 +9,11 @@
 #include <vector>
 
 #include "tools/harness/case/case_file.hpp"
+#include "tools/harness/report/compared_models.hpp"
 #include "tools/harness/report/figure.hpp"
 #include "tools/harness/report/series_source.hpp"
 
 namespace ttdyn::harness::report {
-
-// The models a section compares: 0 = the VTM, k = car k of the 8-car TTM.
-inline constexpr int kVtm = 0;
-inline constexpr int kTtmCars[3] = {1, 4, 8};  // leading, middle, trailing
 
 // model → metric (without its "carK." prefix) → value, at one speed
 using SweepModels = std::map<int, std::map<std::string, double>>;

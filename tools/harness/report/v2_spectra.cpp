@@ -11,6 +11,7 @@
 #include "model/metrics/spectrum.hpp"
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/io/channel_csv.hpp"
+#include "tools/harness/report/compared_models.hpp"
 #include "tools/harness/report/figure.hpp"
 #include "tools/harness/run/channel_glob.hpp"
 #include "tools/harness/run/post_processing.hpp"
@@ -24,8 +25,6 @@ namespace v2_spectra_internal {  // distinct names: the report folder is built a
 // averages ≥ 100 lines of a ≥ 2-segment Welch estimate, whose scatter is well below 1 dB, so 3 dB
 // is a difference of the models, not of the estimator.
 constexpr double kCloseDb = 3.0;
-constexpr int kCars[3] = {1, 4, 8};  // leading, middle, trailing
-constexpr int kVtm = 0;              // model key of the one-car formation (its car 1)
 
 // The band levels the claims compare [dB re 1 unit²/Hz], of one model.
 struct Levels {
@@ -83,7 +82,7 @@ Table read_levels(const Folders& f) {
   Table t;
   t[kVtm] = levels_of(read_channel_csv((f.vtm_dir / "metrics.csv").string()), 1);
   const auto ttm = read_channel_csv((f.ttm_dir / "metrics.csv").string());
-  for (int k : kCars) t[k] = levels_of(ttm, k);
+  for (int k : kTtmCars) t[k] = levels_of(ttm, k);
   return t;
 }
 
@@ -165,19 +164,19 @@ std::string levels_text(const Table& t, double Levels::*q) {
 }
 
 bool vtm_above_every_car(const Table& t, double Levels::*q) {
-  return std::all_of(std::begin(kCars), std::end(kCars),
+  return std::all_of(std::begin(kTtmCars), std::end(kTtmCars),
                      [&](int k) { return t.at(kVtm).*q > t.at(k).*q; });
 }
 
 // Whether car `car` has the highest value of q among the TTM's cars 1, 4, 8 (lowest with `lowest`).
 bool car_extreme(const Table& t, double Levels::*q, int car, bool lowest) {
-  return std::all_of(std::begin(kCars), std::end(kCars), [&](int k) {
+  return std::all_of(std::begin(kTtmCars), std::end(kTtmCars), [&](int k) {
     return k == car || (lowest ? t.at(car).*q < t.at(k).*q : t.at(car).*q > t.at(k).*q);
   });
 }
 
 bool close_to_vtm(const Table& t, double Levels::*q) {
-  return std::all_of(std::begin(kCars), std::end(kCars),
+  return std::all_of(std::begin(kTtmCars), std::end(kTtmCars),
                      [&](int k) { return std::abs(t.at(k).*q - t.at(kVtm).*q) <= kCloseDb; });
 }
 
