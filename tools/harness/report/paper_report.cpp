@@ -29,18 +29,17 @@ struct Part {
   std::string title;                // "Figs. 9–10: V1, …"
   std::vector<std::string> cases;   // case ids (files under suites/cases/), each with its variants
   PaperSection section = PaperSection::none;  // the report section that draws it
-  std::string missing;              // why the part has no case yet ("" when it has)
 };
 
 std::vector<Part> parts(bool quick) {
   const std::string tier = quick ? "quick" : "full";
   return {
       {"Figs. 9–10: V1, flexible against equivalent track", {"V1v-" + tier, "V1l-" + tier},
-       PaperSection::v1, ""},
-      {"Figs. 11–12: V2, car-body and wheel–rail force spectra", {"V2-" + tier}, PaperSection::v2, ""},
-      {"Fig. 13: V3, ride comfort against speed", {"V3-" + tier}, PaperSection::v3, ""},
-      {"Fig. 14: V4, safety on the 9000 m curve", {"V4-" + tier}, PaperSection::v4, ""},
-      {"Fig. 15: V5, the 600 m curve", {"V5-" + tier}, PaperSection::v5, ""},
+       PaperSection::v1},
+      {"Figs. 11–12: V2, car-body and wheel–rail force spectra", {"V2-" + tier}, PaperSection::v2},
+      {"Fig. 13: V3, ride comfort against speed", {"V3-" + tier}, PaperSection::v3},
+      {"Fig. 14: V4, safety on the 9000 m curve", {"V4-" + tier}, PaperSection::v4},
+      {"Fig. 15: V5, the 600 m curve", {"V5-" + tier}, PaperSection::v5},
   };
 }
 
@@ -89,10 +88,6 @@ PaperResult build_paper(const PaperOptions& o) {
   runs_table.header = {"part", "case", "run", "wall time [s]"};
   for (const Part& part : parts(o.quick)) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (!part.missing.empty()) {
-      rep.notes.push_back(part.title + ": " + part.missing);
-      continue;
-    }
     auto runs = part_runs(part, runs_dir, rep.notes);
     study::CaseProcessOptions po;
     po.program = o.program;
