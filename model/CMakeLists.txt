@@ -12,8 +12,11 @@ set_target_properties(ttdyn_model PROPERTIES EXPORT_NAME model)
 add_library(ttdyn::model ALIAS ttdyn_model)
 # The train's car and connection loops carry OpenMP annotations (model/system/train.cpp); the
 # thread count is set by model/system/threads.hpp (default 1). libgomp comes with Debian's gcc.
+# Eigen is kept serial (EIGEN_DONT_PARALLELIZE, for every user of the headers): with OpenMP on, its
+# large products would otherwise take OpenMP's default of one thread per core, outside that count.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(ttdyn_model PUBLIC OpenMP::OpenMP_CXX)
+target_compile_definitions(ttdyn_model PUBLIC EIGEN_DONT_PARALLELIZE)
 # A precompiled header, never a unity build (cmake/ttdyn_build_speed.cmake). It must leave the object
 # code as it was (objdump -dr of every model object compared, with and without it). The files below
 # came out with their functions and constant labels in another order: they are compiled without it.

@@ -1,23 +1,26 @@
 #include "model/system/threads.hpp"
 
+#include <atomic>
 #include <stdexcept>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace ttdyn::system {
 
+namespace {
+// One thread unless asked: OpenMP's own default is one thread per core, which oversubscribes a
+// machine that runs several processes (CTest -j2, a sweep's --jobs) and leaves the idle threads
+// spinning in libgomp between the per-step parallel loops. The loops pass this count explicitly
+// (num_threads), so OpenMP's global setting and OMP_NUM_THREADS do not reach them.
+std::atomic<int> g_thread_count{1};
+}  // namespace
+
 void set_thread_count(int n) {
   if (n < 1) throw std::invalid_argument("threads: the thread count must be >= 1");
-#ifdef _OPENMP
-  omp_set_num_threads(n);
-#endif
+  g_thread_count.store(n, std::memory_order_relaxed);
 }
 
 int thread_count() {
 #ifdef _OPENMP
-  return omp_get_max_threads();
+  return g_thread_count.load(std::memory_order_relaxed);
 #else
   return 1;
 #endif

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "model/system/threads.hpp"
+
 namespace ttdyn::system {
 
 using vehicle::kWheelsetsPerCar;
@@ -53,12 +55,12 @@ void Train::update_connections(double t, Eigen::Ref<const Vec> x, Eigen::Ref<con
   // Parallel over connections (OpenMP, schedule(static)): no shared writes, so the result does
   // not depend on the thread count (issue 5).
   // The car bodies' frames and chord references first (each car writes only its own cache).
-  const int nc = connections();
+  const int nc = connections(), threads = thread_count();
   if (nc > 0) {
-#pragma omp parallel for schedule(static) if (nc > 1)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && nc > 1)
     for (int k = 0; k < cars(); ++k) cars_[k]->update_frames(t);
   }
-#pragma omp parallel for schedule(static) if (nc > 1)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && nc > 1)
   for (int k = 0; k < nc; ++k) {
     const Car& front = *cars_[k];
     const Car& rear = *cars_[k + 1];
@@ -96,8 +98,8 @@ void Train::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Ve
   // its own state segment, its own body loads and its own contact slots (wheelsets 4k..4k+3 of
   // a shared ProfileWheelsetContact) and reads only its own rails, so any thread count gives the
   // same bits.
-  const int n = cars();
-#pragma omp parallel for schedule(static) if (n > 1)
+  const int n = cars(), threads = thread_count();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n > 1)
   for (int k = 0; k < n; ++k) {
     const Eigen::Index o = offset_[k], n = cars_[k]->size();
     const vehicle::CarRails& under = rails.empty() ? vehicle::kStillRails : rails[k];
