@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
+#include <complex>
 
 #include "model/system/dof_names.hpp"
 #include "model/vehicle/linearization.hpp"
@@ -60,14 +60,14 @@ std::vector<TrainMode> train_modes(CoupledTrainTrack& sys, const Eigen::VectorXd
   const Eigen::Index n = sys.size();
   Eigen::MatrixXd Jx, Jv;
   vehicle::linearize(sys, 0.0, x_static, Eigen::VectorXd::Zero(n), Jx, Jv);
-  Eigen::EigenSolver<Eigen::MatrixXd> es(vehicle::first_order_matrix(Jx, Jv), true);
+  const vehicle::FirstOrderPoles first_order = vehicle::first_order_poles(Jx, Jv, true);
   std::vector<TrainMode> modes;
   for (Eigen::Index k = 0; k < 2 * n; ++k) {
-    const std::complex<double> l = es.eigenvalues()[k];
+    const std::complex<double> l = first_order.poles[k];
     const double f = std::abs(l) / (2.0 * M_PI);
     // One of each conjugate pair; real (overdamped) poles have no frequency to report.
     if (!(l.imag() > 1e-9 * std::abs(l)) || f < min_hz || f > max_hz) continue;
-    modes.push_back(summarise(sys.train(), l, es.eigenvectors().col(k).head(n)));
+    modes.push_back(summarise(sys.train(), l, first_order.shapes.col(k).head(n)));
   }
   std::sort(modes.begin(), modes.end(),
             [](const TrainMode& a, const TrainMode& b) { return a.frequency_hz < b.frequency_hz; });
