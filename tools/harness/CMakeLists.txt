@@ -17,6 +17,13 @@ target_compile_definitions(ttdyn_harness PUBLIC
 file(RELATIVE_PATH TTDYN_DATA_ROOT_FROM_BIN "/${CMAKE_INSTALL_BINDIR}" "/${TTDYN_INSTALL_DATA_ROOT}")
 set_source_files_properties(case/case_file.cpp PROPERTIES
     COMPILE_DEFINITIONS TTDYN_DATA_ROOT_FROM_BIN="${TTDYN_DATA_ROOT_FROM_BIN}")
+# The harness reads and writes files and compares tables around the time loop; -O2 is ample there
+# and -O3's extra inlining and vectorisation are most of what its template-heavy translation units
+# (toml11, fmt) cost to compile. The two files that drive the time loop (integ.step per step) keep
+# the release -O3 (a source's options come after the target's, and the last -O wins).
+target_compile_options(ttdyn_harness PRIVATE $<$<CONFIG:Release>:-O2>)
+set_source_files_properties(run/quarter_car_case.cpp run/vehicle_case.cpp
+    PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O3>)
 set_target_properties(ttdyn_harness PROPERTIES EXPORT_NAME harness)
 add_library(ttdyn::harness ALIAS ttdyn_harness)
 if(TTDYN_FAST_BUILD)
