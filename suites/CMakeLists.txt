@@ -15,6 +15,7 @@ ttdyn_gtest_folder("${CMAKE_CURRENT_SOURCE_DIR}/analytic" analytic)
 # Properties of whole case runs (e.g. that a metric does not depend on the output rate): they run
 # cases, so they belong to the quick tier, not to the unit tier the sanitizer build also runs.
 ttdyn_gtest_folder("${CMAKE_CURRENT_SOURCE_DIR}/integration" quick)
+include("${CMAKE_CURRENT_SOURCE_DIR}/integration/modal_exact/full/targets.cmake")
 add_subdirectory(verification)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
