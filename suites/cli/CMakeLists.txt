@@ -50,6 +50,21 @@ ttdyn_cli_test(modal_exact_refuses_a_larger_dt EXIT 2
                COMMAND run ${MODAL_EXACT} --set run.dt=5e-5 --out /dev/null/never-written)
 ttdyn_cli_test(modal_exact_unknown_scheme EXIT 2 MATCH "run.scheme: 'rk4' is not one of: zhai \\| modal-exact"
                COMMAND run ${MODAL_EXACT} --set run.scheme=rk4 --out /dev/null/never-written)
+# The same guard on the accuracy gate's random-track and low-speed curve cases
+# (suites/integration/modal_exact/cases/, stepped by the modal-exact scheme at their chosen Δt): on
+# the random track at 350 km/h the highest lateral shear branch bounds Δt as on V1; at 120 km/h in the
+# curve the lateral creep damping of a wheel on the rail head (the contact on the rail) does.
+set(GATE_CASES suites/integration/modal_exact/cases)
+ttdyn_cli_test(modal_exact_gate_random_accepts_its_dt EXIT 0 MATCH "gate-random-vtm.toml: ok"
+               COMMAND validate ${GATE_CASES}/gate-random-vtm.toml)
+ttdyn_cli_test(modal_exact_gate_random_refuses_a_larger_dt EXIT 2
+               MATCH "run.dt: dt = 3.6e-05 s is beyond the stability limit of the modal-exact scheme.*rail lateral shear branch, k = 250.*use dt <= 3.411e-05 s"
+               COMMAND run ${GATE_CASES}/gate-random-vtm.toml --set run.dt=3.6e-5 --out /dev/null/never-written)
+ttdyn_cli_test(modal_exact_gate_curve_accepts_its_dt EXIT 0 MATCH "gate-curve-vtm.toml: ok"
+               COMMAND validate ${GATE_CASES}/gate-curve-vtm.toml)
+ttdyn_cli_test(modal_exact_gate_curve_refuses_a_larger_dt EXIT 2
+               MATCH "run.dt: dt = 3.2e-05 s is beyond the stability limit of the modal-exact scheme.*contact on the rail: car1 ws[1-4] [LR]: lateral creep damping.*use dt <= 2.998e-05 s"
+               COMMAND run ${GATE_CASES}/gate-curve-vtm.toml --set run.dt=3.2e-5 --out /dev/null/never-written)
 ttdyn_cli_test(validate_missing_set EXIT 2 MATCH "parameter_sets.quarter_car.*no-such-set.*not found"
                COMMAND validate ${BAD}/missing-parameter-set.toml)
 ttdyn_cli_test(validate_bad_variant EXIT 2 MATCH "bad-variant.toml:[0-9]+: variants.typo.set: variant 'typo': --set run.speed_kmhh: unknown key"

@@ -17,4 +17,16 @@ constexpr double kV1QuickDt = 3.4e-5;
 TEST(ModalExactGate, V1vQuick) { gate("V1v-quick", kV1QuickDt); }
 TEST(ModalExactGate, V1lQuick) { gate("V1l-quick", kV1QuickDt); }
 
+// The random track (cases/gate-random-vtm.toml: V2's VTM at 350 km/h, 150 m / 250 modes, 2.06 s):
+// the same guard as V1, the highest lateral shear branch; the gate holds there.
+constexpr double kRandomTrackDt = 3.4e-5;
+// The low-speed curve (cases/gate-curve-vtm.toml: V5's VTM at 120 km/h into the R 600 m curve,
+// Kik–Piotrowski, 150 m / 250 modes, 2.1 s): the contact on the rail bounds Δt (the lateral creep
+// damping f22/v of the car's four wheels on the left rail's head: 2.998e-5 s, docs/model.md §8); the
+// chosen Δt keeps 3 % below it.
+constexpr double kLowSpeedCurveDt = 2.9e-5;
+
+TEST(ModalExactGate, RandomTrack) { gate("gate-random-vtm", kRandomTrackDt); }
+TEST(ModalExactGate, LowSpeedCurve) { gate("gate-curve-vtm", kLowSpeedCurveDt); }
+
 }  // namespace modal_exact_gate
