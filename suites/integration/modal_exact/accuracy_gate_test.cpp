@@ -10,8 +10,9 @@ namespace modal_exact_gate {
 
 // The chosen Δt of both V1 quick cases: the time-step guard's limit for them, 0.9 × π/ω of the
 // highest lateral shear branch (13.19 kHz, docs/model.md §8), 2.4 × the paper's step. The gate's
-// errors there are far inside the tolerances (the test prints them); what bounds Δt is the
-// stability of the wheels' loads on that branch: at 3.9e-5 s (ω·Δt = 3.23) the creep chatters.
+// errors there are far inside the tolerances (the test prints them); past the guard the gate still
+// holds at 3.7e-5 s, and what fails is the stability of the wheels' loads on that branch: on V1v-quick
+// at 3.9e-5 s (ω·Δt = 3.23) the creep chatters, V1l-quick fails at 4.2e-5 s (docs/model.md §8).
 constexpr double kV1QuickDt = 3.4e-5;
 
 TEST(ModalExactGate, V1vQuick) { gate("V1v-quick", kV1QuickDt); }
