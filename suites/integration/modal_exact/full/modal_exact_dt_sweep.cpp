@@ -16,6 +16,8 @@
 
 using namespace modal_exact_gate;
 
+namespace {
+
 // The time-step guard's limit on the case: its refusal of a far too large Δt names the bounding
 // element and the largest Δt it accepts.
 constexpr double kFarBeyondAnyLimit = 1e-4;  // s, below the output rate's 5e-4 s
@@ -27,6 +29,8 @@ void keep(const std::string& out, const std::string& scheme, double dt,
   std::snprintf(name, sizeof name, "/%s-%.4g", scheme.c_str(), dt);
   ttdyn::harness::write_run_folder(run, out + name);
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   std::string out;
