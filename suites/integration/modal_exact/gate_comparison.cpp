@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
-#include <unistd.h>
 #include <vector>
 
 #include "model/metrics/spectrum.hpp"
@@ -40,22 +37,17 @@ constexpr double kAccelerationFloor = 1e-6;  // m/s², peak
 constexpr double kBandFloor = 1e-6;
 constexpr int kWheelsets = 4;
 
-// The case file with run.scheme and run.dt_guard set (a --set overrides only keys the file has, and
-// the V1 cases have neither), in the build tree.
-std::string case_with_scheme(const std::string& case_id, const std::string& scheme,
-                             const std::string& dt_guard) {
-  std::ifstream in(gate_case_path(case_id));
-  std::ostringstream text;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("scheme =", 0) == 0 || line.rfind("dt_guard =", 0) == 0) continue;  // set below
-    text << line << "\n";
-    if (line == "[run]") text << "scheme = \"" << scheme << "\"\ndt_guard = \"" << dt_guard << "\"\n";
+// Sets run.scheme or run.dt_guard in a resolved case: an override (--set) reaches only keys the file
+// has, and the V1 cases have neither, so an absent key is added as a case file would add it.
+void put(harness::ParamTree& tree, const std::string& key, const std::string& value) {
+  if (tree.has(key)) {
+    tree.set(key, "\"" + value + "\"", "accuracy gate");
+    return;
   }
-  // Named by the process too: the tests and the Δt sweep may run the same case at once.
-  const std::string path = std::string(TTDYN_BINARY_DIR) + "/modal_exact_gate_" + case_id + "_" +
-                           scheme + "_" + dt_guard + "_" + std::to_string(::getpid()) + ".toml";
-  std::ofstream(path) << text.str();
-  return path;
+  harness::ParamEntry e;
+  e.value = toml::value(value);
+  e.file = "accuracy gate";
+  tree.insert(key, e);
 }
 
 double peak(const system::ChannelTable& s, const std::string& ch, double low_pass_hz) {
@@ -207,9 +199,12 @@ harness::LoadedCase load_with_scheme(const std::string& case_id, const std::stri
                                      const std::string& dt_guard) {
   char dts[32];
   std::snprintf(dts, sizeof dts, "%.17g", dt);
-  return harness::load_case(case_with_scheme(case_id, scheme, dt_guard),
-                            {{Override::Kind::set, "run.dt", dts},
-                             {Override::Kind::set, "output.rate_hz", std::to_string(kRateHz)}});
+  harness::LoadedCase c = harness::load_case(
+      gate_case_path(case_id), {{Override::Kind::set, "run.dt", dts},
+                                {Override::Kind::set, "output.rate_hz", std::to_string(kRateHz)}});
+  put(c.tree, "run.scheme", scheme);
+  put(c.tree, "run.dt_guard", dt_guard);
+  return c;
 }
 
 }  // namespace
