@@ -404,23 +404,27 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
   std::size_t n_ref = 0;
   Hints hints;
   for (std::size_t k = 0; k < n_best; ++k) {
-    double s0 = wheel_samples_.samples[best[k].index].s, h = h0;
-    double f0 = separation_at(c, s0, hints);
+    Minimum m{wheel_samples_.samples[best[k].index].s, 0.0, 0.0};
+    double h = h0;
+    m.separation = refined_separation(c, m.wheel_s, m.rail_s, hints);
     // Far candidates (more than 1 mm above the deepest one) cannot touch in this step: skip them.
     if (best[k].value > best[0].value + 1e-3) break;
-    bracket_minimum(c, s0, f0, h, hints);
-    polish_minimum(c, s0, f0, h, hints);
-    if (!std::isfinite(f0)) continue;
+    bracket_minimum(c, m, h, hints);
+    polish_minimum(c, m, h, hints);
+    if (!std::isfinite(m.separation)) continue;
     bool duplicate = false;
     for (std::size_t j = 0; j < n_ref; ++j) {
-      if (std::abs(refined[j].wheel_s - s0) < 1e-7) {
+      if (std::abs(refined[j].wheel_s - m.wheel_s) < 1e-7) {
         duplicate = true;
-        if (f0 < refined[j].separation) refined[j].separation = f0, refined[j].wheel_s = s0;
+        if (m.separation < refined[j].separation)
+          refined[j].separation = m.separation, refined[j].wheel_s = m.wheel_s,
+          refined[j].rail_s = m.rail_s;
       }
     }
     if (duplicate) continue;
-    refined[n_ref].separation = f0;
-    refined[n_ref].wheel_s = s0;
+    refined[n_ref].separation = m.separation;
+    refined[n_ref].wheel_s = m.wheel_s;
+    refined[n_ref].rail_s = m.rail_s;
     ++n_ref;
   }
   if (n_ref == 0) return;
@@ -428,8 +432,14 @@ void WheelRailGeometry::evaluate_local(const LocalPose& pose, ContactGeometry& o
     for (std::size_t j = k; j > 0 && refined[j].separation < refined[j - 1].separation; --j)
       std::swap(refined[j], refined[j - 1]);
   out.found = true;
-  for (std::size_t k = 0; k < n_ref; ++k)
-    out.candidates[k] = describe(c, refined[k].wheel_s, refined[k].separation, hints);
+  for (std::size_t k = 0; k < n_ref; ++k) {
+    // The rail point under the minimum is the one its last Δz evaluation solved for (rail_s): the
+    // spline there, now with its curvature, is what rail_at_y would find again.
+    const ProfileSample w = wheel_.at(refined[k].wheel_s, hints.wheel);
+    const Eval t = trace(c, w.y, w.z, w.ty, w.tz);
+    const ProfileSample r = rail_.at(refined[k].rail_s, hints.rail_knot);
+    out.candidates[k] = describe(c, refined[k].wheel_s, refined[k].separation, w, t, r);
+  }
   out.candidate_count = n_ref;
   static_cast<ContactPoint&>(out) = out.candidates[0];
   share_merged_penetration(c, out);
@@ -487,9 +497,10 @@ double WheelRailGeometry::separation_at(const PoseCache& c, double s, Hints& hin
 
 // Refinement on the splines: two steps of successive parabolic interpolation with a shrinking
 // bracket (h0, then h0/8) bring s within the minimum's quadratic basin; h leaves as h0/64.
-void WheelRailGeometry::bracket_minimum(const PoseCache& c, double& s0, double& f0, double& h,
+void WheelRailGeometry::bracket_minimum(const PoseCache& c, Minimum& m, double& h,
                                         Hints& hints) const {
   for (int it = 0; it < 2; ++it) {
+    const double s0 = m.wheel_s, f0 = m.separation;
     const double fm = separation_at(c, std::max(s0 - h, 0.0), hints);
     const double fp = separation_at(c, std::min(s0 + h, wheel_.length()), hints);
     double step = 0.0;
@@ -502,11 +513,9 @@ void WheelRailGeometry::bracket_minimum(const PoseCache& c, double& s0, double& 
       step = h;
     }
     const double s1 = std::clamp(s0 + step, 0.0, wheel_.length());
-    const double f1 = separation_at(c, s1, hints);
-    if (f1 <= f0) {
-      s0 = s1;
-      f0 = f1;
-    }
+    double rail_s1 = m.rail_s;
+    const double f1 = refined_separation(c, s1, rail_s1, hints);
+    if (f1 <= f0) m = {s1, f1, rail_s1};
     h *= 0.125;
   }
 }
@@ -514,9 +523,10 @@ void WheelRailGeometry::bracket_minimum(const PoseCache& c, double& s0, double& 
 // Polish: the value of a minimum fixes its location only to ~sqrt(ε·Δz/Δz'') ≈ 1e-8 m, so finish
 // with Newton steps on the central-difference slope (step 1e-6 m: slope error ~ε/1e-6, location
 // error ~1e-11 m). h is the last bracket: a step beyond it leaves the quadratic basin.
-void WheelRailGeometry::polish_minimum(const PoseCache& c, double& s0, double& f0, double h,
+void WheelRailGeometry::polish_minimum(const PoseCache& c, Minimum& m, double h,
                                        Hints& hints) const {
-  for (int it = 0; it < 4 && std::isfinite(f0); ++it) {
+  for (int it = 0; it < 4 && std::isfinite(m.separation); ++it) {
+    const double s0 = m.wheel_s, f0 = m.separation;
     constexpr double d = 1e-6;
     if (s0 - d < 0.0 || s0 + d > wheel_.length()) break;
     const double fm = separation_at(c, s0 - d, hints);
@@ -526,10 +536,10 @@ void WheelRailGeometry::polish_minimum(const PoseCache& c, double& s0, double& f
     const double step = -(fp - fm) / (2.0 * d) / curv;
     if (!(std::abs(step) < std::max(4.0 * d, 8.0 * h))) break;
     const double s1 = s0 + step;
-    const double f1 = separation_at(c, s1, hints);
+    double rail_s1 = m.rail_s;
+    const double f1 = refined_separation(c, s1, rail_s1, hints);
     if (!(f1 <= f0 + 1e-15)) break;
-    s0 = s1;
-    f0 = f1;
+    m = {s1, f1, rail_s1};
     if (std::abs(step) < 1e-12) break;
   }
 }

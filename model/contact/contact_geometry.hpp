@@ -216,8 +216,12 @@ class WheelRailGeometry {
   // wheel's axle coordinate rises along the arc); coarse_separation is +inf outside.
   std::array<std::size_t, 2> coarse_range(const PoseCache& c) const;
   double separation_at(const PoseCache& c, double s, Hints& hints) const;
-  void bracket_minimum(const PoseCache& c, double& s0, double& f0, double& h, Hints& hints) const;
-  void polish_minimum(const PoseCache& c, double& s0, double& f0, double h, Hints& hints) const;
+  // A minimum being refined: its wheel arc length, Δz there and the rail arc length under it.
+  struct Minimum {
+    double wheel_s, separation, rail_s;
+  };
+  void bracket_minimum(const PoseCache& c, Minimum& m, double& h, Hints& hints) const;
+  void polish_minimum(const PoseCache& c, Minimum& m, double h, Hints& hints) const;
 
   Profile wheel_, rail_;
   Mounting mounting_;
