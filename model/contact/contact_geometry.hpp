@@ -32,7 +32,8 @@
 // and cached spline segments, so the result does not depend on the coarse arithmetic beyond round-off.
 // It visits only the samples that can lie over the rail in the pose (bisection on the axle
 // coordinate where that rises along the arc); the refinement evaluates points and tangents only
-// (Profile::tangent_at), describe() the curvatures too.
+// (Profile::tangent_at), describe() the curvatures too, at the rail point the refinement's last
+// evaluation of the minimum solved for (not solved again).
 // Nothing allocates; the cost of one wheel's contact is measured by suites/bench/contact_wheel.cpp.
 #include <array>
 #include <cstddef>
