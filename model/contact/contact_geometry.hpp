@@ -32,7 +32,8 @@
 // and cached spline segments, so the result does not depend on the coarse arithmetic beyond round-off.
 // It visits only the samples that can lie over the rail in the pose (bisection on the axle
 // coordinate where that rises along the arc); the refinement evaluates points and tangents only
-// (Profile::tangent_at), describe() the curvatures too.
+// (Profile::tangent_at), describe() the curvatures too, at the rail point the refinement's last
+// evaluation of the minimum solved for (not solved again).
 // Nothing allocates; the cost of one wheel's contact is measured by suites/bench/contact_wheel.cpp.
 #include <array>
 #include <cstddef>
@@ -75,6 +76,18 @@ struct ContactPoint {
   // interpenetration region (the highest point of Δz between them also penetrates), the part of the
   // penetration both share (see contact_geometry.cpp, "Merged minima"); 0 for a separate patch.
   double shared_penetration = 0.0;
+};
+
+// One strip of an interpenetration region (WheelRailGeometry::sample_region): what a non-Hertzian
+// normal contact needs of its point, the angles as their cosines and sines taken from the profiles'
+// unit tangents (cos δ_rail = t_y, sin δ_rail = −t_z of the rail; cos of the wheel's slope = t_y of
+// the wheel), so a strip costs no inverse trigonometry.
+struct RegionStrip {
+  double wheel_s = 0.0;                      // [m] arc length of the strip centre
+  double separation = 0.0;                   // Δz [m], as ContactPoint::separation
+  double cos_angle_rail = 1.0;               // cos of ContactPoint::contact_angle_rail
+  double cos_angle = 1.0, sin_angle = 0.0;   // of ContactPoint::contact_angle (track frame)
+  double rolling_curvature = 0.0;            // ContactPoint::wheel_curvature_rolling [1/m]
 };
 
 // The contact of the deepest minimum (the base), and every refined local minimum within 1 mm of
@@ -133,10 +146,10 @@ class WheelRailGeometry {
   // walking out from s0 over the coarse pass's samples (each bracket confirmed on the splines) and
   // solved for Δz = 0 on the splines to ~1e-11 m, so they (and the strips, which divide [lo, hi]
   // evenly) move continuously with the pose and do not depend on where the samples fell. Fills
-  // every element of `strips` (centres lo + (i + ½)·h, each with its full geometry); `region` gets
+  // every element of `strips` (centres lo + (i + ½)·h, each with its RegionStrip); `region` gets
   // lo, hi [m]. The walk stays within `bounds` (e.g. the cols that separate this region from its
   // neighbours). Returns false when Δz(s0) ≥ 0. No allocation.
-  bool sample_region(const LocalPose& pose, double s0, std::span<ContactPoint> strips,
+  bool sample_region(const LocalPose& pose, double s0, std::span<RegionStrip> strips,
                      std::array<double, 2>& region,
                      std::array<double, 2> bounds = {0.0, 1e300}) const;
   // The highest point of the wheel–rail distance between two minima at arc lengths s_a < s_b (golden
@@ -204,8 +217,12 @@ class WheelRailGeometry {
   // wheel's axle coordinate rises along the arc); coarse_separation is +inf outside.
   std::array<std::size_t, 2> coarse_range(const PoseCache& c) const;
   double separation_at(const PoseCache& c, double s, Hints& hints) const;
-  void bracket_minimum(const PoseCache& c, double& s0, double& f0, double& h, Hints& hints) const;
-  void polish_minimum(const PoseCache& c, double& s0, double& f0, double h, Hints& hints) const;
+  // A minimum being refined: its wheel arc length, Δz there and the rail arc length under it.
+  struct Minimum {
+    double wheel_s, separation, rail_s;
+  };
+  void bracket_minimum(const PoseCache& c, Minimum& m, double& h, Hints& hints) const;
+  void polish_minimum(const PoseCache& c, Minimum& m, double h, Hints& hints) const;
 
   Profile wheel_, rail_;
   Mounting mounting_;
