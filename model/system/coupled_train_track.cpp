@@ -36,15 +36,17 @@ CoupledTrainTrack::CoupledTrainTrack(Train& train, ProfileWheelsetContact& conta
   for (int w = 0; w < n; ++w)
     for (int s = 0; s < 2; ++s) points[point_of(w, s)] = {rail_of(s), xi_[w]};
   track_.set_load_points(points);
+  motions_.assign(points.size(), kinematics::Motion{});
   nt_ = track_.dofs();  // the equivalent track's size follows its load points
 }
 
 void CoupledTrainTrack::rails_from_track(const Eigen::Ref<const Vec>& xt,
                                          const Eigen::Ref<const Vec>& vt) {
+  // All wheels in one pass of the track (its points are the wheels, numbered point_of).
+  track_.rail_motions(xt, vt, motions_.data());
   const int n = wheelsets();
   for (int w = 0; w < n; ++w)
-    for (int s = 0; s < 2; ++s)
-      rails_[car_of(w)][in_car(w)][s] = track_.rail_motion(point_of(w, s), xt, vt);
+    for (int s = 0; s < 2; ++s) rails_[car_of(w)][in_car(w)][s] = motions_[point_of(w, s)];
 }
 
 void CoupledTrainTrack::push_loads() {

@@ -127,6 +127,7 @@ class CoupledTrainTrack {
   Eigen::Index nc_ = 0, nt_ = 0;
   std::vector<double> xi_;
   std::vector<vehicle::CarRails> rails_;  // [car][wheelset in the car][side]
+  std::vector<kinematics::Motion> motions_;  // the track's reads, by load point
 };
 
 }  // namespace ttdyn::system

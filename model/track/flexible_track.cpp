@@ -97,12 +97,28 @@ FlexibleTrack::FlexibleTrack(const TrackParameters& p, const TrackDiscretization
 }
 
 void FlexibleTrack::set_load_points(const std::vector<LoadPoint>& points) {
+  const double L = window_.length();
+  for (const LoadPoint& p : points)
+    if (!(p.xi >= 0.0 && p.xi <= L))
+      throw std::invalid_argument("track load point: xi must lie in the window [0, l_r]");
   points_ = points;
   loads_.assign(points.size(), PointLoad{});
-  shape_lat_.resize(my_, points.size());
-  shape_ver_.resize(mz_, points.size());
-  shape_tor_.resize(mt_, points.size());
-  for (std::size_t j = 0; j < points.size(); ++j) move_load_point(static_cast<int>(j), points[j].xi);
+  // Room for one station per point, so that move_load_point can always give a point its own.
+  const int n = static_cast<int>(points.size());
+  basis_.reset(mmax_, n);
+  station_of_.assign(points.size(), -1);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < j && station_of_[j] < 0; ++i)
+      if (points[i].xi == points[j].xi) station_of_[j] = station_of_[i];
+    if (station_of_[j] < 0) {
+      station_of_[j] = basis_.stations();
+      basis_.set_station(station_of_[j], points[j].xi, L);
+    }
+  }
+  read_panel_.assign(std::size_t(mmax_) * StationSineBasis::kReadColumns, 0.0);
+  read_out_.assign(std::size_t(n) * StationSineBasis::kReadColumns, 0.0);
+  load_in_.assign(std::size_t(n) * StationSineBasis::kLoadColumns, 0.0);
+  load_out_.assign(std::size_t(mmax_) * StationSineBasis::kLoadColumns, 0.0);
 }
 
 void FlexibleTrack::move_load_point(int j, double xi) {
@@ -110,30 +126,117 @@ void FlexibleTrack::move_load_point(int j, double xi) {
   if (!(xi >= 0.0 && xi <= L))
     throw std::invalid_argument("track load point: xi must lie in the window [0, l_r]");
   points_[j].xi = xi;
-  for (int k = 1; k <= my_; ++k) shape_lat_(k - 1, j) = lat_.shape_amplitude() * std::sin(k * M_PI * xi / L);
-  for (int k = 1; k <= mz_; ++k) shape_ver_(k - 1, j) = ver_.shape_amplitude() * std::sin(k * M_PI * xi / L);
-  for (int k = 1; k <= mt_; ++k) shape_tor_(k - 1, j) = tor_.shape_amplitude() * std::sin(k * M_PI * xi / L);
+  // Every active station keeps at least one point, so a fresh one is within the capacity.
+  int s = station_of_[j];
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    if (static_cast<int>(i) != j && station_of_[i] == s) {
+      s = basis_.stations();
+      station_of_[j] = s;
+      break;
+    }
+  basis_.set_station(s, xi, L);
+}
+
+namespace {
+// Column of the reads' panel: family (0 lateral y, 1 vertical z, 2 torsion φ), rail, x or v.
+constexpr int read_column(int family, int rail, int rate) { return 4 * family + 2 * rail + rate; }
+// Column of the loads' panel: family as above, rail.
+constexpr int load_column(int family, int rail) { return 2 * family + rail; }
+}  // namespace
+
+void FlexibleTrack::gather_read_panel(const ConstVecRef& x, const ConstVecRef& v) {
+  double* panel = read_panel_.data();
+  for (Rail r : {Rail::left, Rail::right}) {
+    const int h = idx(r);
+    const Eigen::Index base[3] = {lateral_q(r), vertical_q(r), torsion_q(r)};
+    const int count[3] = {my_, mz_, mt_};
+    for (int f = 0; f < 3; ++f)
+      for (int k = 0; k < mmax_; ++k) {
+        double* row = panel + std::size_t(k) * StationSineBasis::kReadColumns;
+        row[read_column(f, h, 0)] = k < count[f] ? x[base[f] + k] : 0.0;
+        row[read_column(f, h, 1)] = k < count[f] ? v[base[f] + k] : 0.0;
+      }
+  }
 }
 
 kinematics::Motion FlexibleTrack::rail_motion(int j, const ConstVecRef& x,
                                               const ConstVecRef& v) const {
+  // The sums of StationSineBasis::read, over k ascending from 0 (the zero rows beyond a family's
+  // modes add nothing), then the family's amplitude.
   const Rail r = points_[j].rail;
+  const double* b = basis_.station(station_of_[j]);
+  auto sum = [&](const ConstVecRef& q, Eigen::Index base, int modes) {
+    double acc = 0.0;
+    for (int k = 0; k < modes; ++k) acc += b[k] * q[base + k];
+    return acc;
+  };
   kinematics::Motion m;
-  m.pose.y = shape_lat_.col(j).dot(x.segment(lateral_q(r), my_));
-  m.rate.y = shape_lat_.col(j).dot(v.segment(lateral_q(r), my_));
-  m.pose.z = shape_ver_.col(j).dot(x.segment(vertical_q(r), mz_));
-  m.rate.z = shape_ver_.col(j).dot(v.segment(vertical_q(r), mz_));
-  m.pose.roll = shape_tor_.col(j).dot(x.segment(torsion_q(r), mt_));
-  m.rate.roll = shape_tor_.col(j).dot(v.segment(torsion_q(r), mt_));
+  m.pose.y = lat_.shape_amplitude() * sum(x, lateral_q(r), my_);
+  m.rate.y = lat_.shape_amplitude() * sum(v, lateral_q(r), my_);
+  m.pose.z = ver_.shape_amplitude() * sum(x, vertical_q(r), mz_);
+  m.rate.z = ver_.shape_amplitude() * sum(v, vertical_q(r), mz_);
+  m.pose.roll = tor_.shape_amplitude() * sum(x, torsion_q(r), mt_);
+  m.rate.roll = tor_.shape_amplitude() * sum(v, torsion_q(r), mt_);
   return m;
+}
+
+void FlexibleTrack::rail_motions(const ConstVecRef& x, const ConstVecRef& v,
+                                 kinematics::Motion* out) {
+  gather_read_panel(x, v);
+  basis_.read(read_panel_.data(), read_out_.data());
+  const double amp[3] = {lat_.shape_amplitude(), ver_.shape_amplitude(), tor_.shape_amplitude()};
+  for (std::size_t j = 0; j < points_.size(); ++j) {
+    const int h = idx(points_[j].rail);
+    const double* o = read_out_.data() + std::size_t(station_of_[j]) * StationSineBasis::kReadColumns;
+    kinematics::Motion& m = out[j];
+    m = kinematics::Motion{};
+    m.pose.y = amp[0] * o[read_column(0, h, 0)];
+    m.rate.y = amp[0] * o[read_column(0, h, 1)];
+    m.pose.z = amp[1] * o[read_column(1, h, 0)];
+    m.rate.z = amp[1] * o[read_column(1, h, 1)];
+    m.pose.roll = amp[2] * o[read_column(2, h, 0)];
+    m.rate.roll = amp[2] * o[read_column(2, h, 1)];
+  }
+}
+
+void FlexibleTrack::add_point_loads(VecRef f) {
+  // Point loads on the rail modes (Eqs. (10)–(12), right-hand sides; docs/model.md §14: the
+  // vertical equation takes the vertical force): amp·load per point, summed per station and rail.
+  constexpr int kL = StationSineBasis::kLoadColumns;
+  std::fill(load_in_.begin(), load_in_.end(), 0.0);
+  const double amp[3] = {lat_.shape_amplitude(), ver_.shape_amplitude(), tor_.shape_amplitude()};
+  for (std::size_t j = 0; j < points_.size(); ++j) {
+    const int h = idx(points_[j].rail);
+    double* p = load_in_.data() + std::size_t(station_of_[j]) * kL;
+    p[load_column(0, h)] += amp[0] * loads_[j].Fy;
+    p[load_column(1, h)] += amp[1] * loads_[j].Fz;
+    p[load_column(2, h)] += amp[2] * loads_[j].Mx;
+  }
+  basis_.scatter(load_in_.data(), load_out_.data());
+  for (Rail r : {Rail::left, Rail::right}) {
+    const int h = idx(r);
+    const Eigen::Index base[3] = {lateral_q(r), vertical_q(r), torsion_q(r)};
+    const int count[3] = {my_, mz_, mt_};
+    for (int fam = 0; fam < 3; ++fam)
+      for (int k = 0; k < count[fam]; ++k)
+        f[base[fam] + k] += load_out_[std::size_t(k) * kL + load_column(fam, h)];
+  }
+}
+
+Vec FlexibleTrack::point_shape(int family, int j) const {
+  const double L = window_.length();
+  const double amp[3] = {lat_.shape_amplitude(), ver_.shape_amplitude(), tor_.shape_amplitude()};
+  const int count[3] = {my_, mz_, mt_};
+  Vec s(count[family]);
+  for (int k = 1; k <= count[family]; ++k) s[k - 1] = amp[family] * std::sin(k * M_PI * points_[j].xi / L);
+  return s;
 }
 
 Eigen::Matrix3d FlexibleTrack::point_inverse_mass(int j, int l) const {
   Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
   if (points_[j].rail != points_[l].rail) return m;
-  m(0, 0) = shape_lat_.col(j).dot(shape_lat_.col(l));
-  m(1, 1) = shape_ver_.col(j).dot(shape_ver_.col(l));
-  m(2, 2) = shape_tor_.col(j).dot(shape_tor_.col(l));
+  // Rows (y, z, φ) as the PointLoad's (F_y, F_z, M_x) in the interface; families 0, 1, 2.
+  for (int f = 0; f < 3; ++f) m(f, f) = point_shape(f, j).dot(point_shape(f, l));
   return m;
 }
 
@@ -325,17 +428,7 @@ void FlexibleTrack::generalized_forces(double t, const ConstVecRef& x, const Con
     f.segment(sleeper_base_, dofs_ - sleeper_base_).setZero();
   }
 
-  if (with_loads) {
-    // Point loads on the rail modes (Eqs. (10)–(12), right-hand sides; docs/model.md §14: the vertical
-    // equation takes the vertical force).
-    for (std::size_t j = 0; j < points_.size(); ++j) {
-      const Rail r = points_[j].rail;
-      const PointLoad& L = loads_[j];
-      if (L.Fz != 0.0) f.segment(vertical_q(r), mz_) += L.Fz * shape_ver_.col(j);
-      if (L.Fy != 0.0) f.segment(lateral_q(r), my_) += L.Fy * shape_lat_.col(j);
-      if (L.Mx != 0.0) f.segment(torsion_q(r), mt_) += L.Mx * shape_tor_.col(j);
-    }
-  }
+  if (with_loads) add_point_loads(f);
 }
 
 void FlexibleTrack::accelerations(double t, const ConstVecRef& x, const ConstVecRef& v, VecRef a) {

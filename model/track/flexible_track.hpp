@@ -30,6 +30,7 @@
 #include "model/track/rail_modal.hpp"
 #include "model/track/sine_transform.hpp"
 #include "model/track/sleeper_modal.hpp"
+#include "model/track/station_sine_basis.hpp"
 #include "model/track/track_model.hpp"
 #include "model/track/track_parameters.hpp"
 
@@ -55,10 +56,13 @@ class FlexibleTrack final : public TrackModel {
   void set_load_points(const std::vector<LoadPoint>& points) override;
   int load_point_count() const override { return static_cast<int>(points_.size()); }
   void set_load(int j, const PointLoad& load) override { loads_[j] = load; }
-  // Moves load point j to window position xi (O(modes), no allocation): a load travelling over
-  // a ground-fixed rail.
+  // Moves load point j to window position xi (O(modes) std::sin, no allocation): a load
+  // travelling over a ground-fixed rail. A point that shared its station (below) gets its own.
   void move_load_point(int j, double xi);
+  // One point: the sums of rail_motions, in the same order (the same bits).
   kinematics::Motion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const override;
+  // Every point in one pass over the modes (station_sine_basis.hpp).
+  void rail_motions(const ConstVecRef& x, const ConstVecRef& v, kinematics::Motion* out) override;
   // Rail motion at any window position (O(modes) with std::sin; for tests and outputs).
   kinematics::Motion rail_motion_at(Rail rail, double xi, const ConstVecRef& x,
                             const ConstVecRef& v) const;
@@ -154,16 +158,27 @@ class FlexibleTrack final : public TrackModel {
   double k_shear_ = 0.0, c_shear_ = 0.0;
   Vec mass_, inv_mass_;
 
-  // Load points: mass-normalized shapes at each point, one column per point.
+  // Load points and their stations: the distinct window positions, where the sine basis is kept
+  // once for the three families and both rails (the mass-normalized shape of family f at point j
+  // is amp_f·basis at station_of_[j]).
   std::vector<LoadPoint> points_;
   std::vector<PointLoad> loads_;
-  Eigen::MatrixXd shape_lat_, shape_ver_, shape_tor_;
+  std::vector<int> station_of_;
+  StationSineBasis basis_;
+  // Mode k's row of the reads: [family y, z, φ][rail][x, v] (zero beyond a family's modes).
+  void gather_read_panel(const ConstVecRef& x, const ConstVecRef& v);
+  // Family f's mass-normalized shape at point j, std::sin per mode (setup and tests only).
+  Vec point_shape(int family, int j) const;
+  // The modal loads of all point loads, added to f (the right-hand sides of Eqs. (10)–(12)).
+  void add_point_loads(VecRef f);
 
   // Scratch (preallocated).
   std::vector<double> vz_[2], vy_[2], vt_[2];
   std::vector<double> rz_[2], ry_[2], rt_[2];
   // Modal sine / cosine coefficients of vz_, vy_, vt_ ([family][rail], family 0 z, 1 y, 2 φ).
   std::vector<double> coef_s_[3][2], coef_c_[3][2], modal_f_[2];
+  // The point reads' and loads' panels (StationSineBasis layouts).
+  std::vector<double> read_panel_, read_out_, load_in_, load_out_;
 
   // Static-solve preconditioner: rail 2×2 blocks and one dense factor for every sleeper slot.
   Vec pre_lat_a_, pre_ver_a_, pre_tor_;

@@ -54,6 +54,11 @@ class TrackModel {
   // Rail motion at load point j (its torsion centre, at the fixed window point): pose and rate
   // y, z, roll (kinematics/motion.hpp; x and yaw 0).
   virtual kinematics::Motion rail_motion(int j, const ConstVecRef& x, const ConstVecRef& v) const = 0;
+  // Per step (no allocation): out[j] = rail_motion(j, x, v) for every load point, bit for bit;
+  // a track may read all its points in one pass (out holds load_point_count() entries).
+  virtual void rail_motions(const ConstVecRef& x, const ConstVecRef& v, kinematics::Motion* out) {
+    for (int j = 0; j < load_point_count(); ++j) out[j] = rail_motion(j, x, v);
+  }
 
   // The System concept of the Zhai integrator: a = M⁻¹(loads − K·x − C·v) at time t. No
   // allocation.
