@@ -74,6 +74,8 @@ ChannelTolerance default_channel_tolerance(const system::ChannelTable& series, s
   return t;
 }
 
+double default_level_abs_db() { return 10.0 * std::log10(1.0 + default_metric_rel); }
+
 double round_off_floor(const std::string& unit) {
   if (unit == "m" || unit == "rad") return 1e-9;
   if (unit == "m/s" || unit == "rad/s") return 1e-7;
@@ -88,6 +90,9 @@ MetricTolerance default_metric_tolerance(const std::string& name, const std::str
   if (name.size() >= suffix.size() &&
       name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
     return MetricTolerance{name, std::max(default_residual_abs, 10.0 * std::abs(golden_value)), 0.0};
+  // A level in dB has no scale of its own (0 dB is only the reference power): the relative
+  // tolerance applies to the power it stands for, i.e. abs 10·log10(1 + rel) dB, rel 0.
+  if (unit == "dB") return MetricTolerance{name, default_level_abs_db(), 0.0};
   const double floor = unit == "-" ? default_index_abs : round_off_floor(unit);
   return MetricTolerance{name, std::max(default_metric_abs, floor), default_metric_rel};
 }

@@ -32,7 +32,11 @@
 //     1e-9 is 1e-9 of the 0.8 limit of Q/P and ΔP/P̄, far below any physical change — except a solver's
 //     leftover residual (a metric named "…residual"): abs max(1e-6, 10 × |golden|), rel 0. It is a
 //     convergence diagnostic whose bound the analytic tests assert (≤ 1e-6 of a weight), not a
-//     result, and it moves with round-off by O(1) of itself.
+//     result, and it moves with round-off by O(1) of itself. A level in dB (a PSD band level or
+//     peak): abs 10·log10(1 + 1e-6) = 4.3e-6 dB, rel 0 — the 1e-6 relative tolerance applied to the
+//     power the level stands for; a relative tolerance on the dB number itself would tighten
+//     without bound as a level nears the arbitrary 0 dB reference (a band at 0.11 dB was held to
+//     1.1e-7 dB, the size of a summation-order change of 3e-8 in its power).
 #include <string>
 #include <vector>
 
@@ -51,6 +55,8 @@ inline constexpr double default_metric_rel = 1e-6;
 inline constexpr double default_residual_abs = 1e-6;
 inline constexpr double default_index_abs = 1e-9;  // a dimensionless metric's round-off floor
 
+// The default tolerance of a metric in dB (see above).
+double default_level_abs_db();
 // The round-off floor of a channel unit (0 for units without one): see the defaults above.
 double round_off_floor(const std::string& unit);
 // Default tolerance of channel `index` of `series` (index 0: the abscissa), from its values.

@@ -173,6 +173,10 @@ TEST(Manifest, RoundOffChannelsAndSolverResidualsGetAbsoluteDefaults) {
   EXPECT_EQ(default_metric_tolerance("static.car_relative_residual", "1", 4.6e-8).rel, 0.0);
   EXPECT_DOUBLE_EQ(default_metric_tolerance("static.track_relative_residual", "1", 3e-6).abs, 3e-5);
   EXPECT_EQ(round_off_floor("-"), 0.0);  // no floor for dimensionless channels
+  // A dB level: a power change of 1e-6 relative (10·log10(1 + 1e-6) = 4.343e-6 dB) whatever the
+  // level, so 0.11 dB and -80 dB are held alike.
+  EXPECT_NEAR(default_metric_tolerance("psd_100-2000Hz_peak", "dB", 0.11).abs, 4.3429e-6, 1e-10);
+  EXPECT_EQ(default_metric_tolerance("psd_100-2000Hz_peak", "dB", -80.0).rel, 0.0);
 }
 
 void expect_input_error(const std::string& text, const std::string& what) {
