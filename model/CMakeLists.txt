@@ -10,8 +10,9 @@ target_link_libraries(ttdyn_model PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE
 target_compile_features(ttdyn_model PUBLIC cxx_std_20)
 set_target_properties(ttdyn_model PROPERTIES EXPORT_NAME model)
 add_library(ttdyn::model ALIAS ttdyn_model)
-# The train's car and connection loops carry OpenMP annotations (model/system/train.cpp); the
-# thread count is set by model/system/threads.hpp (default 1). libgomp comes with Debian's gcc.
+# The train's car and connection loops and the track's wheel-point kernels carry OpenMP annotations;
+# their thread count is set by model/parallel/thread_count.hpp (default 1). libgomp comes with
+# Debian's gcc.
 # Eigen is kept serial (EIGEN_DONT_PARALLELIZE, for every user of the headers): with OpenMP on, its
 # large products would otherwise take OpenMP's default of one thread per core, outside that count.
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "model/system/threads.hpp"
+#include "model/parallel/thread_count.hpp"
 
 namespace ttdyn::system {
 
@@ -55,7 +55,7 @@ void Train::update_connections(double t, Eigen::Ref<const Vec> x, Eigen::Ref<con
   // Parallel over connections (OpenMP, schedule(static)): no shared writes, so the result does
   // not depend on the thread count (issue 5).
   // The car bodies' frames and chord references first (each car writes only its own cache).
-  const int nc = connections(), threads = thread_count();
+  const int nc = connections(), threads = parallel::thread_count();
   if (nc > 0) {
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && nc > 1)
     for (int k = 0; k < cars(); ++k) cars_[k]->update_frames(t);
@@ -98,7 +98,7 @@ void Train::accelerations(double t, Eigen::Ref<const Vec> x, Eigen::Ref<const Ve
   // its own state segment, its own body loads and its own contact slots (wheelsets 4k..4k+3 of
   // a shared ProfileWheelsetContact) and reads only its own rails, so any thread count gives the
   // same bits.
-  const int n = cars(), threads = thread_count();
+  const int n = cars(), threads = parallel::thread_count();
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n > 1)
   for (int k = 0; k < n; ++k) {
     const Eigen::Index o = offset_[k], n = cars_[k]->size();

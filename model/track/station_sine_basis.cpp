@@ -8,6 +8,8 @@
 #include <omp.h>
 #endif
 
+#include "model/parallel/thread_count.hpp"
+
 namespace ttdyn::track {
 namespace {
 
@@ -125,7 +127,8 @@ void StationSineBasis::set_station(int s, double xi, double length) {
 }
 
 void StationSineBasis::read(const double* panel, double* out) const {
-#pragma omp parallel if (active_ >= kMinStationsForThreads)
+  const int threads = parallel::thread_count();
+#pragma omp parallel num_threads(threads) if (threads > 1 && active_ >= kMinStationsForThreads)
   {
     const Part p = part(active_, 2, this_thread(), team_size());
     read_range(*this, p.begin, p.end, panel, out);
@@ -133,7 +136,8 @@ void StationSineBasis::read(const double* panel, double* out) const {
 }
 
 void StationSineBasis::scatter(const double* loads, double* out) const {
-#pragma omp parallel if (active_ >= kMinStationsForThreads)
+  const int threads = parallel::thread_count();
+#pragma omp parallel num_threads(threads) if (threads > 1 && active_ >= kMinStationsForThreads)
   {
     const Part p = part(m_, 4, this_thread(), team_size());
     scatter_range(*this, p.begin, p.end, loads, out);

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "model/system/threads.hpp"
+#include "model/parallel/thread_count.hpp"
 #include "model/track/station_sine_basis.hpp"
 
 namespace {
@@ -20,7 +20,7 @@ double station_xi(int s) { return 60.0 + 2.5 * s; }
 
 void BM_StationKernels(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0)), stations = static_cast<int>(state.range(1));
-  ttdyn::system::set_thread_count(static_cast<int>(state.range(2)));
+  ttdyn::parallel::set_thread_count(static_cast<int>(state.range(2)));
   StationSineBasis basis;
   basis.reset(m, stations);
   for (int s = 0; s < stations; ++s) basis.set_station(s, station_xi(s), kWindow);
@@ -35,7 +35,7 @@ void BM_StationKernels(benchmark::State& state) {
     benchmark::DoNotOptimize(modal.data());
   }
   state.counters["points"] = 2.0 * stations;
-  ttdyn::system::set_thread_count(1);
+  ttdyn::parallel::set_thread_count(1);
 }
 
 // Per point: six dot products with its three shape columns, three scaled additions.

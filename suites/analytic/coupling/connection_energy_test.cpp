@@ -17,7 +17,7 @@
 
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/train.hpp"
-#include "model/system/threads.hpp"
+#include "model/parallel/thread_count.hpp"
 #include "model/system/train_static.hpp"
 #include "model/vehicle/car.hpp"
 #include "suites/unit/coupling/connection_energy_reference.hpp"
@@ -132,7 +132,7 @@ double relative_residual(const Ledger& l) {
 TEST(ConnectionEnergy, WorkOnTheCarsBalancesDissipationAndStoredEnergyOnTangentTrack) {
   // One thread: the result does not depend on it (Train's evaluation order), and a 3-car
   // train's parallel loops only spin-wait on a loaded machine.
-  system::set_thread_count(1);
+  parallel::set_thread_count(1);
   std::vector<coupling::ConnectionEnergyLedger> model;
   const RunResult fine = run(kFineDt, kSeconds, &model);
   const RunResult coarse = run(2.0 * kFineDt, kSeconds, nullptr);

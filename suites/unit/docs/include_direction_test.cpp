@@ -26,15 +26,16 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"metrics", {}},
     {"integrator", {}},
     {"excitation", {}},
+    {"parallel", {}},  // the thread count of the parallel loops (default 1)
     // The wheelset's and the rail's motion; its sets' tables.
     {"contact", {"kinematics", "parameters"}},
     // The rail's motion; the modal step's stability limit; its sets' tables.
-    {"track", {"kinematics", "integrator", "parameters"}},
+    {"track", {"kinematics", "integrator", "parameters", "parallel"}},
     // The wheelsets' and the rails' motion; frames of the line; the quarter car's input.
     {"vehicle", {"kinematics", "line", "integrator", "excitation", "parameters"}},
     {"coupling", {"line", "vehicle", "parameters"}},  // connections join cars on the line
     {"system", {"kinematics", "line", "metrics", "integrator", "excitation", "contact", "track",
-                "vehicle", "coupling", "parameters"}},  // the assembly of them all
+                "vehicle", "coupling", "parameters", "parallel"}},  // the assembly of them all
 };
 
 struct Include {

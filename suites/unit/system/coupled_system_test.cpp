@@ -12,7 +12,7 @@
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/coupled_train_track.hpp"
 #include "model/system/runaway_guard.hpp"
-#include "model/system/threads.hpp"
+#include "model/parallel/thread_count.hpp"
 #include "model/vehicle/static_equilibrium.hpp"
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
@@ -60,14 +60,14 @@ TEST(CoupledSystem, NoAllocationPerStepOnEveryTrack) {
 // A 3-car train (issue 5) on the flexible track with 2 car-loop threads (the parallel path): no
 // step allocates (OpenMP's thread pool is started by the static solve, before the count).
 TEST(CoupledSystem, NoAllocationPerStepForTheTrain) {
-  system::set_thread_count(2);
+  parallel::set_thread_count(2);
   auto c = harness::load_case(std::string(TTDYN_SOURCE_DIR) + "/suites/cases/TTM-V1v-quick.toml");
   c.tree.set("formation.cars", "3");
   auto s = harness::build_vehicle_model(c);
   long allocs = -1;
   run(*s, 300, &allocs);
   EXPECT_EQ(allocs, 0);
-  system::set_thread_count(1);
+  parallel::set_thread_count(1);
 }
 
 TEST(CoupledSystem, TwoRunsAreBitIdentical) {

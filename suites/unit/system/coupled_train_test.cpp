@@ -16,7 +16,7 @@
 
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/coupled_train_track.hpp"
-#include "model/system/threads.hpp"
+#include "model/parallel/thread_count.hpp"
 #include "tools/harness/case/case_file.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/run/vehicle_case.hpp"
@@ -161,7 +161,7 @@ TEST(CoupledTrain, ThreadCountDoesNotChangeABit) {
   // Rigid track (the parallel loop is the cars' and connections'; the track is serial), 3 cars,
   // the defect under car 1 at once, the real connections, 2000 steps of 5e-5 s (0.1 s).
   auto once = [](int threads) {
-    system::set_thread_count(threads);
+    parallel::set_thread_count(threads);
     auto c = ttm_case();
     c.tree.set("track.model", "rigid");
     c.tree.set("run.dt", "5.0e-5");
@@ -172,7 +172,7 @@ TEST(CoupledTrain, ThreadCountDoesNotChangeABit) {
     return run(*s, st, 2000);
   };
   const Eigen::VectorXd x1 = once(1), x2 = once(2);
-  system::set_thread_count(1);
+  parallel::set_thread_count(1);
   ASSERT_EQ(x1.size(), x2.size());
   long differing = 0;
   for (Eigen::Index i = 0; i < x1.size(); ++i) differing += x1[i] != x2[i];

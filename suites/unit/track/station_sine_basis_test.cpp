@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "model/system/threads.hpp"
+#include "model/parallel/thread_count.hpp"
 #include "model/track/flexible_track.hpp"
 #include "model/track/station_sine_basis.hpp"
 #include "suites/support/rel_near.hpp"
@@ -100,13 +100,13 @@ TEST(StationSineBasis, OneAndTwoThreadsGiveTheSameBits) {
   for (double& p : panel) p = uniform_pm1(g);
   for (double& p : loads) p = uniform_pm1(g);
   std::vector<double> r1(n * kR), r2(n * kR), s1(m * kL), s2(m * kL);
-  ttdyn::system::set_thread_count(1);
+  ttdyn::parallel::set_thread_count(1);
   basis.read(panel.data(), r1.data());
   basis.scatter(loads.data(), s1.data());
-  ttdyn::system::set_thread_count(2);
+  ttdyn::parallel::set_thread_count(2);
   basis.read(panel.data(), r2.data());
   basis.scatter(loads.data(), s2.data());
-  ttdyn::system::set_thread_count(1);
+  ttdyn::parallel::set_thread_count(1);
   EXPECT_EQ(r1, r2);
   EXPECT_EQ(s1, s2);
 }

@@ -16,7 +16,7 @@
 #include "model/integrator/zhai_explicit.hpp"
 #include "model/system/channel_recorder.hpp"
 #include "model/system/coupled_train_track.hpp"
-#include "model/system/threads.hpp"
+#include "model/parallel/thread_count.hpp"
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/run/case_kinds.hpp"
 #include "tools/harness/run/post_processing.hpp"
@@ -60,7 +60,7 @@ system::CoupledStepLimit check_step(VehicleSetup& s, const LoadedCase& c, const 
 
 VehicleStaticReport static_vehicle_case(const LoadedCase& c) {
   auto s = build_vehicle_model(c);
-  system::set_thread_count(s->config.threads);
+  parallel::set_thread_count(s->config.threads);
   const auto st = solve_static(*s, c);
   VehicleStaticReport r;
   r.moving_rails = s->config.track_option != track::TrackOption::rigid;
@@ -91,7 +91,7 @@ VehicleStaticReport static_vehicle_case(const LoadedCase& c) {
 
 void validate_vehicle_case(const LoadedCase& c) {
   auto s = build_vehicle_model(c);
-  system::set_thread_count(s->config.threads);
+  parallel::set_thread_count(s->config.threads);
   const auto st = solve_static(*s, c);
   check_step(*s, c, st.x);
 }
@@ -155,7 +155,7 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
   const auto t_setup = std::chrono::steady_clock::now();
   auto s = build_vehicle_model(c);
   const VehicleConfig& cfg = s->config;
-  system::set_thread_count(cfg.threads);
+  parallel::set_thread_count(cfg.threads);
   system::CoupledTrainTrack& sys = *s->system;
   const bool moving_rails = cfg.track_option != track::TrackOption::rigid;
   const auto st = solve_static(*s, c);

@@ -1,9 +1,9 @@
-#include "model/system/threads.hpp"
+#include "model/parallel/thread_count.hpp"
 
 #include <atomic>
 #include <stdexcept>
 
-namespace ttdyn::system {
+namespace ttdyn::parallel {
 
 namespace {
 // One thread unless asked: OpenMP's own default is one thread per core, which oversubscribes a
@@ -26,4 +26,4 @@ int thread_count() {
 #endif
 }
 
-}  // namespace ttdyn::system
+}  // namespace ttdyn::parallel
