@@ -148,8 +148,8 @@ void FlexibleTrack::gather_read_panel(const ConstVecRef& x, const ConstVecRef& v
   double* panel = read_panel_.data();
   for (Rail r : {Rail::left, Rail::right}) {
     const int h = idx(r);
-    const Eigen::Index base[3] = {lateral_q(r), vertical_q(r), torsion_q(r)};
-    const int count[3] = {my_, mz_, mt_};
+    const auto base = family_bases(r);
+    const auto count = family_modes();
     for (int f = 0; f < 3; ++f)
       for (int k = 0; k < mmax_; ++k) {
         double* row = panel + std::size_t(k) * StationSineBasis::kReadColumns;
@@ -184,7 +184,7 @@ void FlexibleTrack::rail_motions(const ConstVecRef& x, const ConstVecRef& v,
                                  kinematics::Motion* out) {
   gather_read_panel(x, v);
   basis_.read(read_panel_.data(), read_out_.data());
-  const double amp[3] = {lat_.shape_amplitude(), ver_.shape_amplitude(), tor_.shape_amplitude()};
+  const auto amp = family_amplitudes();
   for (std::size_t j = 0; j < points_.size(); ++j) {
     const int h = idx(points_[j].rail);
     const double* o = read_out_.data() + std::size_t(station_of_[j]) * StationSineBasis::kReadColumns;
@@ -204,7 +204,7 @@ void FlexibleTrack::add_point_loads(VecRef f) {
   // vertical equation takes the vertical force): amp·load per point, summed per station and rail.
   constexpr int kL = StationSineBasis::kLoadColumns;
   std::fill(load_in_.begin(), load_in_.end(), 0.0);
-  const double amp[3] = {lat_.shape_amplitude(), ver_.shape_amplitude(), tor_.shape_amplitude()};
+  const auto amp = family_amplitudes();
   for (std::size_t j = 0; j < points_.size(); ++j) {
     const int h = idx(points_[j].rail);
     double* p = load_in_.data() + std::size_t(station_of_[j]) * kL;
@@ -215,28 +215,27 @@ void FlexibleTrack::add_point_loads(VecRef f) {
   basis_.scatter(load_in_.data(), load_out_.data());
   for (Rail r : {Rail::left, Rail::right}) {
     const int h = idx(r);
-    const Eigen::Index base[3] = {lateral_q(r), vertical_q(r), torsion_q(r)};
-    const int count[3] = {my_, mz_, mt_};
+    const auto base = family_bases(r);
+    const auto count = family_modes();
     for (int fam = 0; fam < 3; ++fam)
       for (int k = 0; k < count[fam]; ++k)
         f[base[fam] + k] += load_out_[std::size_t(k) * kL + load_column(fam, h)];
   }
 }
 
-Vec FlexibleTrack::point_shape(int family, int j) const {
-  const double L = window_.length();
-  const double amp[3] = {lat_.shape_amplitude(), ver_.shape_amplitude(), tor_.shape_amplitude()};
-  const int count[3] = {my_, mz_, mt_};
-  Vec s(count[family]);
-  for (int k = 1; k <= count[family]; ++k) s[k - 1] = amp[family] * std::sin(k * M_PI * points_[j].xi / L);
-  return s;
-}
-
 Eigen::Matrix3d FlexibleTrack::point_inverse_mass(int j, int l) const {
   Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
   if (points_[j].rail != points_[l].rail) return m;
-  // Rows (y, z, φ) as the PointLoad's (F_y, F_z, M_x) in the interface; families 0, 1, 2.
-  for (int f = 0; f < 3; ++f) m(f, f) = point_shape(f, j).dot(point_shape(f, l));
+  // Rows (y, z, φ) as the PointLoad's (F_y, F_z, M_x) in the interface; families 0, 1, 2. The
+  // mass-normalized shapes amp_f·b_k(ξ) from the stations' sine basis (std::sin at set-up).
+  const auto amp = family_amplitudes();
+  const auto count = family_modes();
+  const double* bj = basis_.station(station_of_[j]);
+  const double* bl = basis_.station(station_of_[l]);
+  for (int f = 0; f < 3; ++f) {
+    const Eigen::Map<const Vec> sj(bj, count[f]), sl(bl, count[f]);
+    m(f, f) = (amp[f] * sj).dot(amp[f] * sl);
+  }
   return m;
 }
 

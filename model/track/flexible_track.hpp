@@ -23,6 +23,7 @@
 // block left Z_bL | block right Z_bR]. All displacements are measured from the static state of the
 // unloaded track.
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -167,8 +168,15 @@ class FlexibleTrack final : public TrackModel {
   StationSineBasis basis_;
   // Mode k's row of the reads: [family y, z, φ][rail][x, v] (zero beyond a family's modes).
   void gather_read_panel(const ConstVecRef& x, const ConstVecRef& v);
-  // Family f's mass-normalized shape at point j, std::sin per mode (setup and tests only).
-  Vec point_shape(int family, int j) const;
+  // The rail families in the wheel points' order (0 lateral y, 1 vertical z, 2 torsion φ): their
+  // shape amplitudes, mode counts and first coordinates on rail r.
+  std::array<double, 3> family_amplitudes() const {
+    return {lat_.shape_amplitude(), ver_.shape_amplitude(), tor_.shape_amplitude()};
+  }
+  std::array<int, 3> family_modes() const { return {my_, mz_, mt_}; }
+  std::array<Eigen::Index, 3> family_bases(Rail r) const {
+    return {lateral_q(r), vertical_q(r), torsion_q(r)};
+  }
   // The modal loads of all point loads, added to f (the right-hand sides of Eqs. (10)–(12)).
   void add_point_loads(VecRef f);
 
