@@ -32,6 +32,16 @@ struct ChannelTable {
     return false;
   }
   const Channel& operator[](const std::string& name) const { return channels[index(name)]; }
+  // The values of channel `name` on the rows whose abscissa is ≥ from (a record's evaluation part
+  // after its run-in; the abscissa rises, so these are the last rows).
+  std::vector<double> values_from(const std::string& name, double from) const {
+    const auto& t = channels.at(0).values;
+    const auto& x = (*this)[name].values;
+    std::vector<double> out;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= from) out.push_back(x[i]);
+    return out;
+  }
 };
 
 }  // namespace ttdyn::system

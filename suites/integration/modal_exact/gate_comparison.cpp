@@ -54,15 +54,10 @@ double peak(const system::ChannelTable& s, const std::string& ch, double low_pas
   return harness::report::peak_magnitude(s, {ch, {ch}, "", low_pass_hz});
 }
 
-std::vector<double> tail_of(const system::ChannelTable& s, const std::string& ch, double from,
-                            double* spacing) {
+// The record's sample spacing (uniform: the recorder's fixed rate).
+double spacing(const system::ChannelTable& s) {
   const auto& t = s.channels.at(0).values;
-  const auto& x = s[ch].values;
-  std::vector<double> out;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= from) out.push_back(x[k]);
-  *spacing = t[1] - t[0];
-  return out;
+  return t[1] - t[0];
 }
 
 // The power of the PSD in [f_lo, f_hi], each line weighted by the fraction of its cell
@@ -85,9 +80,8 @@ double band_power_by_cells(const metrics::Spectrum& psd, double f_lo, double f_h
 
 // One-third-octave band powers (centres 10^(n/10) Hz, 1 … 500 Hz) of the PSD over the tail.
 std::vector<double> band_powers(const system::ChannelTable& s, const std::string& ch) {
-  double h = 0.0;
-  const auto x = tail_of(s, ch, kSpectrumFrom, &h);
-  const auto psd = metrics::welch_psd(x, h, {x.size(), 0.0});
+  const auto x = s.values_from(ch, kSpectrumFrom);
+  const auto psd = metrics::welch_psd(x, spacing(s), {x.size(), 0.0});
   std::vector<double> p;
   for (int n = 0; n <= 27; ++n) {
     const double fc = std::pow(10.0, n / 10.0);
@@ -134,9 +128,10 @@ void compare_sperling(const RunOutput& ref, const RunOutput& now, Worst& w) {
     double index[2];
     int i = 0;
     for (const RunOutput* r : {&ref, &now}) {
-      double h = 0.0;
-      const auto x = tail_of(r->series, ch, kSperlingFrom, &h);
-      index[i++] = metrics::sperling_index(x, h, dir, {1.0, metrics::SperlingMethod::spectral}).W_max;
+      const auto x = r->series.values_from(ch, kSperlingFrom);
+      index[i++] =
+          metrics::sperling_index(x, spacing(r->series), dir, {1.0, metrics::SperlingMethod::spectral})
+              .W_max;
     }
     w.take(std::abs(index[1] - index[0]), ch);
   }

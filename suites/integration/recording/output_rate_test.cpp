@@ -108,10 +108,7 @@ void Runs::floor_sperling() const {
     int i = 0;
     for (const harness::RunOutput* r : {slow_, fast_}) {
       const auto& t = r->series.channels.at(0).values;
-      const auto& a = r->series[ch].values;
-      std::vector<double> tail;
-      for (std::size_t k = 0; k < t.size(); ++k)
-        if (t[k] >= 1.0) tail.push_back(a[k]);
+      const std::vector<double> tail = r->series.values_from(ch, 1.0);
       w[i++] = metrics::sperling_index(tail, t[1] - t[0], metrics::RideDirection::vertical,
                                        {1.0, metrics::SperlingMethod::spectral})
                    .W_max;

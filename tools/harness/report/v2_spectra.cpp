@@ -98,10 +98,7 @@ std::optional<FigureSeries> psd_line(const system::ChannelTable& s, const std::s
                                      const PsdRequest& r, double f_max, const std::string& title) {
   if (!s.has(channel) || s.channels.at(0).values.size() < 2) return std::nullopt;
   const auto& t = s.channels.at(0).values;
-  const auto& x = s[channel].values;
-  std::vector<double> tail;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= r.from) tail.push_back(x[i]);
+  const std::vector<double> tail = s.values_from(channel, r.from);
   const double dt = t[1] - t[0];
   const std::size_t L = metrics::segment_samples_for(r.segment_s, dt, tail.size());
   if (L < 8) return std::nullopt;

@@ -107,10 +107,7 @@ double sperling_of(const ParamTree& tree, const SperlingRequest& r, const system
                    const std::string& channel) {
   const auto& t = series.channels.at(0).values;
   if (t.size() < 2) throw InputError(fmt::format("{}: record too short", tree.where(r.key + ".channel")));
-  const auto& a = series[channel].values;
-  std::vector<double> tail;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= r.from) tail.push_back(a[i]);
+  const std::vector<double> tail = series.values_from(channel, r.from);
   const auto dir = r.direction == "vertical" ? metrics::RideDirection::vertical
                                              : metrics::RideDirection::lateral;
   try {
@@ -170,10 +167,7 @@ void add_psd(const ParamTree& tree, const PsdRequest& r, const system::ChannelTa
              system::ChannelTable& metrics) {
   const auto& t = series.channels.at(0).values;
   for (const auto& name : matching_channels(tree, r.key + ".channel", r.channel, series)) {
-    const auto& x = series[name].values;
-    std::vector<double> tail;
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] >= r.from) tail.push_back(x[i]);
+    const std::vector<double> tail = series.values_from(name, r.from);
     metrics::BandLevel b;
     try {
       if (t.size() < 2) throw std::invalid_argument("record too short");
