@@ -273,7 +273,7 @@ std::array<double, 2> WheelRailGeometry::col_between(const LocalPose& pose, doub
 }
 
 bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
-                                      std::span<ContactPoint> strips,
+                                      std::span<RegionStrip> strips,
                                       std::array<double, 2>& region,
                                       std::array<double, 2> bounds) const {
   const PoseCache c = make_cache(pose);
@@ -315,14 +315,19 @@ bool WheelRailGeometry::sample_region(const LocalPose& pose, double s0,
   const double h = (region[1] - region[0]) / static_cast<double>(strips.size());
   for (std::size_t i = 0; i < strips.size(); ++i) {
     const double s = region[0] + (static_cast<double>(i) + 0.5) * h;
-    const TracedPoint p = traced_point(c, s, hints, Detail::curvature);
-    if (std::isfinite(p.separation)) {
-      strips[i] = describe(c, s, p.separation, p.wheel, p.trace, p.rail);
-    } else {
-      strips[i] = ContactPoint{};
-      strips[i].wheel_s = s;
-      strips[i].separation = 0.0;
-    }
+    const TracedPoint p = traced_point(c, s, hints, Detail::tangent);
+    RegionStrip& strip = strips[i];
+    strip = RegionStrip{};
+    strip.wheel_s = s;
+    if (!std::isfinite(p.separation)) continue;  // off the rail: no overlap (Δz = 0 there)
+    // describe()'s angles from the unit tangents: δ_rail = −atan2(t_z, t_y) of the rail, and the
+    // track-frame δ = δ_rail − φ_r by the angle difference.
+    strip.separation = p.separation;
+    const double cos_rail = p.rail.ty, sin_rail = -p.rail.tz;
+    strip.cos_angle_rail = cos_rail;
+    strip.cos_angle = cos_rail * c.cr + sin_rail * c.sr;
+    strip.sin_angle = sin_rail * c.cr - cos_rail * c.sr;
+    strip.rolling_curvature = p.wheel.ty / (c.r0 + p.wheel.z);
   }
   return true;
 }

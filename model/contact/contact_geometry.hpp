@@ -78,6 +78,18 @@ struct ContactPoint {
   double shared_penetration = 0.0;
 };
 
+// One strip of an interpenetration region (WheelRailGeometry::sample_region): what a non-Hertzian
+// normal contact needs of its point, the angles as their cosines and sines taken from the profiles'
+// unit tangents (cos δ_rail = t_y, sin δ_rail = −t_z of the rail; cos of the wheel's slope = t_y of
+// the wheel), so a strip costs no inverse trigonometry.
+struct RegionStrip {
+  double wheel_s = 0.0;                      // [m] arc length of the strip centre
+  double separation = 0.0;                   // Δz [m], as ContactPoint::separation
+  double cos_angle_rail = 1.0;               // cos of ContactPoint::contact_angle_rail
+  double cos_angle = 1.0, sin_angle = 0.0;   // of ContactPoint::contact_angle (track frame)
+  double rolling_curvature = 0.0;            // ContactPoint::wheel_curvature_rolling [1/m]
+};
+
 // The contact of the deepest minimum (the base), and every refined local minimum within 1 mm of
 // it, deepest first (candidates[0] is the base). Each penetrating one is a contact patch.
 struct ContactGeometry : ContactPoint {
@@ -134,10 +146,10 @@ class WheelRailGeometry {
   // walking out from s0 over the coarse pass's samples (each bracket confirmed on the splines) and
   // solved for Δz = 0 on the splines to ~1e-11 m, so they (and the strips, which divide [lo, hi]
   // evenly) move continuously with the pose and do not depend on where the samples fell. Fills
-  // every element of `strips` (centres lo + (i + ½)·h, each with its full geometry); `region` gets
+  // every element of `strips` (centres lo + (i + ½)·h, each with its RegionStrip); `region` gets
   // lo, hi [m]. The walk stays within `bounds` (e.g. the cols that separate this region from its
   // neighbours). Returns false when Δz(s0) ≥ 0. No allocation.
-  bool sample_region(const LocalPose& pose, double s0, std::span<ContactPoint> strips,
+  bool sample_region(const LocalPose& pose, double s0, std::span<RegionStrip> strips,
                      std::array<double, 2>& region,
                      std::array<double, 2> bounds = {0.0, 1e300}) const;
   // The highest point of the wheel–rail distance between two minima at arc lengths s_a < s_b (golden

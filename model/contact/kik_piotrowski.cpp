@@ -99,8 +99,9 @@ double kik_piotrowski_strip_influence(double a, double y) {
   // a₀ = 1, b₀ = k' = |y|/c, c₀ = k; K = π/(2·a_N) and K − E = K·Σ 2ⁿ⁻¹·c_n², a sum of positive
   // terms (no cancellation near the circle, k → 0). Quadratic convergence: 4–8 square roots, about
   // a quarter of the cost of the duplication for R_D (the header's form, which the tests compare).
-  const double c = std::hypot(a, y);
-  double an = 1.0, bn = std::abs(y) / c, cn = a / c, power = 0.5, sum = 0.5 * cn * cn;
+  // a and y are strip sizes (mm): a² + y² neither overflows nor underflows, so no hypot.
+  const double c = std::sqrt(a * a + y * y), inv_c = 1.0 / c;
+  double an = 1.0, bn = std::abs(y) * inv_c, cn = a * inv_c, power = 0.5, sum = 0.5 * cn * cn;
   for (int i = 0; i < 40 && cn > 1e-17 * an; ++i) {
     const double mean = 0.5 * (an + bn);
     cn = 0.5 * (an - bn);

@@ -118,7 +118,7 @@ bool WheelRailPair::region_patch(const WheelOnRailKinematics& k, const LocalPose
                                  const RegionRequest& request, ContactPatch& patch) const {
   // At most this many strips per region (kik_piotrowski.hpp); validate() bounds region_strips.
   constexpr std::size_t max_strips = 128;
-  std::array<ContactPoint, max_strips> points{};
+  std::array<RegionStrip, max_strips> points{};
   std::array<KikPiotrowskiStrip, max_strips> strips{};
   std::array<double, max_strips> loads{};
   const std::size_t n = material_.region_strips;
@@ -128,9 +128,8 @@ bool WheelRailPair::region_patch(const WheelOnRailKinematics& k, const LocalPose
     return false;
   const double h = (region[1] - region[0]) / static_cast<double>(n);
   for (std::size_t i = 0; i < n; ++i)
-    strips[i] = {points[i].wheel_s,
-                 -(points[i].separation + request.shared) * std::cos(points[i].contact_angle_rail),
-                 points[i].wheel_curvature_rolling};
+    strips[i] = {points[i].wheel_s, -(points[i].separation + request.shared) * points[i].cos_angle_rail,
+                 points[i].rolling_curvature};
   const KikPiotrowskiResult kp =
       kik_piotrowski(std::span(strips.data(), n), h, material_.youngs_modulus,
                      material_.poisson_ratio, material_.virtual_penetration,
@@ -140,8 +139,8 @@ bool WheelRailPair::region_patch(const WheelOnRailKinematics& k, const LocalPose
   // resultant, at the load centroid, along the resultant's direction.
   double fy = 0.0, fz = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    fy += loads[i] * std::sin(points[i].contact_angle);
-    fz += loads[i] * std::cos(points[i].contact_angle);
+    fy += loads[i] * points[i].sin_angle;
+    fz += loads[i] * points[i].cos_angle;
   }
   patch = ContactPatch{};
   patch.point = geometry_.point_at(pose, kp.centroid_s);
