@@ -29,7 +29,6 @@ void ChannelRecorder::start(const double* row0, long planned_steps) {
   for (auto& c : table_.channels) c.values.reserve(rows);
   last_step_ = 0;
   next_kept_ = 0;
-  finished_ = false;
   emit_ready();
 }
 
@@ -64,30 +63,12 @@ void ChannelRecorder::emit_ready() {
   }
 }
 
-void ChannelRecorder::finish() {
-  if (finished_ || last_step_ < 0) return;
-  const long last = last_step_;
-  const std::size_t nc = channels();
-  auto slot = [&](long step) {  // steps < 0 are step 0's row, as in emit_ready
-    return history_.begin() + ((step % window_ + window_) % window_) * static_cast<long>(nc);
-  };
-  // The steps after the last one are its odd reflection, x(last + k) = 2 x(last) − x(last − k):
-  // value and slope continue, so a smooth signal's rows near the end stay unbiased (the centred
-  // filter then returns the last row itself). last − k is still in the ring (k ≤ half_length),
-  // and where it is < 0 (a record shorter than half the filter) its slot still holds step 0's row.
-  while (next_kept_ <= last) {
-    const long k = last_step_ + 1 - last;
-    const auto x_last = slot(last), mirrored = slot(last - k), next = slot(last_step_ + 1);
-    for (std::size_t c = 0; c < nc; ++c) next[c] = 2.0 * x_last[c] - mirrored[c];
-    ++last_step_;
-    emit_ready();
-  }
-  last_step_ = last;
-  finished_ = true;
+double ChannelRecorder::end_trim_s(double solver_dt) const {
+  return static_cast<double>(filter_.half_length) * solver_dt;
 }
 
 std::string ChannelRecorder::describe(double solver_dt) const {
-  char text[400];
+  char text[520];
   const double f_out = 1.0 / (static_cast<double>(every_) * solver_dt);
   if (every_ == 1) {
     std::snprintf(text, sizeof text, "every solver step (%.6g Hz), not decimated", f_out);
@@ -95,9 +76,12 @@ std::string ChannelRecorder::describe(double solver_dt) const {
     std::snprintf(text, sizeof text,
                   "anti-aliased: centred linear-phase Kaiser FIR (beta %.4g), %zu taps at the "
                   "solver step, one row every %ld steps (%.6g Hz); passband to %.6g Hz, "
-                  "at least %.0f dB down from %.6g Hz; abscissa and counts point-sampled",
+                  "at least %.0f dB down from %.6g Hz; abscissa and counts point-sampled; the "
+                  "series ends where the filter's window still lies in the run (up to %.6g s "
+                  "before its end)",
                   filter_.kaiser_beta, filter_.taps.size(), every_, f_out,
-                  filter_.pass_edge * f_out, filter_.stopband_db, filter_.stop_edge * f_out);
+                  filter_.pass_edge * f_out, filter_.stopband_db, filter_.stop_edge * f_out,
+                  end_trim_s(solver_dt));
   }
   return text;
 }

@@ -5,12 +5,16 @@
 // the kept value of a signal channel is the decimation filter's output centred on that step
 // (model/metrics/decimation_filter.hpp), so the series holds no aliases and no delay. The filter
 // needs `half_length` steps on each side of a kept row: before step 0 the row of step 0 stands
-// (the run starts from its static state); after the last step the signal continues as its odd
-// reflection about the last step (value and slope kept, so the last row is the last step's value).
+// (the run starts from its static state). After the last step nothing is assumed: a row is kept only
+// once the filter's whole window has been pushed, so the record ends up to half_length steps before
+// the run (end_trim_s), every kept row anti-aliased. (Extending the signal past the end instead, by a
+// held value or a reflection, passes part of the raw, aliased end samples into the last rows.)
 // Channels that are not signals (the abscissa, counts of contact patches) are point-sampled: the
 // value at the kept step itself.
 //
-// All memory is taken in start(); push() and finish() never allocate.
+// The table holds every row whose window has been pushed, so it is whole after any step (an
+// interrupted run's record simply ends earlier). All memory is taken in start(); push() never
+// allocates.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -37,9 +41,8 @@ class ChannelRecorder {
   void start(const double* row0, long planned_steps);
   // The row of the next step (1, 2, …).
   void push(const double* row);
-  // Ends the record after the last pushed step: the rows still waiting for their filter window
-  // are completed with the reflected steps. The table is complete only after finish().
-  void finish();
+  // The longest the record may end before the last step: the filter's half-length [s].
+  double end_trim_s(double solver_dt) const;
 
   long every() const { return every_; }
   const metrics::DecimationFilter& filter() const { return filter_; }
@@ -61,7 +64,6 @@ class ChannelRecorder {
   long window_ = 1;              // 2·half_length + 1
   long last_step_ = -1;          // the newest step in the ring
   long next_kept_ = 0;           // the step of the next row to keep
-  bool finished_ = false;
 };
 
 }  // namespace ttdyn::system

@@ -3,6 +3,7 @@
 // the amplitude of the recorded tone; a tone in the passband records as itself, without delay.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -75,7 +76,6 @@ RecordedTone record_tone(double f_hz, double dt, long every, long steps) {
   };
   rec.start(row(0).data(), steps);
   for (long n = 1; n <= steps; ++n) rec.push(row(n).data());
-  rec.finish();
   const auto& c = rec.table().channels;
   return {c[0].values, c[1].values, c[2].values};
 }
@@ -95,13 +95,16 @@ TEST(ChannelRecorder, SuppressesA972HzToneRecordedAt1kHzByAtLeast40dB) {
   // Sleeper passing at 300 km/h is 139 Hz; its 7th harmonic, 972 Hz, folds to 28 Hz at 1 kHz.
   const double dt = 1e-5;
   const long every = 100;  // 1 kHz
-  const auto r = record_tone(972.0, dt, every, 100000);  // 1 s
-  ASSERT_EQ(r.t.size(), 1001u);  // the rows of point sampling: steps 0, 100, …, 100000
+  const long steps = 100000;  // 1 s
+  const auto r = record_tone(972.0, dt, every, steps);
+  // Steps 0, 100, … as long as the filter's window (half_length each side) lies in the run.
+  const long half = design_decimation_filter(every).half_length;
+  ASSERT_EQ(r.t.size(), static_cast<std::size_t>((steps - half) / every + 1));
   EXPECT_DOUBLE_EQ(r.t[500], 0.5);
   const double input_rms = 1.0 / std::sqrt(2.0);
-  // Away from the ends (the filter's half-length is < 10 ms), where the held rows stand.
-  const double point = rms_between(r, r.point, 0.05, 0.95);
-  const double filtered = rms_between(r, r.filtered, 0.05, 0.95);
+  // From 50 ms (past the held rows before step 0; the half-length is < 10 ms) to the last row.
+  const double point = rms_between(r, r.point, 0.05, 1.0);
+  const double filtered = rms_between(r, r.filtered, 0.05, 1.0);
   EXPECT_GT(point, 0.9 * input_rms) << "point sampling keeps the whole tone, folded to 28 Hz";
   const double suppression_db = 20.0 * std::log10(input_rms / filtered);
   EXPECT_GE(suppression_db, 40.0);
@@ -117,7 +120,7 @@ TEST(ChannelRecorder, RecordsAPassbandToneUnchangedAndWithoutDelay) {
     double worst = 0.0;
     for (std::size_t i = 0; i < r.t.size(); ++i) {
       const double t = r.t[i];
-      if (t < half * dt || t > (100000 - half) * dt) continue;  // ends: held rows
+      if (t < half * dt) continue;  // the held rows before step 0
       worst = std::max(worst, std::abs(r.filtered[i] - std::sin(2.0 * kPi * f * t)));
     }
     EXPECT_LT(worst, kPassbandRipple) << f << " Hz";
@@ -129,20 +132,21 @@ TEST(ChannelRecorder, KeepsAConstantExactly) {
   rec.add("t", "s", Sampling::point);
   rec.add("P", "N");
   std::vector<double> row{0.0, 6.4747e4};
-  rec.start(row.data(), 1000);
-  for (long n = 1; n <= 1000; ++n) {
+  const long steps = 2000;
+  rec.start(row.data(), steps);
+  for (long n = 1; n <= steps; ++n) {
     row[0] = n * 1e-5;
     rec.push(row.data());
   }
-  rec.finish();
   const auto& P = rec.table().channels[1].values;
-  ASSERT_EQ(P.size(), 21u);
+  const long half = rec.filter().half_length;
+  ASSERT_LT(half, steps);
+  ASSERT_EQ(P.size(), static_cast<std::size_t>((steps - half) / 50 + 1));
   for (double v : P) EXPECT_NEAR(v, 6.4747e4, 1e-10 * 6.4747e4);
 }
 
-TEST(ChannelRecorder, ContinuesAStraightLineThroughTheEndOfTheRecord) {
-  // After the last step the signal is its odd reflection: a line stays a line up to the last row,
-  // which is the last step's value (a held end would bend the last half-length of rows).
+TEST(ChannelRecorder, RecordsAStraightLineExactlyToItsLastRow) {
+  // The symmetric filter passes a line unchanged wherever its window lies on the line.
   ChannelRecorder rec(71);
   rec.add("x", "m");
   const long steps = 20000, start = 5000;  // the ramp starts well after the held start
@@ -153,10 +157,9 @@ TEST(ChannelRecorder, ContinuesAStraightLineThroughTheEndOfTheRecord) {
     v = x(n);
     rec.push(&v);
   }
-  rec.finish();
   const auto& r = rec.table().channels[0].values;
   const long half = rec.filter().half_length;
-  ASSERT_EQ(r.size(), static_cast<std::size_t>(steps / 71 + 1));
+  ASSERT_EQ(r.size(), static_cast<std::size_t>((steps - half) / 71 + 1));
   for (std::size_t i = 0; i < r.size(); ++i) {
     const long n = static_cast<long>(i) * 71;
     if (n < start + half) continue;  // the ramp's own corner is not a line
@@ -164,26 +167,53 @@ TEST(ChannelRecorder, ContinuesAStraightLineThroughTheEndOfTheRecord) {
   }
 }
 
-TEST(ChannelRecorder, AnInterruptedRecordEndsAtItsLastStep) {
+TEST(ChannelRecorder, AnImpactAtTheLastStepReachesTheRecordOnlyThroughTheFilter) {
+  // A 300 kN spike on the last step (an impact at the end of a run): a record that continued the
+  // signal past its end (held or reflected) would keep it whole in its last row; here it enters
+  // each row only with that row's tap weight, and the last row is the filtered sum of its window.
+  const long every = 20, steps = 4000;
+  ChannelRecorder rec(every);
+  rec.add("P", "N");
+  const double base = 6.47e4, spike = 3.0e5;
+  double v = base;
+  rec.start(&v, steps);
+  for (long n = 1; n <= steps; ++n) {
+    v = n == steps ? base + spike : base;
+    rec.push(&v);
+  }
+  const auto& P = rec.table().channels[0].values;
+  const auto& f = rec.filter();
+  const long last_kept = static_cast<long>(P.size() - 1) * every;
+  ASSERT_LE(last_kept + f.half_length, steps);  // every kept row's window lies in the run
+  const long lag = steps - last_kept;           // the spike's offset from the last row's centre
+  const double expected =
+      base + (lag <= f.half_length ? spike * f.taps[static_cast<std::size_t>(f.half_length + lag)]
+                                   : 0.0);
+  EXPECT_NEAR(P.back(), expected, 1e-9 * base);
+  double largest_tap = 0.0;
+  for (double w : f.taps) largest_tap = std::max(largest_tap, std::abs(w));
+  for (double p : P) EXPECT_LE(std::abs(p - base), largest_tap * spike + 1e-9 * base);
+}
+
+TEST(ChannelRecorder, AnInterruptedRecordKeepsOnlyItsWholeWindows) {
   ChannelRecorder rec(10);
   rec.add("t", "s", Sampling::point);
   rec.add("x", "m");
   std::vector<double> row{0.0, 0.0};
   rec.start(row.data(), 1000);
-  for (long n = 1; n <= 35; ++n) {  // stopped at step 35 of 1000, within the filter's half-length
+  const long half = rec.filter().half_length;
+  const long stop = half + 35;  // stopped here, of 1000 planned steps
+  for (long n = 1; n <= stop; ++n) {
     row = {n * 1e-4, static_cast<double>(n)};
     rec.push(row.data());
   }
-  rec.finish();
   const auto& t = rec.table().channels[0].values;
-  ASSERT_EQ(t.size(), 4u);  // steps 0, 10, 20, 30
+  ASSERT_EQ(t.size(), 4u);  // steps 0, 10, 20, 30: their windows end by step 30 + half ≤ stop
   EXPECT_DOUBLE_EQ(t.back(), 30 * 1e-4);
-  ASSERT_GT(rec.filter().half_length, 35);
-  // Before step 0 the record holds 0, after step 35 it continues as 2·35 − x(35 − k), which is 35 + k
-  // for k ≤ 35 and 70 beyond: every row is finite and within [0, 70].
+  // Before step 0 the record holds 0; from there x = n: every row lies within [0, stop].
   for (double x : rec.table().channels[1].values) {
     EXPECT_GE(x, -1e-9);
-    EXPECT_LE(x, 70.0 + 1e-9);
+    EXPECT_LE(x, static_cast<double>(stop) + 1e-9);
   }
 }
 

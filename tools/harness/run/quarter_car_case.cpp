@@ -164,7 +164,6 @@ RunOutput run_quarter_car_case(const LoadedCase& c, const RunOptions& opt) {
   const auto t_loop = std::chrono::steady_clock::now();
   const long done = step_and_record(model, steps, opt.probe_steps, integ, row, rec, full_rate,
                                     progress);
-  rec.finish();
   const auto t_end = std::chrono::steady_clock::now();
   progress.finish();
 

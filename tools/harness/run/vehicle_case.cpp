@@ -183,7 +183,6 @@ RunOutput run_vehicle_case(const LoadedCase& c, const RunOptions& opt) {
   system::RunAwayGuard guard(sys, cfg.runaway);
   const auto t_loop = std::chrono::steady_clock::now();
   const long done = step_and_record(sys, integ, guard, sink, progress, steps, opt.probe_steps);
-  rec.finish();
   const auto t_end = std::chrono::steady_clock::now();
   progress.finish();
 
