@@ -14,7 +14,8 @@ ProfileWheelsetContact::ProfileWheelsetContact(const contact::WheelRailPair& lef
     : left_(left), right_(right), line_(line), irr_(irregularity),
       rolling_radius_(left.geometry().mounting().nominal_radius),
       results_(static_cast<std::size_t>(wheelsets)), clamp_(static_cast<std::size_t>(wheelsets)),
-      multi_patch_(static_cast<std::size_t>(wheelsets), 0) {
+      multi_patch_(static_cast<std::size_t>(wheelsets), 0),
+      lifts_(static_cast<std::size_t>(wheelsets)) {
   if (wheelsets < 1) throw std::invalid_argument("profile contact: at least one wheelset");
   if (!(static_wheel_load > 0.0)) throw std::invalid_argument("profile contact: P0 must be > 0");
 
@@ -73,9 +74,22 @@ long ProfileWheelsetContact::multi_patch_evaluations() const {
   return n;
 }
 
+WheelLiftStats ProfileWheelsetContact::wheel_lifts() const {
+  WheelLiftStats all;
+  for (const WheelLiftStats& l : lifts_) {
+    all.wheel_evaluations += l.wheel_evaluations;
+    if (l.wheelset_evaluations == 0) continue;
+    if (all.wheelset_evaluations == 0 || l.first_wheelset_time < all.first_wheelset_time)
+      all.first_wheelset_time = l.first_wheelset_time;
+    all.wheelset_evaluations += l.wheelset_evaluations;
+  }
+  return all;
+}
+
 void ProfileWheelsetContact::reset_conformal_clamps() {
   for (ConformalClampStats& c : clamp_) c = ConformalClampStats{};
   for (long& k : multi_patch_) k = 0;
+  for (WheelLiftStats& l : lifts_) l = WheelLiftStats{};
 }
 
 void ProfileWheelsetContact::evaluate_sides(const vehicle::WheelsetMotion& m, double z,
@@ -154,6 +168,15 @@ void ProfileWheelsetContact::evaluate(double t, const vehicle::WheelsetMotion& m
     L.force = r.force_on_rail;
     L.torsion_moment = r.rail_torsion_moment;
     L.x = r.contact_point[0];
+  }
+  const bool left_off = !res[0].in_contact, right_off = !res[1].in_contact;
+  if (left_off || right_off) {
+    WheelLiftStats& l = lifts_[w];
+    l.wheel_evaluations += int{left_off} + int{right_off};
+    if (left_off && right_off) {
+      if (l.wheelset_evaluations == 0) l.first_wheelset_time = t;
+      ++l.wheelset_evaluations;
+    }
   }
 }
 

@@ -34,6 +34,15 @@ struct ConformalClampStats {
   double worst_time = 0.0;           // [s]
 };
 
+// Wheels off the rail (no loaded patch) since the last reset: wheel evaluations, and evaluations of
+// a wheelset with both wheels off (a hop: a sign of an impact or of an unstable wheelset, e.g. the
+// rigid track's undamped contact modes, docs/model.md §6) with the time t of the first one.
+struct WheelLiftStats {
+  long wheel_evaluations = 0;
+  long wheelset_evaluations = 0;
+  double first_wheelset_time = 0.0;  // [s] (meaningful when wheelset_evaluations > 0)
+};
+
 class ProfileWheelsetContact final : public vehicle::WheelsetContact {
  public:
   // wheelsets: how many wheelsets this contact serves (WheelsetMotion::index 0..n−1).
@@ -61,7 +70,9 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   // Wheel evaluations (each wheel at each evaluate() call) with two or more loaded patches since
   // construction or the last reset (multi-point contact, for the run's diagnostics).
   long multi_patch_evaluations() const;
-  void reset_conformal_clamps();  // resets the multi-patch count too
+  // Lifted wheels since construction or the last reset, over all wheelsets (kept per wheelset).
+  WheelLiftStats wheel_lifts() const;
+  void reset_conformal_clamps();  // resets the multi-patch and lift counts too
 
  private:
   void evaluate_sides(const vehicle::WheelsetMotion& m, double z, double roll_rate_frame,
@@ -79,6 +90,7 @@ class ProfileWheelsetContact final : public vehicle::WheelsetContact {
   std::vector<std::array<contact::WheelRailContactResult, 2>> results_;
   std::vector<ConformalClampStats> clamp_;
   std::vector<long> multi_patch_;  // per wheelset, as clamp_
+  std::vector<WheelLiftStats> lifts_;  // per wheelset, as clamp_
 };
 
 }  // namespace ttdyn::system

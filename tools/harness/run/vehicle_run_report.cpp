@@ -10,6 +10,14 @@ namespace ttdyn::harness {
 void add_contact_diagnostics(const system::ProfileWheelsetContact& contact, RunInfo& info) {
   info.diagnostics.emplace_back("multi_patch_wheel_evaluations",
                                 std::to_string(contact.multi_patch_evaluations()));
+  const auto lifts = contact.wheel_lifts();
+  info.diagnostics.emplace_back("lifted_wheel_evaluations",
+                                std::to_string(lifts.wheel_evaluations));
+  info.diagnostics.emplace_back("lifted_wheelset_evaluations",
+                                std::to_string(lifts.wheelset_evaluations));
+  if (lifts.wheelset_evaluations > 0)
+    info.diagnostics.emplace_back("lifted_wheelset_first_time",
+                                  fmt::format("{:.6e}", lifts.first_wheelset_time));
   const auto c = contact.conformal_clamps();
   info.diagnostics.emplace_back("conformal_clamp_patches", std::to_string(c.patches));
   if (c.patches == 0) return;
