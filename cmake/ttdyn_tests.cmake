@@ -49,9 +49,15 @@ function(ttdyn_add_gtest target label)
     set_target_properties(${target} PROPERTIES
         UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${TTDYN_TEST_UNITY_BATCH})
   endif()
+  # COST orders CTest's queue (the most costly first) when it has no timings of its own, as on
+  # a fresh clone: the long tests start early instead of leaving one core idle at the end.
+  set(cost 0)
+  if(DEFINED ttdyn_gtest_cost)
+    set(cost ${ttdyn_gtest_cost})
+  endif()
   gtest_discover_tests(${target}
       WORKING_DIRECTORY "${TTDYN_SOURCE_ROOT}"
-      PROPERTIES LABELS "${label}"
+      PROPERTIES LABELS "${label}" COST ${cost}
       DISCOVERY_TIMEOUT 60)
 endfunction()
 

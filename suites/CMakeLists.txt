@@ -14,7 +14,10 @@ ttdyn_add_gtest(unit_harness unit ${ttdyn_unit_harness_sources})
 ttdyn_gtest_folder("${CMAKE_CURRENT_SOURCE_DIR}/analytic" analytic)
 # Properties of whole case runs (e.g. that a metric does not depend on the output rate): they run
 # cases, so they belong to the quick tier, not to the unit tier the sanitizer build also runs.
+# They take 10–160 s each: queued first (cmake/ttdyn_tests.cmake, COST).
+set(ttdyn_gtest_cost 60)
 ttdyn_gtest_folder("${CMAKE_CURRENT_SOURCE_DIR}/integration" quick)
+unset(ttdyn_gtest_cost)
 include("${CMAKE_CURRENT_SOURCE_DIR}/integration/modal_exact/full/targets.cmake")
 add_subdirectory(verification)
 add_subdirectory(cli)

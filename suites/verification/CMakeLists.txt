@@ -35,7 +35,11 @@ foreach(case_file ${case_files})
     add_test(NAME verification.${case_id}
              COMMAND verification_cases --log_level=test_suite -- --case "${case_file}"
              WORKING_DIRECTORY "${TTDYN_SOURCE_ROOT}")
-    set_tests_properties(verification.${case_id} PROPERTIES LABELS "${labels}")
+    set(cost 0)
+    if(case_id MATCHES "^TTM-|^V2-")  # trains: minutes (see the sweep points below)
+      set(cost 160)
+    endif()
+    set_tests_properties(verification.${case_id} PROPERTIES LABELS "${labels}" COST ${cost})
   endif()
   file(STRINGS "${case_file}" variant_lines REGEX "^\\[variants\\.[A-Za-z0-9_-]+\\]")
   foreach(variant_line ${variant_lines})
@@ -73,7 +77,13 @@ foreach(case_file ${case_files})
         add_test(NAME verification.${case_id}@${point}
                  COMMAND verification_cases --log_level=test_suite -- --case "${case_file}@${point}"
                  WORKING_DIRECTORY "${TTDYN_SOURCE_ROOT}")
-        set_tests_properties(verification.${case_id}@${point} PROPERTIES LABELS "${labels}")
+        # A train's points take minutes: queued first when CTest has no timings (a fresh clone).
+        set(cost 0)
+        if(NOT cars STREQUAL "-" AND cars GREATER 1)
+          math(EXPR cost "20 * ${cars}")
+        endif()
+        set_tests_properties(verification.${case_id}@${point} PROPERTIES LABELS "${labels}"
+                             COST ${cost})
       endforeach()
     endforeach()
   endif()
