@@ -110,15 +110,29 @@ void CoupledStaticSolver::cars_alone_on_smooth_rails() {
 
 void CoupledStaticSolver::raise_irregularity() {
   bound_ = std::max(opt_.newton.relative_bound, opt_.deflected_rail_bound);
-  const int steps = opt_.irregularity_steps;
-  for (int step = 1; step <= steps; ++step) {
-    seen_ = {static_cast<double>(step) / steps, 0.0};
-    for (int c = 0; c < train_.cars(); ++c) {
-      if (!irregular_start(c)) continue;
-      auto seg = x_.segment(train_.offset(c), train_.car(c).size());
-      seg = car_alone(c, seg, bound_).x;
+  // Each car alone (no connection loads: the cars are independent here), the share raised by an
+  // adaptive continuation: a step that Newton does not converge in is halved and retried from the
+  // last solved share, a converged one doubles the next (up to max_irregularity_step). Fixed
+  // steps of 1/32 cost 32 Newton solves per car, with Kik–Piotrowski a minute for 8 cars.
+  const double finest = 1.0 / opt_.irregularity_steps;
+  for (int c = 0; c < train_.cars(); ++c) {
+    if (!irregular_start(c)) continue;
+    auto seg = x_.segment(train_.offset(c), train_.car(c).size());
+    double share = 0.0, step = opt_.max_irregularity_step;
+    while (share < 1.0) {
+      const double next = std::min(1.0, share + step);
+      seen_ = {next, 0.0};
+      try {
+        seg = car_alone(c, seg, bound_).x;
+        share = next;
+        step = std::min(2.0 * step, opt_.max_irregularity_step);
+      } catch (const vehicle::StaticNotConverged&) {
+        if (step <= finest) throw;  // names the car and carries Newton's report
+        step = std::max(0.5 * step, finest);
+      }
     }
   }
+  seen_ = {1.0, 0.0};
 }
 
 void CoupledStaticSolver::settle_train(const char* step) {

@@ -5,9 +5,10 @@
 // (CoupledTrainTrack::static_equilibrium, model/system/coupled_static.cpp):
 //   1. cars alone on smooth, undeflected rails: each car's own Newton from its zero state;
 //   2. raise the irregularity (only when one lies under a wheel at t = 0): the vertical
-//      irregularity in steps of 1/irregularity_steps, each car's Newton from the previous step
-//      (from the smooth state the wheels would hang above or sink into a random rail by ≈ 1 mm,
-//      ten times the static Hertz approach: Newton then finds no contact);
+//      irregularity in steps, each car's Newton from the previous step (from the smooth state the
+//      wheels would hang above or sink into a random rail by ≈ 1 mm, ten times the static Hertz
+//      approach: Newton then finds no contact); a step that does not converge is halved, down to
+//      1/irregularity_steps;
 //   3. settle the train: one Newton over all cars with the inter-car connections live;
 //   4. settle on the track (moving rails only): the track's static solve under the wheels' rail
 //      loads, then step 3 again on the deflected rails (each car first heaved by the mean rail
@@ -43,7 +44,10 @@ struct CoupledStaticOptions {
   // the profile contact's residual has a floor of ≈ 2e−9 of the body weights (V1v-quick: Newton
   // stalls at 2.3e−9, i.e. 5e−5 N on a wheelset), above the 1e−9 of the undeflected solve.
   double deflected_rail_bound = 1e-8;
-  int irregularity_steps = 32;  // step 2: in 8 steps Newton diverged on V2-quick
+  // Step 2's continuation: its largest share step and, as 1/irregularity_steps, its finest
+  // (fixed steps of 1/8 diverged on V2-quick; 1/32 always converged).
+  double max_irregularity_step = 0.25;
+  int irregularity_steps = 32;
 };
 
 using WheelArray = std::array<std::array<double, 2>, 4>;                 // [wheelset][L/R]
