@@ -79,6 +79,9 @@ ttdyn_bad_input_test(case_unstable_dt_vehicle
 ttdyn_bad_input_test(case_variant_unknown_field
   MATCH "variant-unknown-field.toml:[0-9]+: variants.slow.speed: unknown key of a variant"
   COMMAND validate ${BI}/case/variant-unknown-field.toml@slow)
+ttdyn_bad_input_test(case_golden_unknown_key
+  MATCH "golden-unknown-key.toml:[0-9]+: golden.serie: unknown key of \\[golden\\] \\(expected series\\)"
+  COMMAND validate ${BI}/case/golden-unknown-key.toml)
 # The speed a new user tries first (issue 18): far beyond the track's critical speed.
 ttdyn_bad_input_test(case_speed_beyond_critical
   MATCH "--set: run.speed_kmh: 5000 km/h is at or beyond the track's critical speed [0-9]+ km/h \\((vertical|lateral) bending waves.*use run.speed_kmh < [0-9]+"

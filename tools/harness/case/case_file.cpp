@@ -134,6 +134,7 @@ ParamTree with_parameter_sets(const ParamTree& raw) {
   for (const auto& [key, entry] : raw.entries()) {
     if (key.rfind("variants.", 0) == 0) continue;  // read by apply_variant only
     if (key.rfind("sweep.", 0) == 0) continue;     // read by sweep_points only
+    if (key.rfind("golden.", 0) == 0) continue;    // read by golden_keeps_series only
     bool in_slot = false;
     for (const auto& s : slots) in_slot = in_slot || key.rfind(s + ".", 0) == 0;
     (in_slot ? slot_overrides : own).insert(key, entry);
@@ -150,6 +151,14 @@ ParamTree with_parameter_sets(const ParamTree& raw) {
   }
   tree.merge(slot_overrides, true);
   return tree;
+}
+
+// [golden] series (default true): whether the case's golden folders keep series.csv.
+bool golden_keeps_series(const ParamTree& raw) {
+  for (const auto& key : raw.keys_under("golden"))
+    if (key != "golden.series")
+      throw InputError(fmt::format("{}: unknown key of [golden] (expected series)", raw.where(key)));
+  return raw.flag_or("golden.series", true);
 }
 
 // Applies c.variant to c.tree, a sweep point's settings or a variant's; returns the text the
@@ -239,6 +248,7 @@ LoadedCase load_case(const std::string& spec, const std::vector<Override>& overr
   const ParamTree raw = ParamTree::from_file(path);
   c.variants = variant_names(raw);
   c.sweep = sweep_points(raw);
+  c.golden_series = golden_keeps_series(raw);
   for (const auto& p : c.sweep)
     if (std::find(c.variants.begin(), c.variants.end(), p.name) != c.variants.end())
       throw InputError(fmt::format("{}: variant '{}' has the name of a sweep point",

@@ -14,6 +14,12 @@
 // tables never reach the model's tree. The points of a [sweep] (sweep_points.hpp) load the same
 // way, "<file>@v300-c8", and neither does [sweep]. A sweep case stands for its points: where a case
 // is expanded to its variants (check, golden update, the quick audit) its base is left out.
+//
+// What the case's golden folders keep (tools/harness/golden/README.md): by default series.csv,
+// metrics.csv and the manifest;
+//   [golden]
+//   series = false      # metrics.csv and the manifest only (a full sweep's points)
+// Like [sweep], [golden] never reaches the model's tree (nor the parameter hash).
 #include <string>
 #include <vector>
 
@@ -38,6 +44,7 @@ struct LoadedCase {
   std::string kind;        // case.kind: which runner builds it ("quarter-car", ...)
   std::string description;
   std::vector<std::string> tags;
+  bool golden_series = true;  // [golden] series: whether its golden folders keep series.csv
   std::string case_hash;   // FNV-1a 64 of the case file's bytes, hex
   std::string params_hash; // FNV-1a 64 of the resolved tree's canonical text, hex
   ParamTree tree;

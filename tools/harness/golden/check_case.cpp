@@ -130,6 +130,11 @@ CaseCheck check_case(const std::string& case_path, const CaseCheckOptions& opt) 
     out.comparison.notes.push_back(fmt::format("{}: run with --{} {}={}", c.id,
                                                o.kind == Override::Kind::set ? "set" : "scale",
                                                o.key, o.value));
+  if (g.manifest.info.series != c.golden_series)
+    out.comparison.notes.push_back(fmt::format(
+        "{}: the case's [golden] series = {} but the folder {}: `ttdyn golden update` makes it "
+        "as the case says", c.id, c.golden_series,
+        g.manifest.info.series ? "keeps a series" : "is metrics-only"));
   if (g.manifest.info.series_filter != run.info.decimation)
     out.comparison.notes.push_back(fmt::format(
         "{}: the golden series was recorded {}; this run's {}", c.id,

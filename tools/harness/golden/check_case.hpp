@@ -44,7 +44,8 @@ std::string resolve_case_path(const std::string& arg);
 // Variants are not expanded (expand_variants in case_file.hpp); they share their case's tags.
 std::vector<std::string> cases_of_tier(const std::string& tier);
 
-// Runs and judges one case. A missing golden folder is a failed check ("golden" norm) with the
+// Runs and judges one case; against a metrics-only folder (manifest series = false) its metrics
+// alone, with a note when the case's [golden] series says otherwise. A missing golden folder is a failed check ("golden" norm) with the
 // command that creates it, so --all keeps going; a malformed case or golden folder throws
 // InputError. Figures that cannot be drawn (no gnuplot) become notes, never a changed verdict.
 CaseCheck check_case(const std::string& case_path, const CaseCheckOptions& opt = {});

@@ -46,6 +46,21 @@ void work_out_checks(GoldenFolder& g) {
   }
 }
 
+// A metrics-only folder (manifest series = false) holds metrics.csv and no series.csv: a series
+// beside it would be gated by nothing, and without metrics the folder would gate nothing.
+void check_metrics_only_layout(const GoldenManifest& m, const std::string& series,
+                               const std::string& metrics) {
+  if (fs::exists(series))
+    throw InputError(fmt::format("{}: a metrics-only folder (series = false), but {} exists",
+                                 m.place("golden.series"), series));
+  if (!fs::exists(metrics))
+    throw InputError(fmt::format("{}: a metrics-only folder (series = false) without {}",
+                                 m.place("golden.series"), metrics));
+  if (m.info.series_rows != 0)
+    throw InputError(fmt::format("{}: {} rows in a metrics-only folder (series = false)",
+                                 m.place("golden.series_rows"), m.info.series_rows));
+}
+
 }  // namespace
 
 ChannelTolerance default_channel_tolerance(const system::ChannelTable& series, std::size_t index) {
@@ -118,12 +133,16 @@ GoldenFolder read_golden(const std::string& dir) {
   g.manifest = read_manifest(manifest);
   const std::string series = (fs::path(dir) / "series.csv").string();
   const std::string metrics = (fs::path(dir) / "metrics.csv").string();
-  g.series = read_channel_csv(series);
+  if (g.manifest.info.series) {
+    g.series = read_channel_csv(series);
+    if (g.series.channels.empty()) throw InputError(series + ": no columns");
+  } else {
+    check_metrics_only_layout(g.manifest, series, metrics);
+  }
   if (fs::exists(metrics)) g.metrics = read_channel_csv(metrics);
   if (g.metrics.rows() > 1)
     throw InputError(fmt::format("{}: expected one row of metrics, found {}", metrics,
                                  g.metrics.rows()));
-  if (g.series.channels.empty()) throw InputError(series + ": no columns");
   // Channel names from these files name overlay and diff files and reach figure scripts.
   for (const auto& ch : g.series.channels) require_safe_channel_name(ch.name, series + ":1");
   for (const auto& ch : g.metrics.channels) require_safe_channel_name(ch.name, metrics + ":1");
@@ -175,8 +194,10 @@ std::string checks_text(const GoldenFolder& golden) {
   return s;
 }
 
-Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run) {
-  Comparison out;
+namespace {
+
+// The series checks of compare_with_golden (a folder with a series).
+void compare_channels(const GoldenFolder& golden, const RunOutput& run, Comparison& out) {
   const std::string& id = golden.manifest.info.case_id;
   const auto& gs = golden.series;
   const auto& ns = run.series;
@@ -198,6 +219,21 @@ Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run)
     }
     out.checks.push_back(std::move(r));
   }
+  for (const auto& c : ns.channels)
+    if (!gs.has(c.name))
+      out.notes.push_back(fmt::format("{}: new channel {} is not in the golden folder: not "
+                                      "compared (`ttdyn golden update` adds it)", id, c.name));
+}
+
+}  // namespace
+
+Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run) {
+  Comparison out;
+  const std::string& id = golden.manifest.info.case_id;
+  if (golden.manifest.info.series) compare_channels(golden, run, out);
+  else
+    out.notes.push_back(fmt::format("{}: a metrics-only golden folder (series = false): the "
+                                    "metrics are compared, the series not", id));
   for (const auto& tol : golden.metric_checks) {
     const auto& g = golden.metrics[tol.name];
     if (!run.metrics.has(tol.name) || run.metrics[tol.name].values.empty()) {
@@ -213,10 +249,6 @@ Comparison compare_with_golden(const GoldenFolder& golden, const RunOutput& run)
     }
     out.checks.push_back(std::move(r));
   }
-  for (const auto& c : ns.channels)
-    if (!gs.has(c.name))
-      out.notes.push_back(fmt::format("{}: new channel {} is not in the golden folder: not "
-                                      "compared (`ttdyn golden update` adds it)", id, c.name));
   for (const auto& c : run.metrics.channels)
     if (!golden.metrics.has(c.name))
       out.notes.push_back(fmt::format("{}: new metric {} is not in the golden folder: not "
@@ -282,14 +314,22 @@ void keep_overrides(const GoldenManifest& previous, const system::ChannelTable& 
   }
 }
 
-std::string write_golden_folder(const RunOutput& run, const std::string& golden_root) {
+std::string write_golden_folder(const RunOutput& run, const std::string& golden_root,
+                                GoldenSeries series) {
+  const bool with_series = series == GoldenSeries::kept;
   if (run.info.case_id.empty()) throw InputError("golden update: the run has no case id");
-  if (run.series.channels.empty()) throw InputError(run.info.case_id + ": the run has no series");
-  for (const auto& c : run.series.channels)
-    for (std::size_t k = 0; k < c.values.size(); ++k)
-      if (!std::isfinite(c.values[k]))
-        throw InputError(fmt::format("{}: channel {} is not finite at sample {}: refusing to "
-                                     "write it as golden", run.info.case_id, c.name, k));
+  if (with_series && run.series.channels.empty())
+    throw InputError(run.info.case_id + ": the run has no series");
+  if (!with_series && run.metrics.channels.empty())
+    throw InputError(run.info.case_id + ": the run has no metrics, and its golden folder keeps "
+                                        "no series ([golden] series = false): it would gate nothing");
+  const system::ChannelTable none;
+  for (const auto* table : {with_series ? &run.series : &none, &run.metrics})
+    for (const auto& c : table->channels)
+      for (std::size_t k = 0; k < c.values.size(); ++k)
+        if (!std::isfinite(c.values[k]))
+          throw InputError(fmt::format("{}: {} is not finite at sample {}: refusing to write it "
+                                       "as golden", run.info.case_id, c.name, k));
   const fs::path dir = golden_dir(golden_root, run.info.case_id);
   const fs::path manifest_path = dir / "manifest.toml";
   GoldenManifest previous;
@@ -298,14 +338,22 @@ std::string write_golden_folder(const RunOutput& run, const std::string& golden_
 
   AtomicFolder folder(dir.string());
   const fs::path tmp = folder.temporary();
-  write_channel_csv((tmp / "series.csv").string(), run.series);
+  if (with_series) write_channel_csv((tmp / "series.csv").string(), run.series);
   // No metrics → no metrics.csv (an empty CSV has no header and would not read back).
   if (!run.metrics.channels.empty()) write_channel_csv((tmp / "metrics.csv").string(), run.metrics);
   // The reader computes the defaults from the CSV's %.10e values, whose abscissa differs from the
   // run's in the last digits: an override is dropped only if it equals the default the reader sees.
   GoldenManifest m = make_manifest(run, nullptr);
+  if (!with_series) {  // the manifest describes the folder: no series rows in it
+    m.info.series = false;
+    m.info.series_rows = 0;
+    m.info.series_rate = 0.0;
+    m.info.series_decimation = 0;
+  }
   if (have_previous)
-    keep_overrides(previous, read_channel_csv((tmp / "series.csv").string()),
+    keep_overrides(previous,
+                   with_series ? read_channel_csv((tmp / "series.csv").string())
+                               : system::ChannelTable{},
                    run.metrics.channels.empty()
                        ? system::ChannelTable{}
                        : read_channel_csv((tmp / "metrics.csv").string()),

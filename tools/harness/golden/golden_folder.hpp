@@ -1,5 +1,6 @@
 #pragma once
-// A golden folder golden/<case-id>/ = manifest.toml + series.csv + metrics.csv (docs/model.md §11):
+// A golden folder golden/<case-id>/ = manifest.toml + series.csv + metrics.csv (docs/model.md §11),
+// or manifest.toml + metrics.csv for a metrics-only folder (GoldenSeries below):
 // reading it, comparing a new run against it, and writing it (`ttdyn golden update`).
 //
 // Default tolerances: what a channel of series.csv or a metric of metrics.csv is gated by when the
@@ -111,10 +112,17 @@ GoldenManifest make_manifest(const RunOutput& run, const GoldenManifest* previou
 void keep_overrides(const GoldenManifest& previous, const system::ChannelTable& series,
                     const system::ChannelTable& metrics, GoldenManifest& into);
 
+// What a golden folder keeps besides metrics.csv and the manifest: series.csv (the default), or
+// nothing (a case's [golden] series = false, case_file.hpp: the full sweeps, whose series are MBs
+// per point). A metrics-only folder's manifest says `series = false`, and the gate compares its
+// metrics alone.
+enum class GoldenSeries { kept, left_out };
+
 // Writes <root>/<case-id>/ anew, keeping the overrides of the folder it replaces with the defaults
 // judged from the series as written to the CSV (as the reader computes them). The folder is assembled under a temporary name and swapped into
 // place as a whole (io/atomic_folder.hpp), so an interrupted or failed update (OutputError: full
 // disk, unwritable root) leaves either the old or the new folder, never a mix. Returns its path.
-std::string write_golden_folder(const RunOutput& run, const std::string& golden_root);
+std::string write_golden_folder(const RunOutput& run, const std::string& golden_root,
+                                GoldenSeries series = GoldenSeries::kept);
 
 }  // namespace ttdyn::harness::golden

@@ -141,6 +141,10 @@ GoldenInfo golden_info(const std::string& file, const toml::value& g) {
   i.series_decimation =
       static_cast<long>(non_negative(file, g, "golden.", "series_decimation", false, 0.0));
   i.series_filter = text(file, g, "golden.", "series_filter", false);
+  if (const toml::value* v = lookup(g, "series")) {
+    if (!v->is_boolean()) bad(file, *v, "golden.series", "expected true or false");
+    i.series = v->as_boolean();
+  }
   return i;
 }
 
@@ -240,7 +244,7 @@ GoldenManifest parse_manifest(const std::string& body, const std::string& file) 
   only_keys(file, *g, "golden.",
             {"case", "case_path", "case_hash", "params_hash", "git_revision", "compiler",
              "build_type", "date", "dt", "scheme", "series_rows", "series_rate",
-             "series_decimation", "series_filter"});
+             "series_decimation", "series_filter", "series"});
 
   GoldenManifest m;
   m.file = file;
@@ -285,6 +289,7 @@ std::string manifest_text(const GoldenManifest& m) {
   s += fmt::format("series_rate = {}  # rows per unit of the abscissa\n", real(i.series_rate));
   s += fmt::format("series_decimation = {}  # solver steps per row\n", i.series_decimation);
   if (!i.series_filter.empty()) s += fmt::format("series_filter = {}\n", quoted(i.series_filter));
+  if (!i.series) s += "series = false  # metrics only: no series.csv (the case's [golden] series)\n";
   for (const auto& [c, why] : m.channels) {
     s += "\n[[channel]]\n";
     s += fmt::format("name = {}\n", quoted(c.channel));

@@ -19,6 +19,8 @@
 //   series_rate = 1000.0         # rows per unit of the abscissa [1/s]
 //   series_decimation = 10       # solver steps per row
 //   series_filter = "anti-aliased: …"  # how the rows were taken from the steps (docs/model.md §17)
+//   series = false               # only in a metrics-only folder (the case's [golden] series = false):
+//                                # no series.csv, the gate compares the metrics alone
 //
 //   [[channel]]                  # an override: replaces the channel's default; a channel may have
 //   name = "body.z"              # several entries (one per norm), together they replace it
@@ -52,6 +54,8 @@ struct GoldenInfo {
   double series_rate = 0.0;
   long series_decimation = 0;
   std::string series_filter;  // ChannelRecorder::describe; "" in manifests older than the filter
+  // false: a metrics-only folder (no series.csv; series_rows 0); absent from the text when true.
+  bool series = true;
 };
 
 // A manifest entry: a tolerance other than the default, and why it is needed.

@@ -9,36 +9,22 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
-#include <filesystem>
 #include <map>
 #include <thread>
 
 #include <fmt/format.h>
-#include <toml.hpp>
 
 #include "tools/harness/input_error.hpp"
 #include "tools/harness/io/interruption.hpp"
 #include "tools/harness/run/run_case.hpp"
+#include "tools/harness/run/run_folder.hpp"
 
 extern char** environ;
 
 namespace ttdyn::harness::study {
-namespace fs = std::filesystem;
 
 bool point_is_current(const LoadedCase& c, const std::string& folder) {
-  const fs::path dir(folder);
-  for (const char* f : {"run.toml", "series.csv", "metrics.csv"})
-    if (!fs::is_regular_file(dir / f)) return false;
-  try {
-    const auto t = toml::parse((dir / "run.toml").string());
-    const auto& run = toml::find(t, "run");
-    return toml::find<bool>(run, "complete") &&
-           toml::find<std::string>(run, "case_hash") == c.case_hash &&
-           toml::find<std::string>(run, "params_hash") == c.params_hash &&
-           toml::find<std::string>(run, "git_revision") == git_revision();
-  } catch (const std::exception&) {
-    return false;  // unreadable or of another layout: run it again
-  }
+  return why_run_folder_is_not_current(c, folder).empty();
 }
 
 namespace {

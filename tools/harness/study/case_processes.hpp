@@ -37,7 +37,8 @@ struct CaseProcessOptions {
 // reused, and runs the others.
 void run_case_processes(std::vector<CaseProcess>& runs, const CaseProcessOptions& options);
 
-// Whether the run folder holds a complete run of `c` made by this revision.
+// Whether the run folder holds a complete run of `c` made by this revision
+// (run/run_folder.hpp: why_run_folder_is_not_current says why not).
 bool point_is_current(const LoadedCase& c, const std::string& folder);
 
 }  // namespace ttdyn::harness::study
