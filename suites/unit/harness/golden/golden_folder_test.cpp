@@ -322,4 +322,40 @@ TEST(GoldenFolder, MissingFolderAndNonFiniteRunAreInputErrors) {
   EXPECT_FALSE(fs::exists(root / "S0-synthetic"));
 }
 
+// A metrics-only folder ([golden] series = false): no series.csv, the manifest says so, the gate
+// compares the metrics alone — a new run whose series differs entirely passes, one whose metrics
+// move by 1 % fails on exactly those two — and a series.csv put beside it is refused.
+TEST(GoldenFolder, AMetricsOnlyFolderGatesItsMetricsAlone) {
+  const fs::path root = golden_scratch("metrics-only");
+  const std::string dir =
+      write_golden_folder(synthetic_run(), root.string(), GoldenSeries::left_out);
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "series.csv"));
+  ASSERT_TRUE(fs::exists(fs::path(dir) / "metrics.csv"));
+  const GoldenFolder g = read_golden(dir);
+  EXPECT_FALSE(g.manifest.info.series);
+  EXPECT_EQ(g.manifest.info.series_rows, 0);
+  EXPECT_TRUE(g.channel_checks.empty());
+  ASSERT_EQ(g.metric_checks.size(), 2u);
+
+  RunOutput other_series = synthetic_run();
+  for (double& v : other_series.series.channels[1].values) v *= 2.0;  // body.z doubled
+  const Comparison same_metrics = compare_with_golden(g, other_series);
+  EXPECT_TRUE(same_metrics.passed());
+  EXPECT_EQ(same_metrics.checks.size(), 2u);  // the metrics, nothing of the series
+  ASSERT_FALSE(same_metrics.notes.empty());
+  EXPECT_THAT(same_metrics.notes.front(), HasSubstr("a metrics-only golden folder"));
+
+  const Comparison moved = compare_with_golden(g, synthetic_run(1.01));
+  EXPECT_EQ(moved.failures(), 2u);  // body.z.amplitude and wheel.P.max, 1 % ≫ rel 1e-6
+
+  std::ofstream(fs::path(dir) / "series.csv") << "t[s]\n0.0\n";
+  try {
+    read_golden(dir);
+    ADD_FAILURE() << "a metrics-only folder with a series.csv was read";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("manifest.toml:"));
+    EXPECT_THAT(e.what(), HasSubstr("golden.series: a metrics-only folder (series = false), but"));
+  }
+}
+
 }  // namespace golden_folder_test
