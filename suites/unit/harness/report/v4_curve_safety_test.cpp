@@ -58,9 +58,12 @@ TEST(V4CurveSafety, AnAbsentPointGivesANoteNamingItsCommandAndNoClaims) {
   const auto r = ttdyn::harness::report::v4_curve_safety_section(
       ttdyn::test::empty_scratch_folder("out").string(), {root.string()});
   EXPECT_TRUE(r.claims.empty());
-  ASSERT_FALSE(r.notes.empty());
-  EXPECT_NE(r.notes[0].find("V4-quick@v300-c1 absent"), std::string::npos) << r.notes[0];
-  EXPECT_NE(r.notes[0].find("golden update"), std::string::npos) << r.notes[0];
+  // V4-full (preferred) is passed over first, then V4-quick: each absence is a note with its command.
+  ASSERT_GE(r.notes.size(), 2u);
+  EXPECT_NE(r.notes[0].find("V4-full@v200-c1 absent"), std::string::npos) << r.notes[0];
+  EXPECT_NE(r.notes[1].find("V4-quick@v300-c1 absent"), std::string::npos) << r.notes[1];
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_NE(r.notes[k].find("golden update"), std::string::npos) << r.notes[k];
 }
 
 }  // namespace v4_curve_safety_test
