@@ -179,7 +179,7 @@ ttdyn_bad_input_test(golden_missing_series GOLDEN H0-quarter-car REMOVE ${H0G}/s
 ttdyn_bad_input_test(golden_truncated_row GOLDEN H0-quarter-car TRUNCATE "${H0G}/series.csv|2000|partial"
   MATCH "H0-quarter-car/series.csv:2001: (expected 7 fields|column)" COMMAND ${CHECK})
 ttdyn_bad_input_test(golden_truncated_rows GOLDEN H0-quarter-car TRUNCATE "${H0G}/series.csv|2000"
-  MATCH "manifest.toml:[0-9]+: golden.series_rows: 4001 rows, but .*series.csv has 1999"
+  MATCH "manifest.toml:[0-9]+: golden.series_rows: 3988 rows, but .*series.csv has 1999"
   COMMAND ${CHECK})
 # The H0 manifest lists no override (every channel at its default): each test writes one as an inline
 # array of tables in place of the first comment line, whose rest stays a comment.
@@ -214,7 +214,7 @@ ttdyn_bad_input_test(golden_update_refuses_override_without_reason GOLDEN H0-qua
   MATCH "manifest.toml:1: metric\\[0\\].reason: missing"
   COMMAND golden update ${H0} --golden @WORK@/golden)
 ttdyn_bad_input_test(golden_manifest_syntax GOLDEN H0-quarter-car
-  PATCH "${H0G}/manifest.toml|series_rows = 4001|series_rows = 4001 4001"
+  PATCH "${H0G}/manifest.toml|series_rows = 3988|series_rows = 3988 3988"
   MATCH "manifest.toml:[0-9]+: TOML syntax error" COMMAND ${CHECK})
 
 # --- command-line values ------------------------------------------------------------------------
